@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.16)
+project(ifd VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the tools and benchmarks are only meaningful optimised.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(IFD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(IFD_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
+
+add_compile_options(-Wall -Wextra)
+
+find_package(Ceres 2.1 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(gflags REQUIRED)
+find_package(glog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+add_subdirectory(residuals)
+add_subdirectory(src)
+add_subdirectory(maneuvers)
+add_subdirectory(tools)
+
+if(IFD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
