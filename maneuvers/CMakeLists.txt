@@ -1,0 +1,8 @@
+# The maneuver interface, one .h/.cc pair per maneuver, the explicit table.
+add_library(ifd_maneuvers
+  maneuver.cc
+  straight_roll.cc
+  helicoidal_roll.cc
+  registry.cc
+)
+target_link_libraries(ifd_maneuvers PUBLIC ifd_core)

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "Eigen/Core"
 #include "ceres/cost_function.h"

@@ -71,7 +71,10 @@ void ComposeQuaternions(const T* a, const T* b, T* z) {
 // the axial vector of the skew part of R_a R_b^T, in inertial components
 // (theta, n: angle and axis of the rotation from b to a). It equals the
 // rotation vector to first order, is smooth, and is unchanged by q_a -> -q_a
-// or q_b -> -q_b. It loses rank only at theta = pi, far from any solution.
+// or q_b -> -q_b. At theta = pi it vanishes (sin pi = 0): a half-turn
+// mismatch is not seen, so it must only be used where the two orientations
+// are already within a quarter turn (consecutive nodes of a time grid, a trim
+// continued from its neighbour), as everywhere in this project.
 template <typename T>
 Vector3<T> OrientationDefect(const T* q_a, const T* q_b) {
   const T qb_conj[4] = {q_b[0], -q_b[1], -q_b[2], -q_b[3]};

@@ -1,0 +1,3 @@
+# Thin mains over library functions.
+add_executable(ifd ifd_main.cc)
+target_link_libraries(ifd PRIVATE ifd_solver gflags)

@@ -1,0 +1,167 @@
+#include "src/direct.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "ceres/manifold.h"
+#include "ceres/problem.h"
+#include "ceres/solver.h"
+#include "residuals/angular_momentum_residual.h"
+#include "residuals/position_kinematics_residual.h"
+#include "residuals/rotation_kinematics_residual.h"
+#include "src/rotation.h"
+#include "src/solver_util.h"
+
+namespace ifd {
+
+NodeState MakeNodeState(const RigidBody& body, const Eigen::Vector4d& q_ib,
+                        const Eigen::Vector3d& x, const Eigen::Vector3d& v_b,
+                        const Eigen::Vector3d& omega_b) {
+  NodeState node;
+  node.q = q_ib.normalized();
+  node.x = x;
+  const Eigen::Matrix3d alpha = QuaternionToMatrix(node.q.data());
+  node.pb.segment<3>(MomentumLayout::kLinear) = body.mass * (alpha * v_b);
+  node.pb.segment<3>(MomentumLayout::kAngular) =
+      alpha * (body.inertia * omega_b);
+  return node;
+}
+
+namespace {
+
+// Explicit predictor for element i from node i: v = lb/m, omega = J_i^{-1} hb,
+// h = hb, then the next node from the kinematics and pb_{i+1} = pb_i + dt r.
+void Predict(const AircraftModel& model, double dt, const NodeState& node,
+             ElementVector* element, NodeState* next) {
+  const RigidBody& body = model.body();
+  const Eigen::Matrix3d alpha = QuaternionToMatrix(node.q.data());
+  const Eigen::Vector3d lb = node.pb.segment<3>(MomentumLayout::kLinear);
+  const Eigen::Vector3d hb = node.pb.segment<3>(MomentumLayout::kAngular);
+  const Eigen::Vector3d v = lb / body.mass;
+  const Eigen::Vector3d omega =
+      alpha * body.inertia.ldlt().solve(alpha.transpose() * hb);
+  element->segment<3>(ElementLayout::kVelocity) = v;
+  element->segment<3>(ElementLayout::kOmega) = omega;
+  element->segment<3>(ElementLayout::kH) = hb;
+  const Eigen::Vector3d rotation = omega * dt;
+  Eigen::Vector4d q_step;
+  ExpQuaternion(rotation.data(), q_step.data());
+  ComposeQuaternions(q_step.data(), node.q.data(), next->q.data());
+  next->x = node.x + dt * v;
+  next->pb = node.pb;
+  Eigen::Vector3d f, m;
+  if (model.ElementForce(dt, element->data(), node.q.data(), node.pb.data(),
+                         next->pb.data(), &f, &m)) {
+    next->pb.segment<3>(MomentumLayout::kLinear) += dt * f;
+    next->pb.segment<3>(MomentumLayout::kAngular) += dt * m;
+  }
+}
+
+}  // namespace
+
+bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
+                 const std::vector<Eigen::Vector4d>& controls,
+                 const NodeState& initial, const DirectOptions& options,
+                 Trajectory* trajectory, DirectReport* report,
+                 std::string* error) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(t.size()) - 1;
+  if (n < 1 || static_cast<int>(controls.size()) != n) {
+    *error = "direct problem: " + std::to_string(t.size()) +
+             " node times need " + std::to_string(std::max(n, 0)) +
+             " control rows, got " + std::to_string(controls.size());
+    return false;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!(t[i + 1] > t[i]) || !std::isfinite(t[i + 1])) {
+      *error = "direct problem: node times must increase strictly; t[" +
+               std::to_string(i) + "] = " + std::to_string(t[i]) +
+               ", t[" + std::to_string(i + 1) + "] = " +
+               std::to_string(t[i + 1]);
+      return false;
+    }
+    if (!controls[i].allFinite()) {
+      *error = "direct problem: controls of element " + std::to_string(i + 1) +
+               " are not finite";
+      return false;
+    }
+  }
+  *trajectory = Trajectory();
+  *report = DirectReport();
+  trajectory->t = t;
+  trajectory->elements.resize(n);
+  trajectory->nodes.resize(n + 1);
+  trajectory->nodes[0] = initial;
+  trajectory->nodes[0].q.normalize();
+
+  // Controls are fixed: a subset manifold holds the last four entries.
+  std::vector<int> control_indices;
+  for (int k = 0; k < kNumControls; ++k) {
+    control_indices.push_back(ElementLayout::kDelta + k);
+  }
+
+  for (int i = 0; i < n; ++i) {
+    const double dt = t[i + 1] - t[i];
+    NodeState& node = trajectory->nodes[i];
+    NodeState& next = trajectory->nodes[i + 1];
+    ElementVector& element = trajectory->elements[i];
+    element.segment<kNumControls>(ElementLayout::kDelta) = controls[i];
+    Predict(model, dt, node, &element, &next);
+
+    ceres::Problem::Options problem_options;
+    ceres::Problem problem(problem_options);
+    problem.AddParameterBlock(element.data(), ElementLayout::kSize,
+                              new ceres::SubsetManifold(ElementLayout::kSize,
+                                                        control_indices));
+    problem.AddParameterBlock(node.q.data(), 4, new ceres::QuaternionManifold);
+    problem.AddParameterBlock(next.q.data(), 4, new ceres::QuaternionManifold);
+    problem.AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
+                             element.data(), node.q.data(), node.pb.data(),
+                             next.pb.data());
+    problem.AddResidualBlock(
+        PositionKinematicsResidual::Create(dt, model.scales()), nullptr,
+        element.data(), node.x.data(), next.x.data());
+    problem.AddResidualBlock(
+        RotationKinematicsResidual::Create(dt, model.scales()), nullptr,
+        element.data(), node.q.data(), next.q.data());
+    problem.AddResidualBlock(
+        AngularMomentumResidual::Create(model.body().inertia, model.scales()),
+        nullptr, element.data(), node.q.data(), next.q.data());
+    problem.SetParameterBlockConstant(node.q.data());
+    problem.SetParameterBlockConstant(node.x.data());
+    problem.SetParameterBlockConstant(node.pb.data());
+
+    ceres::Solver::Options solver_options;
+    SetNewtonOptions(options.max_iterations, &solver_options);
+    solver_options.linear_solver_type = ceres::DENSE_QR;
+    ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
+    solver_options.callbacks.push_back(&monitor);
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver_options, &problem, &summary);
+    if (!monitor.converged()) {
+      std::ostringstream message;
+      message << "direct problem: element " << (i + 1) << " of " << n
+              << " (t = " << t[i] << " .. " << t[i + 1]
+              << " s) did not converge: scaled residual max-norm "
+              << monitor.last_max_norm() << " > tolerance "
+              << options.tolerance << " after " << monitor.iterations()
+              << " iterations (" << summary.message << ")";
+      *error = message.str();
+      return false;
+    }
+    next.q.normalize();
+    report->total_iterations += monitor.iterations();
+    report->max_iterations =
+        std::max(report->max_iterations, monitor.iterations());
+    report->max_residual_norm =
+        std::max(report->max_residual_norm, monitor.last_max_norm());
+  }
+  report->seconds = std::chrono::duration<double>(
+                        std::chrono::steady_clock::now() - start)
+                        .count();
+  return true;
+}
+
+}  // namespace ifd

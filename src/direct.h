@@ -1,0 +1,49 @@
+// The direct problem (DESIGN.md section 7): the element equations (a)-(e)
+// with the controls given, marched element by element from a node state.
+// On element i the unknowns are v_i, omega_i, h_i (the element block with
+// its controls held) and alpha_{i+1}, x_{i+1}, pb_{i+1}: 21 equations, 21
+// unknowns, solved by Newton (Ceres, dense QR) to `tolerance` in the scaled
+// residual max-norm.
+#ifndef IFD_SRC_DIRECT_H_
+#define IFD_SRC_DIRECT_H_
+
+#include <string>
+#include <vector>
+
+#include "Eigen/Core"
+#include "src/aircraft_model.h"
+#include "src/trajectory.h"
+
+namespace ifd {
+
+struct DirectOptions {
+  double tolerance = 1e-12;  // scaled residual max-norm per element
+  int max_iterations = 20;   // Newton iterations per element
+};
+
+struct DirectReport {
+  int total_iterations = 0;
+  int max_iterations = 0;        // on one element
+  double max_residual_norm = 0;  // worst element, at convergence
+  double seconds = 0;
+};
+
+// Nodal state from physical quantities: lb = m alpha v_b,
+// hb = alpha J_bar omega_b.
+NodeState MakeNodeState(const RigidBody& body, const Eigen::Vector4d& q_ib,
+                        const Eigen::Vector3d& x, const Eigen::Vector3d& v_b,
+                        const Eigen::Vector3d& omega_b);
+
+// Marches from `initial` over the grid `t` (n+1 times) with controls[i] on
+// element i. Fills *trajectory (n elements, n+1 nodes). Returns false with
+// *error naming the element and its residual if an element does not converge
+// or the model cannot be evaluated.
+bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
+                 const std::vector<Eigen::Vector4d>& controls,
+                 const NodeState& initial, const DirectOptions& options,
+                 Trajectory* trajectory, DirectReport* report,
+                 std::string* error);
+
+}  // namespace ifd
+
+#endif  // IFD_SRC_DIRECT_H_

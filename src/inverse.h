@@ -1,0 +1,90 @@
+// The periodic inverse problem (DESIGN.md sections 2-5 and 8): the time
+// elements assembled over the maneuver period, node n+1 identified with
+// node 1 for attitude and boundary momenta, x_1 held, the maneuver's
+// constraints added, and the whole square nonlinear system solved by Newton
+// (Ceres trust region, SPARSE_SCHUR with the element blocks eliminated) from
+// the tentative solution obtained by trimming every node.
+#ifndef IFD_SRC_INVERSE_H_
+#define IFD_SRC_INVERSE_H_
+
+#include <string>
+#include <vector>
+
+#include "ceres/types.h"
+#include "maneuvers/maneuver.h"
+#include "src/aircraft_model.h"
+#include "src/solver_util.h"
+#include "src/trajectory.h"
+#include "src/trim.h"
+
+namespace ifd {
+
+// Tentative solution: trims at the nodes and the elements filled from them.
+struct TentativeSolution {
+  Trajectory trajectory;
+  std::vector<TrimResult> trims;  // one per distinct node (n for periodic)
+  double trim_iterations_mean = 0;
+  int trim_iterations_max = 0;
+  double trim_seconds = 0;  // the nodal trims
+  double fill_seconds = 0;  // filling the element unknowns
+};
+
+// Trims every node t_j, j = 1..n, with the maneuver's reference and piloting
+// condition (continuation from the previous node; the first from
+// DefaultTrimGuess), then fills the elements (DESIGN.md section 6):
+// v_i from the reference at mid-element, omega_i = log(alpha_{i+1}
+// alpha_i^T)/dt, delta_i the mean of the two nodal trims, h_i from (e),
+// pb_j from (a) of element j and (b) of element j-1 (their mean), x_j the
+// prescribed path or the integral of v. Returns false with *error if a trim
+// fails (it names the node).
+bool BuildTentativeSolution(const AircraftModel& model,
+                            const Maneuver& maneuver,
+                            const std::vector<double>& t,
+                            const TrimOptions& options,
+                            TentativeSolution* tentative, std::string* error);
+
+struct InverseOptions {
+  double tolerance = 1e-10;  // scaled residual max-norm
+  int max_iterations = 20;
+  ceres::TrustRegionStrategyType trust_region = ceres::LEVENBERG_MARQUARDT;
+  ceres::LinearSolverType linear_solver = ceres::SPARSE_SCHUR;
+  ceres::SparseLinearAlgebraLibraryType sparse_library = ceres::SUITE_SPARSE;
+  int threads = 1;
+  bool print_iterations = true;
+  TrimOptions trim;
+};
+
+struct InverseSolution {
+  TentativeSolution tentative;
+  Trajectory trajectory;  // the dynamic solution
+  std::vector<IterationRecord> history;
+  bool converged = false;
+  int iterations = 0;
+  double final_residual_max_norm = 0;
+  double tentative_seconds = 0;  // trims + fill
+  double solve_seconds = 0;      // the periodic Newton solve
+  // From the Ceres summary of the periodic solve.
+  double jacobian_seconds = 0;
+  double linear_solver_seconds = 0;
+  double residual_seconds = 0;
+  int num_residuals = 0;
+  int num_parameters = 0;
+  std::string ceres_message;
+};
+
+// Checks a periodic problem's inputs: n >= 3 and odd, period > 0. With
+// constant force interpolation an even n makes the averaging
+// pb_i + pb_{i+1} = 2 p_i around the cycle singular (a spurious mode).
+bool CheckPeriodicGrid(int n, double period, std::string* error);
+
+// Solves the periodic inverse problem with n elements on [0, T]. Returns
+// false with *error on bad input or a failed trim. A solve that ends
+// without reaching the tolerance returns true with converged = false (the
+// caller decides); *solution holds the last iterate.
+bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
+                  const InverseOptions& options, InverseSolution* solution,
+                  std::string* error);
+
+}  // namespace ifd
+
+#endif  // IFD_SRC_INVERSE_H_

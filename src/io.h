@@ -1,0 +1,82 @@
+// Output and input files of a solve (DESIGN.md section 9; stable names and
+// columns, other tools read them):
+//   nodes.csv     node,t,x,y,z,qw,qx,qy,qz,phi,theta,psi,u,v,w,p,q,r
+//   elements.csv  element,t0,t1,aileron,elevator,rudder,throttle,u,v,w,p,q,r,
+//                 alpha,beta
+// Nodal body velocity (u,v,w) = alpha_j^T lb_j / m and body rates
+// (p,q,r) = J_bar^{-1} alpha_j^T hb_j; element body velocity
+// v_bar = alpha_mid^T v_i and rates alpha_i^T omega_i, angles [rad].
+#ifndef IFD_SRC_IO_H_
+#define IFD_SRC_IO_H_
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "Eigen/Core"
+#include "src/rigid_body.h"
+#include "src/trajectory.h"
+
+namespace ifd {
+
+inline constexpr const char* kNodesHeader =
+    "node,t,x,y,z,qw,qx,qy,qz,phi,theta,psi,u,v,w,p,q,r";
+inline constexpr const char* kElementsHeader =
+    "element,t0,t1,aileron,elevator,rudder,throttle,u,v,w,p,q,r,alpha,beta";
+
+std::string NodesCsv(const RigidBody& body, const Trajectory& trajectory);
+std::string ElementsCsv(const Trajectory& trajectory);
+
+// Element body velocity, rates and aerodynamic angles, as in elements.csv.
+struct ElementKinematics {
+  Eigen::Vector3d v_b, omega_b;
+  double alpha_aoa = 0, beta = 0;
+};
+ElementKinematics ElementBodyKinematics(const Trajectory& trajectory, int i);
+
+// A CSV table with a header row; values parsed as doubles.
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  int Column(const std::string& name) const;  // -1 if absent
+};
+// Reads a CSV file; false with *error naming the file, line and problem
+// (unreadable, empty, ragged row, non-numeric or non-finite value).
+bool ReadCsv(const std::string& path, CsvTable* table, std::string* error);
+
+// Reads an elements.csv-style control file: grid t (from t0 of each row and
+// t1 of the last) and controls per element. Checks the columns
+// (element,t0,t1,aileron,elevator,rudder,throttle at least), contiguity
+// (t1 of a row equals t0 of the next) and strictly increasing times.
+bool ReadControls(const std::string& path, std::vector<double>* t,
+                  std::vector<Eigen::Vector4d>* controls, std::string* error);
+
+// Reads the first row of a nodes.csv file as a node state.
+bool ReadInitialNode(const std::string& path, const RigidBody& body,
+                     NodeState* node, double* t0, std::string* error);
+
+// A minimal ordered JSON object writer for summary.json.
+class JsonWriter {
+ public:
+  JsonWriter& Add(const std::string& key, double value);
+  JsonWriter& Add(const std::string& key, int value);
+  JsonWriter& Add(const std::string& key, bool value);
+  JsonWriter& Add(const std::string& key, const std::string& value);
+  JsonWriter& Add(const std::string& key, const char* value);
+  JsonWriter& AddRaw(const std::string& key, const std::string& json);
+  std::string str() const;  // {"k": v, ...}
+
+ private:
+  std::vector<std::pair<std::string, std::string>> entries_;
+};
+std::string JsonArray(const std::vector<std::string>& items);
+
+// Writes files into `dir` (created if needed) only when all can be written:
+// each goes to a temporary name first and is renamed into place.
+bool WriteFiles(const std::string& dir,
+                const std::map<std::string, std::string>& files,
+                std::string* error);
+
+}  // namespace ifd
+
+#endif  // IFD_SRC_IO_H_

@@ -1,0 +1,22 @@
+// PNG plots of a solve with gnuplot (as the paper's Figs. 1-12): angle of
+// attack, sideslip, aileron, elevator, rudder and thrust against time, the
+// dynamic solution thick and the trimmed (tentative) solution thin.
+#ifndef IFD_SRC_PLOTS_H_
+#define IFD_SRC_PLOTS_H_
+
+#include <string>
+
+namespace ifd {
+
+// The gnuplot script that reads elements.csv and trim_elements.csv in the
+// current directory and writes the PNGs there.
+std::string PlotScript(const std::string& title);
+
+// Runs gnuplot on `script_name` inside `dir`. Returns false with *error if
+// gnuplot is missing or fails (the CSV outputs are unaffected).
+bool RunGnuplot(const std::string& dir, const std::string& script_name,
+                std::string* error);
+
+}  // namespace ifd
+
+#endif  // IFD_SRC_PLOTS_H_

@@ -1,0 +1,48 @@
+// Run(options): everything the command-line tool does, as a testable
+// library function. tools/ifd_main.cc only maps gflags onto RunOptions.
+#ifndef IFD_SRC_RUN_H_
+#define IFD_SRC_RUN_H_
+
+#include <string>
+
+namespace ifd {
+
+struct RunOptions {
+  std::string problem = "inverse";  // inverse | trim | direct
+  std::string maneuver;             // see --help
+  std::string aircraft;             // YAML file
+  std::string output_dir;           // where the files go (inverse, direct)
+  int elements = 0;                 // 0: the maneuver's default
+  double period = 0;                // [s]; 0: the maneuver's default
+  double tolerance = 1e-10;
+  int max_iterations = 20;
+  std::string trust_region = "levenberg_marquardt";
+  std::string linear_solver = "sparse_schur";
+  std::string sparse_library = "suite_sparse";
+  int threads = 1;
+  bool validate = true;
+  bool plots = true;
+  bool quiet = false;  // no iteration table
+  // Trim:
+  double time = 0;               // [s], for the paper maneuvers
+  double speed = 0;              // [m/s]; 0: the aircraft's airspeed
+  double gamma_deg = 0;          // level: flight-path angle
+  double bank_deg = 0;           // turn: one of bank, rate, load factor
+  double turn_rate_deg_s = 0;
+  double load_factor = 0;
+  double roll_rate_deg_s = 0;    // steady_roll
+  double roll_deg = 0;           // steady_roll: roll angle at the instant
+  // Direct:
+  std::string controls;       // elements.csv-style file
+  std::string initial_state;  // nodes.csv-style file; default: next to it
+};
+
+// Returns the process exit code: 0 on success; 1 on a solve that fails or
+// does not converge; 2 on bad input. Messages go to stderr, results to
+// stdout and the output files. No output file is written unless the whole
+// run succeeded.
+int Run(const RunOptions& options);
+
+}  // namespace ifd
+
+#endif  // IFD_SRC_RUN_H_

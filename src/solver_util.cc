@@ -1,0 +1,143 @@
+#include "src/solver_util.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "ceres/cost_function.h"
+#include "ceres/types.h"
+
+namespace ifd {
+
+double ResidualMaxNorm(const ceres::Problem& problem) {
+  std::vector<ceres::ResidualBlockId> blocks;
+  problem.GetResidualBlocks(&blocks);
+  double max_norm = 0.0;
+  std::vector<double> r;
+  std::vector<double*> parameters;
+  for (ceres::ResidualBlockId id : blocks) {
+    const ceres::CostFunction* cost = problem.GetCostFunctionForResidualBlock(id);
+    problem.GetParameterBlocksForResidualBlock(id, &parameters);
+    r.resize(cost->num_residuals());
+    if (!cost->Evaluate(parameters.data(), r.data(), nullptr)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    for (double value : r) {
+      if (!std::isfinite(value)) return std::numeric_limits<double>::infinity();
+      max_norm = std::max(max_norm, std::abs(value));
+    }
+  }
+  return max_norm;
+}
+
+ResidualMaxNormMonitor::ResidualMaxNormMonitor(const ceres::Problem& problem,
+                                               double tolerance,
+                                               bool print_table)
+    : problem_(problem), tolerance_(tolerance), print_table_(print_table) {}
+
+ceres::CallbackReturnType ResidualMaxNormMonitor::operator()(
+    const ceres::IterationSummary& summary) {
+  IterationRecord record;
+  record.iteration = summary.iteration;
+  record.cost = summary.cost;
+  record.step_norm = summary.step_norm;
+  record.seconds = summary.cumulative_time_in_seconds;
+  record.step_accepted = summary.step_is_successful;
+  record.residual_max_norm = ResidualMaxNorm(problem_);
+  last_max_norm_ = record.residual_max_norm;
+  history_.push_back(record);
+  if (print_table_) {
+    if (summary.iteration == 0) {
+      std::printf("%4s  %12s  %12s  %12s  %9s\n", "iter", "cost",
+                  "|r|_inf", "|step|", "time [s]");
+    }
+    std::printf("%4d  %12.4e  %12.4e  %12.4e  %9.4f%s\n", record.iteration,
+                record.cost, record.residual_max_norm, record.step_norm,
+                record.seconds, record.step_accepted ? "" : "  (rejected)");
+    std::fflush(stdout);
+  }
+  if (record.residual_max_norm <= tolerance_) {
+    converged_ = true;
+    return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+  }
+  return ceres::SOLVER_CONTINUE;
+}
+
+int ResidualMaxNormMonitor::iterations() const {
+  int accepted = 0;
+  for (const IterationRecord& r : history_) {
+    if (r.iteration > 0 && r.step_accepted) ++accepted;
+  }
+  return accepted;
+}
+
+void SetNewtonOptions(int max_iterations, ceres::Solver::Options* options) {
+  options->max_num_iterations = max_iterations;
+  options->initial_trust_region_radius = 1e16;
+  options->max_trust_region_radius = 1e32;
+  options->function_tolerance = 0.0;
+  options->gradient_tolerance = 0.0;
+  options->parameter_tolerance = 0.0;
+  options->update_state_every_iteration = true;
+  options->minimizer_progress_to_stdout = false;
+  options->logging_type = ceres::SILENT;
+}
+
+bool ParseTrustRegion(const std::string& name,
+                      ceres::TrustRegionStrategyType* type,
+                      std::string* error) {
+  if (name == "levenberg_marquardt") {
+    *type = ceres::LEVENBERG_MARQUARDT;
+  } else if (name == "dogleg") {
+    *type = ceres::DOGLEG;
+  } else {
+    *error = "--trust_region=" + name +
+             ": unknown strategy (use levenberg_marquardt or dogleg)";
+    return false;
+  }
+  return true;
+}
+
+bool ParseLinearSolver(const std::string& name, ceres::LinearSolverType* type,
+                       std::string* error) {
+  if (name == "sparse_schur") {
+    *type = ceres::SPARSE_SCHUR;
+  } else if (name == "sparse_normal_cholesky") {
+    *type = ceres::SPARSE_NORMAL_CHOLESKY;
+  } else if (name == "iterative_schur") {
+    *type = ceres::ITERATIVE_SCHUR;
+  } else if (name == "dense_schur") {
+    *type = ceres::DENSE_SCHUR;
+  } else if (name == "dense_qr") {
+    *type = ceres::DENSE_QR;
+  } else if (name == "dense_normal_cholesky") {
+    *type = ceres::DENSE_NORMAL_CHOLESKY;
+  } else {
+    *error = "--linear_solver=" + name +
+             ": unknown solver (use sparse_schur, sparse_normal_cholesky, "
+             "iterative_schur, dense_schur, dense_qr or "
+             "dense_normal_cholesky)";
+    return false;
+  }
+  return true;
+}
+
+bool ParseSparseLibrary(const std::string& name,
+                        ceres::SparseLinearAlgebraLibraryType* type,
+                        std::string* error) {
+  if (name == "suite_sparse") {
+    *type = ceres::SUITE_SPARSE;
+  } else if (name == "eigen_sparse") {
+    *type = ceres::EIGEN_SPARSE;
+  } else if (name == "cx_sparse") {
+    *type = ceres::CX_SPARSE;
+  } else {
+    *error = "--sparse_library=" + name +
+             ": unknown library (use suite_sparse, eigen_sparse or cx_sparse)";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace ifd

@@ -1,0 +1,76 @@
+// Newton-like Ceres settings and the stop on the max-norm of the scaled
+// residual (DESIGN.md section 8), shared by the trim, direct and inverse
+// drivers.
+#ifndef IFD_SRC_SOLVER_UTIL_H_
+#define IFD_SRC_SOLVER_UTIL_H_
+
+#include <string>
+#include <vector>
+
+#include "ceres/iteration_callback.h"
+#include "ceres/problem.h"
+#include "ceres/solver.h"
+
+namespace ifd {
+
+// Max-norm of all residuals of `problem` at the current parameter values,
+// evaluated block by block (no Jacobians). Returns +inf if a block cannot be
+// evaluated.
+double ResidualMaxNorm(const ceres::Problem& problem);
+
+struct IterationRecord {
+  int iteration = 0;
+  double cost = 0;               // 1/2 |r|^2
+  double residual_max_norm = 0;  // |r|_inf (scaled)
+  double step_norm = 0;          // |dx| in the tangent space
+  double seconds = 0;            // cumulative
+  bool step_accepted = true;
+};
+
+// Stops the solve once |r|_inf <= tolerance and records the history. Needs
+// Solver::Options::update_state_every_iteration = true (SetNewtonOptions sets
+// it). Residual blocks are listed once at construction: build the problem
+// first.
+class ResidualMaxNormMonitor : public ceres::IterationCallback {
+ public:
+  ResidualMaxNormMonitor(const ceres::Problem& problem, double tolerance,
+                         bool print_table);
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary& summary) override;
+
+  bool converged() const { return converged_; }
+  double last_max_norm() const { return last_max_norm_; }
+  const std::vector<IterationRecord>& history() const { return history_; }
+  // Newton iterations taken (accepted steps up to convergence).
+  int iterations() const;
+
+ private:
+  const ceres::Problem& problem_;
+  const double tolerance_;
+  const bool print_table_;
+  bool converged_ = false;
+  double last_max_norm_ = 0;
+  std::vector<IterationRecord> history_;
+};
+
+// Trust-region solver options for Newton-like convergence on a square
+// system: huge initial trust region (LM becomes Gauss-Newton, i.e. Newton on
+// a square system), no stop on cost/gradient/step, and the monitor's stop.
+void SetNewtonOptions(int max_iterations, ceres::Solver::Options* options);
+
+// Parses the names used on the command line ("levenberg_marquardt",
+// "dogleg"; "sparse_schur", "sparse_normal_cholesky", "iterative_schur",
+// "dense_schur", "dense_qr", "dense_normal_cholesky"; "suite_sparse",
+// "eigen_sparse", "cx_sparse"). Return false with *error on unknown names.
+bool ParseTrustRegion(const std::string& name,
+                      ceres::TrustRegionStrategyType* type,
+                      std::string* error);
+bool ParseLinearSolver(const std::string& name, ceres::LinearSolverType* type,
+                       std::string* error);
+bool ParseSparseLibrary(const std::string& name,
+                        ceres::SparseLinearAlgebraLibraryType* type,
+                        std::string* error);
+
+}  // namespace ifd
+
+#endif  // IFD_SRC_SOLVER_UTIL_H_

@@ -1,0 +1,48 @@
+// The discrete trajectory: the unknowns of DESIGN.md section 2 on a time
+// grid, the common currency of the trim (tentative), inverse and direct
+// drivers and of the output files.
+#ifndef IFD_SRC_TRAJECTORY_H_
+#define IFD_SRC_TRAJECTORY_H_
+
+#include <vector>
+
+#include "Eigen/Core"
+#include "src/notation.h"
+
+namespace ifd {
+
+using ElementVector = Eigen::Matrix<double, ElementLayout::kSize, 1>;
+using MomentumVector = Eigen::Matrix<double, MomentumLayout::kSize, 1>;
+
+// State of one node: orientation, position, boundary momenta.
+struct NodeState {
+  Eigen::Vector4d q = Eigen::Vector4d(1, 0, 0, 0);  // q_ib [w, x, y, z]
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();      // inertial [m]
+  MomentumVector pb = MomentumVector::Zero();       // [lb, hb] inertial
+};
+
+// n elements, n+1 nodes. For a periodic solution node n repeats node 0 in
+// attitude (as the same rotation; the stored quaternion keeps the sign that
+// makes the node sequence continuous) and boundary momenta.
+struct Trajectory {
+  std::vector<double> t;                // node times, n+1 [s]
+  std::vector<ElementVector> elements;  // [v, omega, h, delta], n
+  std::vector<NodeState> nodes;         // n+1
+
+  int num_elements() const { return static_cast<int>(elements.size()); }
+  double dt(int i) const { return t[i + 1] - t[i]; }
+  Eigen::Vector4d controls(int i) const {
+    return elements[i].segment<kNumControls>(ElementLayout::kDelta);
+  }
+};
+
+// Uniform grid of n elements on [0, period].
+inline std::vector<double> UniformGrid(double period, int n) {
+  std::vector<double> t(n + 1);
+  for (int j = 0; j <= n; ++j) t[j] = period * j / n;
+  return t;
+}
+
+}  // namespace ifd
+
+#endif  // IFD_SRC_TRAJECTORY_H_
