@@ -26,7 +26,7 @@ std::string PlotScript(const std::string& title) {
     << "# element mid-time.\n"
     << "set datafile separator ','\n"
     << "set datafile columnheaders\n"
-    << "set terminal pngcairo size 800,500 font 'Sans,11'\n"
+    << "set terminal pngcairo size 800,500 font 'Sans,11' noenhanced\n"
     << "set grid\n"
     << "set key top left\n"
     << "set xlabel 'time [s]'\n";
