@@ -14,9 +14,7 @@ HelicoidalRoll::HelicoidalRoll(double radius, double pitch, double period)
   CHECK_GT(period, 0.0);
 }
 
-double HelicoidalRoll::Phase(double t) const {
-  return 2.0 * kPi * t / period_;
-}
+double HelicoidalRoll::Phase(double t) const { return 2.0 * kPi * t / period_; }
 
 Eigen::Vector3d HelicoidalRoll::WingNormal(double t) const {
   // R(chi i_1) i_3: rotation of i_3 about i_1 by chi.

@@ -31,7 +31,7 @@ class HelicoidalRoll final : public Maneuver {
       double t, const Scales& scales) const override;
   std::optional<Eigen::Vector3d> PrescribedPosition(double t) const override;
 
-  double Phase(double t) const;             // chi(t) [rad]
+  double Phase(double t) const;                // chi(t) [rad]
   Eigen::Vector3d WingNormal(double t) const;  // e_0(t)
 
  private:

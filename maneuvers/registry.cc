@@ -13,9 +13,8 @@ std::unique_ptr<Maneuver> MakeStraightRoll(const AircraftData& aircraft,
 
 std::unique_ptr<Maneuver> MakeHelicoidalRoll(const AircraftData&,
                                              double period) {
-  return std::make_unique<HelicoidalRoll>(HelicoidalRoll::kDefaultRadius,
-                                          HelicoidalRoll::kDefaultPitch,
-                                          period);
+  return std::make_unique<HelicoidalRoll>(
+      HelicoidalRoll::kDefaultRadius, HelicoidalRoll::kDefaultPitch, period);
 }
 
 }  // namespace

@@ -22,8 +22,8 @@ double StraightRoll::RollAngle(double t) const {
 double StraightRoll::RollRate(double t) const {
   const double a = kPi * t / period_;
   const double a_dot = kPi / period_;
-  return (2.0 * kPi / 16.0) * a_dot * (-3.0 * std::sin(3.0 * a) +
-                                       9.0 * std::sin(a));
+  return (2.0 * kPi / 16.0) * a_dot *
+         (-3.0 * std::sin(3.0 * a) + 9.0 * std::sin(a));
 }
 
 Eigen::Vector3d StraightRoll::ReferenceVelocity(double) const {
@@ -41,8 +41,7 @@ ceres::CostFunction* StraightRoll::CreateAttitudeConstraint(
 
 ceres::CostFunction* StraightRoll::CreateElementConstraint(
     double, double, const Scales& scales) const {
-  return ElementVelocityResidual::Create(Eigen::Vector3d(speed_, 0, 0),
-                                         scales);
+  return ElementVelocityResidual::Create(Eigen::Vector3d(speed_, 0, 0), scales);
 }
 
 }  // namespace ifd

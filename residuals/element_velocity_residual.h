@@ -22,9 +22,8 @@ class ElementVelocityResidual {
   template <typename T>
   bool operator()(const T* element, T* residual) const {
     for (int k = 0; k < 3; ++k) {
-      residual[k] =
-          (element[ElementLayout::kVelocity + k] - T(v_ref_[k])) *
-          T(inv_scale_);
+      residual[k] = (element[ElementLayout::kVelocity + k] - T(v_ref_[k])) *
+                    T(inv_scale_);
     }
     return true;
   }

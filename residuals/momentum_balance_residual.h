@@ -101,10 +101,9 @@ class MomentumBalanceResidual {
                                      double dt, const Scales& scales) {
     CHECK_GT(dt, 0.0);
     CHECK_GT(body.mass, 0.0);
-    return new ceres::AutoDiffCostFunction<MomentumBalanceResidual, 12,
-                                           ElementLayout::kSize, 4,
-                                           MomentumLayout::kSize,
-                                           MomentumLayout::kSize>(
+    return new ceres::AutoDiffCostFunction<
+        MomentumBalanceResidual, 12, ElementLayout::kSize, 4,
+        MomentumLayout::kSize, MomentumLayout::kSize>(
         new MomentumBalanceResidual(law, body, dt, scales));
   }
 

@@ -13,6 +13,7 @@
 #define IFD_RESIDUALS_ROLL_ANGLE_RESIDUAL_H_
 
 #include "ceres/autodiff_cost_function.h"
+#include "glog/logging.h"
 #include "src/rigid_body.h"
 #include "src/rotation.h"
 
@@ -32,6 +33,7 @@ class RollAngleResidual {
   }
 
   static ceres::CostFunction* Create(double phi_ref, const Scales& scales) {
+    CHECK_GT(scales.angle, 0.0);
     return new ceres::AutoDiffCostFunction<RollAngleResidual, 1, 4>(
         new RollAngleResidual(phi_ref, scales));
   }

@@ -57,6 +57,8 @@ class TrimEquilibriumResidual {
                                      const Scales& scales) {
     CHECK_GT(body.mass, 0.0);
     CHECK_GT(v_i.norm(), 0.0);
+    CHECK_GT(scales.force, 0.0);
+    CHECK_GT(scales.moment, 0.0);
     return new ceres::AutoDiffCostFunction<TrimEquilibriumResidual, 6, 4, 4>(
         new TrimEquilibriumResidual(law, body, v_i, omega_i, scales));
   }

@@ -23,15 +23,15 @@ struct LinearAeroCoefficients {
 
 struct AircraftData {
   std::string name;
-  double mass = 0;                               // [kg]
+  double mass = 0;                                    // [kg]
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // J_bar [kg m^2]
-  double wing_area = 0;                          // S [m^2]
-  double span = 0;                               // b [m]
-  double chord = 0;                              // mean chord c [m]
-  double max_thrust = 0;                         // T_max along e_1 [N]
-  double altitude = 0;                           // flight condition [m]
-  double airspeed = 0;                           // reference speed V [m/s]
-  double density = 0;                            // rho, held constant [kg/m^3]
+  double wing_area = 0;                               // S [m^2]
+  double span = 0;                                    // b [m]
+  double chord = 0;                                   // mean chord c [m]
+  double max_thrust = 0;                              // T_max along e_1 [N]
+  double altitude = 0;                                // flight condition [m]
+  double airspeed = 0;                                // reference speed V [m/s]
+  double density = 0;  // rho, held constant [kg/m^3]
   LinearAeroCoefficients coefficients;
 };
 

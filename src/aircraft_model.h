@@ -21,8 +21,8 @@ namespace ifd {
 
 class AircraftModel {
  public:
-  AircraftModel(std::string name, const RigidBody& body,
-                double reference_speed, double reference_length)
+  AircraftModel(std::string name, const RigidBody& body, double reference_speed,
+                double reference_length)
       : name_(std::move(name)),
         body_(body),
         reference_speed_(reference_speed),
@@ -40,7 +40,8 @@ class AircraftModel {
   virtual bool BodyForces(const Eigen::Vector3d& v_b,
                           const Eigen::Vector3d& omega_b,
                           const Eigen::Vector3d& vdot_b,
-                          const Eigen::Vector4d& delta, Eigen::Vector3d* force_b,
+                          const Eigen::Vector4d& delta,
+                          Eigen::Vector3d* force_b,
                           Eigen::Vector3d* moment_b) const = 0;
 
   // Element equations (a), (b) with this model's law (see the residual).
@@ -51,10 +52,9 @@ class AircraftModel {
       const Eigen::Vector3d& v_i, const Eigen::Vector3d& omega_i) const = 0;
 
   // The element's generalized force (f_i, m_i), inertial, in doubles.
-  virtual bool ElementForce(double dt, const double* element,
-                            const double* q_i, const double* pb_i,
-                            const double* pb_next, Eigen::Vector3d* f,
-                            Eigen::Vector3d* m) const = 0;
+  virtual bool ElementForce(double dt, const double* element, const double* q_i,
+                            const double* pb_i, const double* pb_next,
+                            Eigen::Vector3d* f, Eigen::Vector3d* m) const = 0;
 
  private:
   std::string name_;
@@ -69,8 +69,7 @@ class AircraftModelWithLaw final : public AircraftModel {
  public:
   AircraftModelWithLaw(std::string name, const RigidBody& body, const Law& law,
                        double reference_speed, double reference_length)
-      : AircraftModel(std::move(name), body, reference_speed,
-                      reference_length),
+      : AircraftModel(std::move(name), body, reference_speed, reference_length),
         law_(law) {}
 
   const Law& law() const { return law_; }

@@ -77,9 +77,8 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
   for (int i = 0; i < n; ++i) {
     if (!(t[i + 1] > t[i]) || !std::isfinite(t[i + 1])) {
       *error = "direct problem: node times must increase strictly; t[" +
-               std::to_string(i) + "] = " + std::to_string(t[i]) +
-               ", t[" + std::to_string(i + 1) + "] = " +
-               std::to_string(t[i + 1]);
+               std::to_string(i) + "] = " + std::to_string(t[i]) + ", t[" +
+               std::to_string(i + 1) + "] = " + std::to_string(t[i + 1]);
       return false;
     }
     if (!controls[i].allFinite()) {
@@ -112,9 +111,9 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
 
     ceres::Problem::Options problem_options;
     ceres::Problem problem(problem_options);
-    problem.AddParameterBlock(element.data(), ElementLayout::kSize,
-                              new ceres::SubsetManifold(ElementLayout::kSize,
-                                                        control_indices));
+    problem.AddParameterBlock(
+        element.data(), ElementLayout::kSize,
+        new ceres::SubsetManifold(ElementLayout::kSize, control_indices));
     problem.AddParameterBlock(node.q.data(), 4, new ceres::QuaternionManifold);
     problem.AddParameterBlock(next.q.data(), 4, new ceres::QuaternionManifold);
     problem.AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
@@ -145,9 +144,9 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
       message << "direct problem: element " << (i + 1) << " of " << n
               << " (t = " << t[i] << " .. " << t[i + 1]
               << " s) did not converge: scaled residual max-norm "
-              << monitor.last_max_norm() << " > tolerance "
-              << options.tolerance << " after " << monitor.iterations()
-              << " iterations (" << summary.message << ")";
+              << monitor.last_max_norm() << " > tolerance " << options.tolerance
+              << " after " << monitor.iterations() << " iterations ("
+              << summary.message << ")";
       *error = message.str();
       return false;
     }
@@ -158,9 +157,9 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
     report->max_residual_norm =
         std::max(report->max_residual_norm, monitor.last_max_norm());
   }
-  report->seconds = std::chrono::duration<double>(
-                        std::chrono::steady_clock::now() - start)
-                        .count();
+  report->seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   return true;
 }
 

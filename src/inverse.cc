@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "Eigen/Geometry"
 #include "ceres/manifold.h"
 #include "ceres/ordered_groups.h"
 #include "ceres/problem.h"
@@ -20,8 +21,7 @@ namespace ifd {
 namespace {
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                       start)
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
       .count();
 }
 
@@ -119,9 +119,9 @@ bool BuildTentativeSolution(const AircraftModel& model,
     if (path_prescribed) {
       traj.nodes[j].x = *maneuver.PrescribedPosition(t[j]);
     } else if (j > 0) {
-      traj.nodes[j].x =
-          traj.nodes[j - 1].x +
-          (t[j] - t[j - 1]) * maneuver.ReferenceVelocity(0.5 * (t[j - 1] + t[j]));
+      traj.nodes[j].x = traj.nodes[j - 1].x +
+                        (t[j] - t[j - 1]) *
+                            maneuver.ReferenceVelocity(0.5 * (t[j - 1] + t[j]));
     }
   }
 
@@ -130,9 +130,9 @@ bool BuildTentativeSolution(const AircraftModel& model,
     const double dt = t[i + 1] - t[i];
     ElementVector& e = traj.elements[i];
     const Eigen::Vector3d v =
-        path_prescribed ? Eigen::Vector3d((traj.nodes[i + 1].x -
-                                           traj.nodes[i].x) / dt)
-                        : maneuver.ReferenceVelocity(0.5 * (t[i] + t[i + 1]));
+        path_prescribed
+            ? Eigen::Vector3d((traj.nodes[i + 1].x - traj.nodes[i].x) / dt)
+            : maneuver.ReferenceVelocity(0.5 * (t[i] + t[i + 1]));
     Eigen::Vector4d dq;
     const Eigen::Vector4d q_i_conj = Conjugate(traj.nodes[i].q);
     ComposeQuaternions(traj.nodes[i + 1].q.data(), q_i_conj.data(), dq.data());
@@ -149,65 +149,37 @@ bool BuildTentativeSolution(const AircraftModel& model,
         0.5 * (tentative->trims[i].delta + tentative->trims[(i + 1) % n].delta);
   }
 
-  // 4. Boundary momenta from (a) and (b): start from the element momenta,
-  // then average the two estimates of each node (two passes, as the force
-  // depends on pb through the body acceleration).
-  for (int j = 0; j <= n; ++j) {
-    const ElementVector& e = traj.elements[std::min(j, n - 1)];
-    traj.nodes[j].pb.segment<3>(MomentumLayout::kLinear) =
-        body.mass * e.segment<3>(ElementLayout::kVelocity);
-    traj.nodes[j].pb.segment<3>(MomentumLayout::kAngular) =
-        e.segment<3>(ElementLayout::kH);
+  // 4. Boundary momenta: the mean of the adjacent element momenta,
+  // pb_j = ([m v, h]_{j-1} + [m v, h]_j) / 2, smooth in time, so the O(dt)
+  // defects it leaves in (a) and (b) are smooth too. (Taking instead the
+  // mean of the two estimates from (a) of element j and (b) of element
+  // j-1, l_j - dt/2 f_j and l_{j-1} + dt/2 f_{j-1}, leaves defects of
+  // alternating sign, which excite the near-null spurious mode of odd n:
+  // Newton then loses its quadratic start for n in the thousands.)
+  for (int j = 0; j < n; ++j) {
+    const int prev = (j + n - 1) % n;
+    const ElementVector mean = 0.5 * (traj.elements[prev] + traj.elements[j]);
+    traj.nodes[j].pb << body.mass * mean.segment<3>(ElementLayout::kVelocity),
+        mean.segment<3>(ElementLayout::kH);
   }
-  std::vector<MomentumVector> impulse(n);  // dt/2 [f_i, m_i]
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int i = 0; i < n; ++i) {
-      Eigen::Vector3d f, m;
-      if (!model.ElementForce(traj.dt(i), traj.elements[i].data(),
-                              traj.nodes[i].q.data(), traj.nodes[i].pb.data(),
-                              traj.nodes[i + 1].pb.data(), &f, &m)) {
-        *error = "tentative solution: the force model cannot be evaluated "
-                 "on element " + std::to_string(i + 1);
-        return false;
-      }
-      impulse[i] << 0.5 * traj.dt(i) * f, 0.5 * traj.dt(i) * m;
-    }
-    for (int j = 0; j < n; ++j) {
-      const int prev = (j + n - 1) % n;  // periodic: element before node 0
-      MomentumVector p_next, p_prev;
-      p_next << body.mass *
-                    traj.elements[j].segment<3>(ElementLayout::kVelocity),
-          traj.elements[j].segment<3>(ElementLayout::kH);
-      p_prev << body.mass *
-                    traj.elements[prev].segment<3>(ElementLayout::kVelocity),
-          traj.elements[prev].segment<3>(ElementLayout::kH);
-      traj.nodes[j].pb =
-          0.5 * ((p_next - impulse[j]) + (p_prev + impulse[prev]));
-    }
-    traj.nodes[n].pb = traj.nodes[0].pb;
-  }
+  traj.nodes[n].pb = traj.nodes[0].pb;
   tentative->fill_seconds = SecondsSince(fill_start);
   return true;
 }
 
-bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
-                  const InverseOptions& options, InverseSolution* solution,
-                  std::string* error) {
-  if (!CheckPeriodicGrid(n, maneuver.period(), error)) return false;
-  *solution = InverseSolution();
-  const std::vector<double> t = UniformGrid(maneuver.period(), n);
+PeriodicProblem::PeriodicProblem(Trajectory* trajectory)
+    : trajectory_(trajectory) {}
+
+std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
+    const AircraftModel& model, const Maneuver& maneuver,
+    Trajectory* trajectory, std::string* error) {
+  std::unique_ptr<PeriodicProblem> periodic(new PeriodicProblem(trajectory));
+  Trajectory& traj = *trajectory;
+  const int n = traj.num_elements();
+  CHECK_EQ(static_cast<int>(traj.nodes.size()), n + 1);
+  const std::vector<double>& t = traj.t;
   const Scales& scales = model.scales();
-
-  const auto tentative_start = std::chrono::steady_clock::now();
-  if (!BuildTentativeSolution(model, maneuver, t, options.trim,
-                              &solution->tentative, error)) {
-    return false;
-  }
-  solution->tentative_seconds = SecondsSince(tentative_start);
-
-  const auto solve_start = std::chrono::steady_clock::now();
-  Trajectory& traj = solution->trajectory;
-  traj = solution->tentative.trajectory;
+  ceres::Problem& problem = periodic->problem_;
 
   // Parameter blocks; node n shares attitude and momenta with node 0.
   auto q_block = [&](int j) { return traj.nodes[j % n].q.data(); };
@@ -215,23 +187,15 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   auto x_block = [&](int j) { return traj.nodes[j].x.data(); };
   auto element_block = [&](int i) { return traj.elements[i].data(); };
 
-  ceres::Problem problem;
-  auto* ordering = new ceres::ParameterBlockOrdering;
   ceres::Manifold* quaternion_manifold = new ceres::QuaternionManifold;
   for (int i = 0; i < n; ++i) {
     problem.AddParameterBlock(element_block(i), ElementLayout::kSize);
-    ordering->AddElementToGroup(element_block(i), 0);
   }
   for (int j = 0; j < n; ++j) {
     problem.AddParameterBlock(q_block(j), 4, quaternion_manifold);
     problem.AddParameterBlock(pb_block(j), MomentumLayout::kSize);
-    ordering->AddElementToGroup(q_block(j), 1);
-    ordering->AddElementToGroup(pb_block(j), 1);
   }
-  for (int j = 0; j <= n; ++j) {
-    problem.AddParameterBlock(x_block(j), 3);
-    ordering->AddElementToGroup(x_block(j), 1);
-  }
+  for (int j = 0; j <= n; ++j) problem.AddParameterBlock(x_block(j), 3);
   // Translation gauge: x_1 is held (at the prescribed x(t_1), or the origin).
   problem.SetParameterBlockConstant(x_block(0));
 
@@ -263,8 +227,8 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
     constraint_equations += attitude->num_residuals();
     problem.AddResidualBlock(attitude, nullptr, q_block(i));
     if (const auto x_ref = maneuver.PrescribedPosition(t[i + 1])) {
-      const double length_scale = scales.speed * dt;
-      ceres::CostFunction* c = NodePositionResidual::Create(*x_ref, length_scale);
+      ceres::CostFunction* c =
+          NodePositionResidual::Create(*x_ref, scales.speed * dt);
       constraint_equations += c->num_residuals();
       problem.AddResidualBlock(c, nullptr, x_block(i + 1));
     }
@@ -276,9 +240,140 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
             << " elements; a periodic problem needs exactly " << kNumControls
             << " per element and node (one per control)";
     *error = message.str();
-    delete ordering;
+    return nullptr;
+  }
+  return periodic;
+}
+
+std::shared_ptr<ceres::ParameterBlockOrdering> PeriodicProblem::MakeOrdering()
+    const {
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  Trajectory& traj = *trajectory_;
+  const int n = traj.num_elements();
+  for (int i = 0; i < n; ++i) {
+    ordering->AddElementToGroup(traj.elements[i].data(), 0);
+  }
+  for (int j = 0; j < n; ++j) {
+    ordering->AddElementToGroup(traj.nodes[j].q.data(), 1);
+    ordering->AddElementToGroup(traj.nodes[j].pb.data(), 1);
+  }
+  for (int j = 0; j <= n; ++j) {
+    ordering->AddElementToGroup(traj.nodes[j].x.data(), 1);
+  }
+  return ordering;
+}
+
+void PeriodicProblem::FinishSolution() {
+  Trajectory& traj = *trajectory_;
+  const int n = traj.num_elements();
+  traj.nodes[n].q = traj.nodes[0].q;
+  traj.nodes[n].pb = traj.nodes[0].pb;
+  MakeQuaternionsContinuous(&traj);
+}
+
+Trajectory InterpolatePeriodic(const Trajectory& coarse,
+                               const std::vector<double>& t,
+                               const Eigen::Matrix3d& inertia) {
+  const int nc = coarse.num_elements();
+  const int n = static_cast<int>(t.size()) - 1;
+  const double period = coarse.t.back() - coarse.t.front();
+  CHECK_GE(nc, 1);
+  CHECK_NEAR(t.back() - t.front(), period, 1e-9 * period);
+  Trajectory fine;
+  fine.t = t;
+  fine.nodes.resize(n + 1);
+  fine.elements.resize(n);
+  // Nodes.
+  int k = 0;
+  for (int j = 0; j <= n; ++j) {
+    while (k < nc - 1 && t[j] > coarse.t[k + 1]) ++k;
+    const double s = (t[j] - coarse.t[k]) / coarse.dt(k);
+    const NodeState& a = coarse.nodes[k];
+    const NodeState& b = coarse.nodes[k + 1];
+    Eigen::Quaterniond qa(a.q[0], a.q[1], a.q[2], a.q[3]);
+    Eigen::Quaterniond qb(b.q[0], b.q[1], b.q[2], b.q[3]);
+    const Eigen::Quaterniond q = qa.normalized().slerp(s, qb.normalized());
+    fine.nodes[j].q << q.w(), q.x(), q.y(), q.z();
+    fine.nodes[j].x = (1 - s) * a.x + s * b.x;
+    fine.nodes[j].pb = (1 - s) * a.pb + s * b.pb;
+  }
+  MakeQuaternionsContinuous(&fine);
+  // Elements: v and delta between coarse mid-times, periodically.
+  auto mid = [&](int e) { return 0.5 * (coarse.t[e] + coarse.t[e + 1]); };
+  for (int i = 0; i < n; ++i) {
+    const double tm = 0.5 * (t[i] + t[i + 1]);
+    int e0, e1;
+    double m0, m1;
+    if (tm < mid(0)) {
+      e0 = nc - 1, e1 = 0, m0 = mid(nc - 1) - period, m1 = mid(0);
+    } else if (tm >= mid(nc - 1)) {
+      e0 = nc - 1, e1 = 0, m0 = mid(nc - 1), m1 = mid(0) + period;
+    } else {
+      e0 = 0;
+      while (tm >= mid(e0 + 1)) ++e0;
+      e1 = e0 + 1, m0 = mid(e0), m1 = mid(e1);
+    }
+    const double s = (tm - m0) / (m1 - m0);
+    ElementVector& e = fine.elements[i];
+    e = (1 - s) * coarse.elements[e0] + s * coarse.elements[e1];
+    // omega from the attitudes (d), h from (e).
+    const double dt = t[i + 1] - t[i];
+    Eigen::Vector4d dq;
+    const Eigen::Vector4d q_i_conj = Conjugate(fine.nodes[i].q);
+    ComposeQuaternions(fine.nodes[i + 1].q.data(), q_i_conj.data(), dq.data());
+    const Eigen::Vector3d omega = LogQuaternion(dq) / dt;
+    const Eigen::Matrix3d a_i = QuaternionToMatrix(fine.nodes[i].q.data());
+    const Eigen::Matrix3d a_n = QuaternionToMatrix(fine.nodes[i + 1].q.data());
+    const Eigen::Matrix3d mean_t = 0.5 * (a_i.transpose() + a_n.transpose());
+    e.segment<3>(ElementLayout::kOmega) = omega;
+    e.segment<3>(ElementLayout::kH) =
+        mean_t.partialPivLu().solve(inertia * (a_i.transpose() * omega));
+  }
+  return fine;
+}
+
+bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
+                  const InverseOptions& options, InverseSolution* solution,
+                  std::string* error) {
+  if (!CheckPeriodicGrid(n, maneuver.period(), error)) return false;
+  *solution = InverseSolution();
+  const std::vector<double> t = UniformGrid(maneuver.period(), n);
+  const auto tentative_start = std::chrono::steady_clock::now();
+  if (!BuildTentativeSolution(model, maneuver, t, options.trim,
+                              &solution->tentative, error)) {
     return false;
   }
+  solution->tentative_seconds = SecondsSince(tentative_start);
+
+  Trajectory& traj = solution->trajectory;
+  if (options.sequencing_above > 0 && n > options.sequencing_above) {
+    const auto sequencing_start = std::chrono::steady_clock::now();
+    int nc = n / std::max(options.coarsening, 2);
+    if (nc % 2 == 0) ++nc;
+    nc = std::max(nc, 3);
+    InverseOptions coarse_options = options;
+    coarse_options.print_iterations = false;
+    InverseSolution coarse;
+    if (!SolveInverse(model, maneuver, nc, coarse_options, &coarse, error)) {
+      return false;
+    }
+    if (!coarse.converged) {
+      *error = "mesh sequencing: the coarse grid of " + std::to_string(nc) +
+               " elements did not converge (" + coarse.ceres_message + ")";
+      return false;
+    }
+    solution->sequence = coarse.sequence;
+    solution->sequence.push_back(nc);
+    traj = InterpolatePeriodic(coarse.trajectory, t, model.body().inertia);
+    solution->sequencing_seconds = SecondsSince(sequencing_start);
+  } else {
+    traj = solution->tentative.trajectory;
+  }
+  const auto solve_start = std::chrono::steady_clock::now();
+  std::unique_ptr<PeriodicProblem> periodic =
+      PeriodicProblem::Create(model, maneuver, &traj, error);
+  if (periodic == nullptr) return false;
+  ceres::Problem& problem = periodic->problem();
 
   ceres::Solver::Options solver_options;
   SetNewtonOptions(options.max_iterations, &solver_options);
@@ -286,7 +381,7 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   solver_options.linear_solver_type = options.linear_solver;
   solver_options.sparse_linear_algebra_library_type = options.sparse_library;
   solver_options.num_threads = options.threads;
-  solver_options.linear_solver_ordering.reset(ordering);
+  solver_options.linear_solver_ordering = periodic->MakeOrdering();
   ResidualMaxNormMonitor monitor(problem, options.tolerance,
                                  options.print_iterations);
   solver_options.callbacks.push_back(&monitor);
@@ -298,9 +393,7 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
 
-  traj.nodes[n].q = traj.nodes[0].q;
-  traj.nodes[n].pb = traj.nodes[0].pb;
-  MakeQuaternionsContinuous(&traj);
+  periodic->FinishSolution();
 
   solution->history = monitor.history();
   solution->converged = monitor.converged();

@@ -7,9 +7,12 @@
 #ifndef IFD_SRC_INVERSE_H_
 #define IFD_SRC_INVERSE_H_
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "ceres/ordered_groups.h"
+#include "ceres/problem.h"
 #include "ceres/types.h"
 #include "maneuvers/maneuver.h"
 #include "src/aircraft_model.h"
@@ -52,11 +55,21 @@ struct InverseOptions {
   int threads = 1;
   bool print_iterations = true;
   TrimOptions trim;
+  // Mesh sequencing: above this many elements the Newton start is the
+  // solution on a grid about `coarsening` times coarser (itself solved the
+  // same way), interpolated onto the fine grid, instead of the trims.
+  // See SolveInverse. 0 disables it.
+  int sequencing_above = 1001;
+  int coarsening = 8;
 };
 
 struct InverseSolution {
   TentativeSolution tentative;
-  Trajectory trajectory;  // the dynamic solution
+  // Grid sizes of the mesh-sequencing levels solved before this one,
+  // coarsest first (empty when the start was the trimmed solution).
+  std::vector<int> sequence;
+  double sequencing_seconds = 0;  // solving the coarser levels
+  Trajectory trajectory;          // the dynamic solution
   std::vector<IterationRecord> history;
   bool converged = false;
   int iterations = 0;
@@ -72,12 +85,54 @@ struct InverseSolution {
   std::string ceres_message;
 };
 
+// The assembled periodic problem over a trajectory (n elements, n+1 nodes)
+// whose values are the unknowns, updated in place by a solve. Node n shares
+// its attitude and momenta blocks with node 0; x_0 is held constant.
+class PeriodicProblem {
+ public:
+  // Returns nullptr with *error if the maneuver does not add exactly
+  // kNumControls constraint equations per element and node.
+  static std::unique_ptr<PeriodicProblem> Create(const AircraftModel& model,
+                                                 const Maneuver& maneuver,
+                                                 Trajectory* trajectory,
+                                                 std::string* error);
+
+  ceres::Problem& problem() { return problem_; }
+  // Group 0: all element blocks (an independent set); group 1: the rest.
+  std::shared_ptr<ceres::ParameterBlockOrdering> MakeOrdering() const;
+  // After a solve: node n copies node 0, quaternions made continuous.
+  void FinishSolution();
+
+ private:
+  explicit PeriodicProblem(Trajectory* trajectory);
+  Trajectory* trajectory_;
+  ceres::Problem problem_;
+};
+
 // Checks a periodic problem's inputs: n >= 3 and odd, period > 0. With
 // constant force interpolation an even n makes the averaging
 // pb_i + pb_{i+1} = 2 p_i around the cycle singular (a spurious mode).
 bool CheckPeriodicGrid(int n, double period, std::string* error);
 
-// Solves the periodic inverse problem with n elements on [0, T]. Returns
+// The periodic trajectory `coarse` interpolated onto the grid t (same
+// period): attitudes by slerp, positions and boundary momenta linearly,
+// element velocities and controls linearly between element mid-times
+// (periodically), omega_i from the interpolated attitudes by the log map and
+// h_i from (e), so that (d) and (e) hold exactly.
+Trajectory InterpolatePeriodic(const Trajectory& coarse,
+                               const std::vector<double>& t,
+                               const Eigen::Matrix3d& inertia);
+
+// Solves the periodic inverse problem with n elements on [0, T].
+// The Newton start is the tentative (trimmed) solution for n up to
+// options.sequencing_above. Beyond it, the trims leave O(dt) defects while
+// the controls still need an O(1) correction (the trims ignore the roll
+// acceleration); the first full Newton step then leaves an n-independent
+// second-order defect larger than the O(dt) start, Levenberg-Marquardt
+// rejects it, and its damping stalls the near-null spurious mode whose
+// singular value falls as 1/n. Solving a coarser grid first and
+// interpolating (mesh sequencing) gives an O(dt_coarse^2) start from which
+// Newton is quadratic at once. Returns
 // false with *error on bad input or a failed trim. A solve that ends
 // without reaching the tolerance returns true with converged = false (the
 // caller decides); *solution holds the last iterate.

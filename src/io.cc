@@ -66,8 +66,7 @@ ElementKinematics ElementBodyKinematics(const Trajectory& trajectory, int i) {
   const Eigen::Vector3d half_rotation = 0.5 * trajectory.dt(i) * omega;
   Eigen::Vector4d q_half, q_mid;
   ExpQuaternion(half_rotation.data(), q_half.data());
-  ComposeQuaternions(q_half.data(), trajectory.nodes[i].q.data(),
-                     q_mid.data());
+  ComposeQuaternions(q_half.data(), trajectory.nodes[i].q.data(), q_mid.data());
   const Eigen::Matrix3d alpha_mid = QuaternionToMatrix(q_mid.data());
   ElementKinematics k;
   k.v_b = alpha_mid.transpose() * e.segment<3>(ElementLayout::kVelocity);
@@ -84,16 +83,16 @@ std::string NodesCsv(const RigidBody& body, const Trajectory& trajectory) {
     const NodeState& node = trajectory.nodes[j];
     const Eigen::Matrix3d alpha = QuaternionToMatrix(node.q.data());
     const Eigen::Vector3d euler = QuaternionToEuler321(node.q.data());
-    const Eigen::Vector3d v_b =
-        alpha.transpose() * node.pb.segment<3>(MomentumLayout::kLinear) /
-        body.mass;
+    const Eigen::Vector3d v_b = alpha.transpose() *
+                                node.pb.segment<3>(MomentumLayout::kLinear) /
+                                body.mass;
     const Eigen::Vector3d omega_b = body.inertia.ldlt().solve(
         alpha.transpose() * node.pb.segment<3>(MomentumLayout::kAngular));
     out << (j + 1);
-    AppendValues(&out, {trajectory.t[j], node.x[0], node.x[1], node.x[2],
-                        node.q[0], node.q[1], node.q[2], node.q[3], euler[0],
-                        euler[1], euler[2], v_b[0], v_b[1], v_b[2], omega_b[0],
-                        omega_b[1], omega_b[2]});
+    AppendValues(&out,
+                 {trajectory.t[j], node.x[0], node.x[1], node.x[2], node.q[0],
+                  node.q[1], node.q[2], node.q[3], euler[0], euler[1], euler[2],
+                  v_b[0], v_b[1], v_b[2], omega_b[0], omega_b[1], omega_b[2]});
     out << "\n";
   }
   return out.str();
@@ -174,7 +173,7 @@ bool ReadControls(const std::string& path, std::vector<double>* t,
                   std::vector<Eigen::Vector4d>* controls, std::string* error) {
   CsvTable table;
   if (!ReadCsv(path, &table, error)) return false;
-  const char* required[] = {"t0",     "t1",     "aileron",
+  const char* required[] = {"t0",       "t1",     "aileron",
                             "elevator", "rudder", "throttle"};
   int col[6];
   for (int k = 0; k < 6; ++k) {
@@ -192,14 +191,16 @@ bool ReadControls(const std::string& path, std::vector<double>* t,
     const std::vector<double>& row = table.rows[r];
     const double t0 = row[col[0]], t1 = row[col[1]];
     if (!(t1 > t0)) {
-      *error = path + ": data row " + std::to_string(r + 1) + ": t1 = " +
-               std::to_string(t1) + " is not after t0 = " + std::to_string(t0) +
+      *error = path + ": data row " + std::to_string(r + 1) +
+               ": t1 = " + std::to_string(t1) +
+               " is not after t0 = " + std::to_string(t0) +
                " (times must increase)";
       return false;
     }
     if (!t->empty() && std::abs(t->back() - t0) > 1e-9 * (1 + std::abs(t0))) {
-      *error = path + ": data row " + std::to_string(r + 1) + ": t0 = " +
-               std::to_string(t0) + " does not continue the previous row's t1 = " +
+      *error = path + ": data row " + std::to_string(r + 1) +
+               ": t0 = " + std::to_string(t0) +
+               " does not continue the previous row's t1 = " +
                std::to_string(t->back()) + " (elements must be contiguous)";
       return false;
     }
@@ -214,8 +215,8 @@ bool ReadInitialNode(const std::string& path, const RigidBody& body,
                      NodeState* node, double* t0, std::string* error) {
   CsvTable table;
   if (!ReadCsv(path, &table, error)) return false;
-  const char* required[] = {"t",  "x",  "y",  "z", "qw", "qx", "qy",
-                            "qz", "u",  "v",  "w", "p",  "q",  "r"};
+  const char* required[] = {"t",  "x", "y", "z", "qw", "qx", "qy",
+                            "qz", "u", "v", "w", "p",  "q",  "r"};
   double value[14];
   for (int k = 0; k < 14; ++k) {
     const int c = table.Column(required[k]);
@@ -229,8 +230,9 @@ bool ReadInitialNode(const std::string& path, const RigidBody& body,
   }
   const Eigen::Vector4d q(value[4], value[5], value[6], value[7]);
   if (!(q.norm() > 0.5 && q.norm() < 1.5)) {
-    *error = path + ": the quaternion (qw,qx,qy,qz) of the first row is not a "
-                    "unit quaternion";
+    *error = path +
+             ": the quaternion (qw,qx,qy,qz) of the first row is not a "
+             "unit quaternion";
     return false;
   }
   *t0 = value[0];

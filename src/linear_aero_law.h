@@ -90,8 +90,8 @@ struct LinearAeroLaw {
     const T CY = c.CYb * beta + c.CYda * da + c.CYdr * dr;
     const T Cl = c.Clb * beta + c.Clp * p_hat + c.Clr * r_hat + c.Clda * da +
                  c.Cldr * dr;
-    const T Cm = c.Cm0 + c.Cma * alpha + c.Cmq * q_hat + c.Cmad * ad_hat +
-                 c.Cmde * de;
+    const T Cm =
+        c.Cm0 + c.Cma * alpha + c.Cmq * q_hat + c.Cmad * ad_hat + c.Cmde * de;
     const T Cn = c.Cnb * beta + c.Cnp * p_hat + c.Cnr * r_hat + c.Cnda * da +
                  c.Cndr * dr;
     const T sa = sin(alpha);

@@ -34,8 +34,8 @@ std::string PlotScript(const std::string& title) {
     s << "set output '" << f.file << "'\n"
       << "set title '" << title << ": " << f.label << "'\n"
       << "set ylabel '" << f.label << "'\n"
-      << "plot 'elements.csv' using (($2+$3)/2):(column('" << f.column
-      << "')*" << f.scale
+      << "plot 'elements.csv' using (($2+$3)/2):(column('" << f.column << "')*"
+      << f.scale
       << ") with lines lw 3 lc rgb '#1f4e9c' title 'dynamic solution', \\\n"
       << "     'trim_elements.csv' using (($2+$3)/2):(column('" << f.column
       << "')*" << f.scale

@@ -31,8 +31,7 @@ int Fail(int code, const std::string& message) {
 }
 
 double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                       start)
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
       .count();
 }
 
@@ -76,7 +75,8 @@ int RunTrim(const RunOptions& options) {
   }
   std::unique_ptr<Maneuver> maneuver;
   SteadyCondition condition;
-  const std::string& name = options.maneuver.empty() ? "level" : options.maneuver;
+  const std::string& name =
+      options.maneuver.empty() ? "level" : options.maneuver;
   if (name == "level") {
     condition = LevelFlight(speed, options.gamma_deg * kDegree);
   } else if (name == "turn") {
@@ -171,7 +171,8 @@ int RunInverse(const RunOptions& options) {
   }
   const double period =
       options.period > 0 ? options.period : info->default_period;
-  const int n = options.elements != 0 ? options.elements : info->default_elements;
+  const int n =
+      options.elements != 0 ? options.elements : info->default_elements;
   std::string error;
   if (!CheckPeriodicGrid(n, period, &error)) {
     return Fail(kExitBadInput, "--" + error);
@@ -186,8 +187,8 @@ int RunInverse(const RunOptions& options) {
   inverse_options.print_iterations = !options.quiet;
   if (!ParseTrustRegion(options.trust_region, &inverse_options.trust_region,
                         &error) ||
-      !ParseLinearSolver(options.linear_solver,
-                         &inverse_options.linear_solver, &error) ||
+      !ParseLinearSolver(options.linear_solver, &inverse_options.linear_solver,
+                         &error) ||
       !ParseSparseLibrary(options.sparse_library,
                           &inverse_options.sparse_library, &error)) {
     return Fail(kExitBadInput, error);
@@ -207,8 +208,7 @@ int RunInverse(const RunOptions& options) {
                 options.tolerance);
   }
   InverseSolution solution;
-  if (!SolveInverse(*model, *maneuver, n, inverse_options, &solution,
-                    &error)) {
+  if (!SolveInverse(*model, *maneuver, n, inverse_options, &solution, &error)) {
     return Fail(kExitFailure, error);
   }
   if (!solution.converged) {
@@ -300,9 +300,10 @@ int RunInverse(const RunOptions& options) {
     std::fprintf(stderr, "ifd: warning: %s\n", error.c_str());
   }
   if (!options.quiet) {
-    std::printf("wrote %s/{nodes,elements,trim_nodes,trim_elements}.csv, "
-                "summary.json%s\n",
-                options.output_dir.c_str(), options.plots ? ", plots" : "");
+    std::printf(
+        "wrote %s/{nodes,elements,trim_nodes,trim_elements}.csv, "
+        "summary.json%s\n",
+        options.output_dir.c_str(), options.plots ? ", plots" : "");
   }
   return 0;
 }
@@ -380,11 +381,11 @@ int RunDirect(const RunOptions& options) {
   }
   if (!options.quiet) {
     const NodeState& last = trajectory.nodes.back();
-    std::printf("direct: %d elements, %d Newton iterations in all (max %d per "
-                "element), worst |r|_inf %.2e, %.4f s\n",
-                trajectory.num_elements(), report.total_iterations,
-                report.max_iterations, report.max_residual_norm,
-                report.seconds);
+    std::printf(
+        "direct: %d elements, %d Newton iterations in all (max %d per "
+        "element), worst |r|_inf %.2e, %.4f s\n",
+        trajectory.num_elements(), report.total_iterations,
+        report.max_iterations, report.max_residual_norm, report.seconds);
     std::printf("final position (%.4f, %.4f, %.4f) m at t = %.4f s\n",
                 last.x[0], last.x[1], last.x[2], t.back());
     std::printf("wrote %s/{nodes,elements}.csv, summary.json\n",

@@ -24,14 +24,14 @@ struct RunOptions {
   bool plots = true;
   bool quiet = false;  // no iteration table
   // Trim:
-  double time = 0;               // [s], for the paper maneuvers
-  double speed = 0;              // [m/s]; 0: the aircraft's airspeed
-  double gamma_deg = 0;          // level: flight-path angle
-  double bank_deg = 0;           // turn: one of bank, rate, load factor
+  double time = 0;       // [s], for the paper maneuvers
+  double speed = 0;      // [m/s]; 0: the aircraft's airspeed
+  double gamma_deg = 0;  // level: flight-path angle
+  double bank_deg = 0;   // turn: one of bank, rate, load factor
   double turn_rate_deg_s = 0;
   double load_factor = 0;
-  double roll_rate_deg_s = 0;    // steady_roll
-  double roll_deg = 0;           // steady_roll: roll angle at the instant
+  double roll_rate_deg_s = 0;  // steady_roll
+  double roll_deg = 0;         // steady_roll: roll angle at the instant
   // Direct:
   std::string controls;       // elements.csv-style file
   std::string initial_state;  // nodes.csv-style file; default: next to it

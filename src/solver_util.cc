@@ -17,7 +17,8 @@ double ResidualMaxNorm(const ceres::Problem& problem) {
   std::vector<double> r;
   std::vector<double*> parameters;
   for (ceres::ResidualBlockId id : blocks) {
-    const ceres::CostFunction* cost = problem.GetCostFunctionForResidualBlock(id);
+    const ceres::CostFunction* cost =
+        problem.GetCostFunctionForResidualBlock(id);
     problem.GetParameterBlocksForResidualBlock(id, &parameters);
     r.resize(cost->num_residuals());
     if (!cost->Evaluate(parameters.data(), r.data(), nullptr)) {
@@ -49,8 +50,8 @@ ceres::CallbackReturnType ResidualMaxNormMonitor::operator()(
   history_.push_back(record);
   if (print_table_) {
     if (summary.iteration == 0) {
-      std::printf("%4s  %12s  %12s  %12s  %9s\n", "iter", "cost",
-                  "|r|_inf", "|step|", "time [s]");
+      std::printf("%4s  %12s  %12s  %12s  %9s\n", "iter", "cost", "|r|_inf",
+                  "|step|", "time [s]");
     }
     std::printf("%4d  %12.4e  %12.4e  %12.4e  %9.4f%s\n", record.iteration,
                 record.cost, record.residual_max_norm, record.step_norm,

@@ -63,8 +63,7 @@ void SetNewtonOptions(int max_iterations, ceres::Solver::Options* options);
 // "dense_schur", "dense_qr", "dense_normal_cholesky"; "suite_sparse",
 // "eigen_sparse", "cx_sparse"). Return false with *error on unknown names.
 bool ParseTrustRegion(const std::string& name,
-                      ceres::TrustRegionStrategyType* type,
-                      std::string* error);
+                      ceres::TrustRegionStrategyType* type, std::string* error);
 bool ParseLinearSolver(const std::string& name, ceres::LinearSolverType* type,
                        std::string* error);
 bool ParseSparseLibrary(const std::string& name,

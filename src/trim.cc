@@ -67,8 +67,7 @@ bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
     message << "trim not found for " << condition.description
             << ": scaled residual max-norm " << result->residual_max_norm
             << " > tolerance " << options.tolerance << " after "
-            << result->iterations << " iterations (" << summary.message
-            << ")";
+            << result->iterations << " iterations (" << summary.message << ")";
     *error = message.str();
     return false;
   }
@@ -126,9 +125,9 @@ SteadyCondition Turn(double speed, double turn_rate, std::string description) {
 
 SteadyCondition LevelFlight(double speed, double gamma) {
   SteadyCondition c;
-  c.description = Format(
-      "wings-level flight at V = %.4g m/s, flight-path angle %.4g deg", speed,
-      gamma / kDegree);
+  c.description =
+      Format("wings-level flight at V = %.4g m/s, flight-path angle %.4g deg",
+             speed, gamma / kDegree);
   c.v_i = speed * Eigen::Vector3d(std::cos(gamma), 0, -std::sin(gamma));
   c.make_piloting = [](const Scales& s) {
     return RollAngleResidual::Create(0.0, s);

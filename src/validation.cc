@@ -23,8 +23,7 @@ double AngleBetween(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
 }
 
 double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                       start)
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
       .count();
 }
 
@@ -67,9 +66,8 @@ bool ValidateByFlying(const AircraftModel& model, const Trajectory& solution,
   ContinuousState initial;
   initial.x = node.x;
   initial.q = node.q.normalized();
-  initial.v_b =
-      alpha.transpose() * node.pb.segment<3>(MomentumLayout::kLinear) /
-      body.mass;
+  initial.v_b = alpha.transpose() *
+                node.pb.segment<3>(MomentumLayout::kLinear) / body.mass;
   initial.omega_b = body.inertia.ldlt().solve(
       alpha.transpose() * node.pb.segment<3>(MomentumLayout::kAngular));
   std::vector<ContinuousState> states;
