@@ -403,6 +403,9 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   solution->jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
   solution->linear_solver_seconds = summary.linear_solver_time_in_seconds;
   solution->residual_seconds = summary.residual_evaluation_time_in_seconds;
+  solution->jacobian_evaluations = summary.num_jacobian_evaluations;
+  solution->linear_solves = summary.num_linear_solves;
+  solution->preprocessor_seconds = summary.preprocessor_time_in_seconds;
   solution->num_residuals = summary.num_residuals;
   solution->num_parameters = summary.num_effective_parameters;
   solution->ceres_message = summary.message;

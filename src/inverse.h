@@ -80,6 +80,9 @@ struct InverseSolution {
   double jacobian_seconds = 0;
   double linear_solver_seconds = 0;
   double residual_seconds = 0;
+  int jacobian_evaluations = 0;
+  int linear_solves = 0;
+  double preprocessor_seconds = 0;
   int num_residuals = 0;
   int num_parameters = 0;
   std::string ceres_message;

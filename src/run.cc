@@ -184,6 +184,7 @@ int RunInverse(const RunOptions& options) {
   inverse_options.tolerance = options.tolerance;
   inverse_options.max_iterations = options.max_iterations;
   inverse_options.threads = options.threads;
+  inverse_options.sequencing_above = options.sequencing_above;
   inverse_options.print_iterations = !options.quiet;
   if (!ParseTrustRegion(options.trust_region, &inverse_options.trust_region,
                         &error) ||
@@ -233,8 +234,19 @@ int RunInverse(const RunOptions& options) {
         "per node (max %d)\n",
         solution.iterations, solution.final_residual_max_norm,
         tentative.trim_iterations_mean, tentative.trim_iterations_max);
-    std::printf("time: tentative %.4f s, periodic solve %.4f s\n",
-                solution.tentative_seconds, solution.solve_seconds);
+    std::printf(
+        "time: tentative %.4f s, periodic solve %.4f s (Jacobians %.4f s, "
+        "linear solver %.4f s)\n",
+        solution.tentative_seconds, solution.solve_seconds,
+        solution.jacobian_seconds, solution.linear_solver_seconds);
+    if (!solution.sequence.empty()) {
+      std::string levels;
+      for (int nc : solution.sequence) levels += std::to_string(nc) + " -> ";
+      std::printf(
+          "mesh sequencing: %s%d elements (%.4f s on the coarse "
+          "levels)\n",
+          levels.c_str(), n, solution.sequencing_seconds);
+    }
     if (options.validate) {
       std::printf(
           "validation: direct problem max deviation %.3e m, %.3e deg; "

@@ -20,6 +20,7 @@ struct RunOptions {
   std::string linear_solver = "sparse_schur";
   std::string sparse_library = "suite_sparse";
   int threads = 1;
+  int sequencing_above = 1001;  // mesh sequencing above this n; 0: off
   bool validate = true;
   bool plots = true;
   bool quiet = false;  // no iteration table

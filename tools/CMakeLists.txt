@@ -1,3 +1,13 @@
-# Thin mains over library functions.
+# Thin mains over library functions, and the benchmark harness.
 add_executable(ifd ifd_main.cc)
 target_link_libraries(ifd PRIVATE ifd_solver gflags)
+target_compile_definitions(ifd PRIVATE
+  IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
+
+if(IFD_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(ifd_benchmark benchmark_inverse.cc)
+  target_link_libraries(ifd_benchmark PRIVATE ifd_solver benchmark::benchmark)
+  target_compile_definitions(ifd_benchmark PRIVATE
+    IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
+endif()

@@ -28,6 +28,9 @@ DEFINE_string(linear_solver, "sparse_schur",
 DEFINE_string(sparse_library, "suite_sparse",
               "suite_sparse | eigen_sparse | cx_sparse");
 DEFINE_int32(threads, 1, "threads for Jacobian evaluation and Schur");
+DEFINE_int32(sequencing_above, 1001,
+             "start from a solved coarser grid (mesh sequencing) above this "
+             "many elements; 0: always start from the trims");
 DEFINE_bool(validate, true,
             "fly the computed controls (direct problem and continuous 6-DOF)");
 DEFINE_bool(plots, true, "write PNG plots with gnuplot");
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
   options.linear_solver = FLAGS_linear_solver;
   options.sparse_library = FLAGS_sparse_library;
   options.threads = FLAGS_threads;
+  options.sequencing_above = FLAGS_sequencing_above;
   options.validate = FLAGS_validate;
   options.plots = FLAGS_plots;
   options.quiet = FLAGS_quiet;

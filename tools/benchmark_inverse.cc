@@ -1,0 +1,172 @@
+// Benchmarks of the periodic inverse solve (Google Benchmark, Release):
+// the straight roll at n = 61 .. 100001 elements with the default solver,
+// and the same runs across linear solvers, sparse libraries, trust-region
+// strategies, threads and mesh sequencing.
+//
+//   build/bin/ifd_benchmark --benchmark_filter=... --benchmark_format=json
+//
+// Counters (per run of one whole solve, trims to convergence):
+//   trim_s, tentative_s   the nodal trims; trims + filling the elements
+//   sequencing_s          the coarse levels of mesh sequencing (if any)
+//   solve_s               the periodic Newton solve on the final grid
+//   iterations            Newton iterations on the final grid
+//   jacobian_s_per_iter   Ceres Jacobian evaluation time / evaluations
+//   linear_s_per_iter     Ceres linear solver time / linear solves
+//   us_per_element_iter   (Jacobian + linear solver time) / iterations / n
+//   total_s               trims + sequencing + solve
+//   peak_rss_mb           the process's peak resident set so far; run one
+//                         case per process (tools/benchmark_table.py does)
+//   converged             1 if the tolerance 1e-10 was reached
+#include <sys/resource.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "benchmark/benchmark.h"
+#include "glog/logging.h"
+#include "maneuvers/registry.h"
+#include "src/aircraft.h"
+#include "src/aircraft_model.h"
+#include "src/inverse.h"
+
+#ifndef IFD_DEFAULT_AIRCRAFT
+#define IFD_DEFAULT_AIRCRAFT "data/aircraft/a4d.yaml"
+#endif
+
+namespace ifd {
+namespace {
+
+struct Config {
+  const char* name;
+  ceres::LinearSolverType linear_solver;
+  ceres::SparseLinearAlgebraLibraryType library;
+  ceres::TrustRegionStrategyType trust_region;
+  int threads;
+  int sequencing_above;  // -1: the InverseOptions default
+  int max_n;             // skip larger grids (dense solvers)
+};
+
+const Config kConfigs[] = {
+    {"default", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
+    {"sparse_schur_eigen", ceres::SPARSE_SCHUR, ceres::EIGEN_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
+    {"sparse_schur_cxsparse", ceres::SPARSE_SCHUR, ceres::CX_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
+    {"normal_cholesky_suitesparse", ceres::SPARSE_NORMAL_CHOLESKY,
+     ceres::SUITE_SPARSE, ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
+    {"normal_cholesky_eigen", ceres::SPARSE_NORMAL_CHOLESKY,
+     ceres::EIGEN_SPARSE, ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
+    {"normal_cholesky_cxsparse", ceres::SPARSE_NORMAL_CHOLESKY,
+     ceres::CX_SPARSE, ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
+    {"iterative_schur", ceres::ITERATIVE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
+    {"dense_schur", ceres::DENSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1001},
+    {"dense_qr", ceres::DENSE_QR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 101},
+    {"dogleg", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE, ceres::DOGLEG, 1, -1,
+     1 << 30},
+    {"threads2", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 2, -1, 1 << 30},
+    {"no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30},
+    {"sequencing_above_100", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, 100, 1 << 30},
+};
+
+const AircraftModel& Model(AircraftData* aircraft_out = nullptr) {
+  static AircraftData aircraft;
+  static std::unique_ptr<AircraftModel> model;
+  if (!model) {
+    std::string error;
+    CHECK(LoadAircraft(IFD_DEFAULT_AIRCRAFT, &aircraft, &error)) << error;
+    model = MakeLinearAircraftModel(aircraft);
+  }
+  if (aircraft_out) *aircraft_out = aircraft;
+  return *model;
+}
+
+double PeakRssMb() {
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+void BM_StraightRoll(benchmark::State& state, const Config& config) {
+  const int n = static_cast<int>(state.range(0));
+  if (n > config.max_n) {
+    state.SkipWithError("grid too large for this solver");
+    return;
+  }
+  AircraftData aircraft;
+  const AircraftModel& model = Model(&aircraft);
+  std::unique_ptr<Maneuver> maneuver =
+      FindManeuver("straight_roll")->make(aircraft, 6.0);
+  InverseOptions options;
+  options.print_iterations = false;
+  options.linear_solver = config.linear_solver;
+  options.sparse_library = config.library;
+  options.trust_region = config.trust_region;
+  options.threads = config.threads;
+  if (config.sequencing_above >= 0) {
+    options.sequencing_above = config.sequencing_above;
+  }
+  InverseSolution solution;
+  for (auto _ : state) {
+    std::string error;
+    CHECK(SolveInverse(model, *maneuver, n, options, &solution, &error))
+        << error;
+    state.SetIterationTime(solution.tentative_seconds +
+                           solution.sequencing_seconds +
+                           solution.solve_seconds);
+  }
+  const double iterations = std::max(solution.iterations, 1);
+  const double jac =
+      solution.jacobian_seconds / std::max(solution.jacobian_evaluations, 1);
+  const double lin =
+      solution.linear_solver_seconds / std::max(solution.linear_solves, 1);
+  state.counters["trim_s"] = solution.tentative.trim_seconds;
+  state.counters["tentative_s"] = solution.tentative_seconds;
+  state.counters["sequencing_s"] = solution.sequencing_seconds;
+  state.counters["solve_s"] = solution.solve_seconds;
+  state.counters["total_s"] = solution.tentative_seconds +
+                              solution.sequencing_seconds +
+                              solution.solve_seconds;
+  state.counters["iterations"] = solution.iterations;
+  state.counters["jacobian_s_per_iter"] = jac;
+  state.counters["linear_s_per_iter"] = lin;
+  state.counters["us_per_element_iter"] =
+      1e6 * (solution.jacobian_seconds + solution.linear_solver_seconds) /
+      iterations / n;
+  state.counters["peak_rss_mb"] = PeakRssMb();
+  state.counters["converged"] = solution.converged ? 1 : 0;
+}
+
+void RegisterAll() {
+  const std::vector<int> grids = {61, 101, 1001, 10001, 100001};
+  for (const Config& config : kConfigs) {
+    for (int n : grids) {
+      auto* b = benchmark::RegisterBenchmark(
+          (std::string("StraightRoll/") + config.name).c_str(),
+          [&config](benchmark::State& s) { BM_StraightRoll(s, config); });
+      b->Arg(n)->UseManualTime()->Unit(benchmark::kMillisecond);
+      b->Iterations(1)->Repetitions(n >= 100001 ? 1 : (n >= 10001 ? 3 : 5));
+      b->ReportAggregatesOnly(true);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ifd
+
+int main(int argc, char** argv) {
+  google::InitGoogleLogging(argv[0]);
+  ifd::RegisterAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""Runs build/bin/ifd_benchmark one case per process (so that peak memory is
+the case's own) and prints the README's performance tables in Markdown, with
+the machine, the command and the date.
+
+  tools/benchmark_table.py                 # the scaling table + comparisons
+  tools/benchmark_table.py --quick         # n <= 10001 only
+  tools/benchmark_table.py --json out.json # also keep the raw results
+"""
+import argparse
+import datetime
+import json
+import os
+import platform
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BINARY = os.path.join(ROOT, "build", "bin", "ifd_benchmark")
+
+SCALING = [61, 101, 1001, 10001, 100001]
+COMPARISON_GRIDS = [101, 1001, 10001]
+COMPARISONS = [
+    "default", "threads2", "dogleg", "no_sequencing", "sequencing_above_100",
+    "sparse_schur_eigen", "sparse_schur_cxsparse",
+    "normal_cholesky_suitesparse", "normal_cholesky_eigen",
+    "normal_cholesky_cxsparse", "iterative_schur", "dense_schur", "dense_qr",
+]
+
+
+def run_case(config, n):
+    pattern = "^StraightRoll/%s/%d/" % (config, n)
+    out = subprocess.run(
+        [BINARY, "--benchmark_filter=" + pattern, "--benchmark_format=json"],
+        capture_output=True, text=True)
+    if out.returncode != 0:
+        return {"error": out.stderr.strip().splitlines()[-1:]}
+    data = json.loads(out.stdout)
+    for b in data["benchmarks"]:
+        if b.get("error_occurred"):
+            return {"error": b.get("error_message", "error")}
+        if b.get("aggregate_name") == "median":
+            return b
+    return {"error": "no median"}
+
+
+def machine():
+    model = platform.processor()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return "%s, %d cores" % (model, os.cpu_count())
+
+
+def fmt(value, digits=3):
+    return ("%." + str(digits) + "g") % value
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--json")
+    args = parser.parse_args()
+    if not os.path.exists(BINARY):
+        sys.exit("build first: tools/setup.sh && cmake --build build "
+                 "--target ifd_benchmark")
+    scaling = [n for n in SCALING if not (args.quick and n > 10001)]
+    results = {}
+    print("Machine: %s. Date: %s. Command: `tools/benchmark_table.py%s`. "
+          "Medians of 5 runs (3 at n = 10001, 1 at n = 100001), Release, "
+          "straight roll, tolerance 1e-10.\n"
+          % (machine(), datetime.date.today().isoformat(),
+             " --quick" if args.quick else ""))
+    print("| n | trims [s] | tentative [s] | coarse levels [s] | periodic "
+          "solve [s] | total [s] | Newton iterations | Jacobian / iter [s] | "
+          "linear solve / iter [s] | us / element / iter | peak RSS [MB] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for n in scaling:
+        r = run_case("default", n)
+        results["default/%d" % n] = r
+        if "error" in r:
+            print("| %d | error: %s |" % (n, r["error"]))
+            continue
+        print("| %d | %s | %s | %s | %s | %s | %d | %s | %s | %.1f | %.0f |" % (
+            n, fmt(r["trim_s"]), fmt(r["tentative_s"]), fmt(r["sequencing_s"]),
+            fmt(r["solve_s"]), fmt(r["total_s"]), r["iterations"],
+            fmt(r["jacobian_s_per_iter"]), fmt(r["linear_s_per_iter"]),
+            r["us_per_element_iter"], r["peak_rss_mb"]))
+    base = {n: results.get("default/%d" % n) for n in scaling}
+    if 1001 in base and 100001 in base and "error" not in base[100001]:
+        print("\nus/element/iter at 100001 over 1001: %.2f" % (
+            base[100001]["us_per_element_iter"] /
+            base[1001]["us_per_element_iter"]))
+    print("\nSolver comparison: total time [s] (ratio to the default, run in "
+          "the same session), Newton iterations.\n")
+    grids = [n for n in COMPARISON_GRIDS if not (args.quick and n > 1001)]
+    print("| configuration | " + " | ".join("n = %d" % n for n in grids) + " |")
+    print("|---|" + "---|" * len(grids))
+    for config in COMPARISONS:
+        cells = []
+        for n in grids:
+            key = "%s/%d" % (config, n)
+            r = results.get(key) or run_case(config, n)
+            results[key] = r
+            b = results.get("default/%d" % n) or run_case("default", n)
+            results["default/%d" % n] = b
+            if "error" in r:
+                cells.append("n/a (%s)" % " ".join(r["error"])[:40])
+            elif not r["converged"]:
+                cells.append("not converged")
+            else:
+                cells.append("%s (%.2fx), %d it" % (
+                    fmt(r["total_s"]), r["total_s"] / b["total_s"],
+                    r["iterations"]))
+        print("| %s | %s |" % (config, " | ".join(cells)))
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(results, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
