@@ -406,8 +406,8 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   solution->jacobian_evaluations = summary.num_jacobian_evaluations;
   solution->linear_solves = summary.num_linear_solves;
   solution->preprocessor_seconds = summary.preprocessor_time_in_seconds;
-  solution->num_residuals = summary.num_residuals;
-  solution->num_parameters = summary.num_effective_parameters;
+  solution->num_residuals = summary.num_residuals_reduced;
+  solution->num_parameters = summary.num_effective_parameters_reduced;
   solution->ceres_message = summary.message;
   return true;
 }

@@ -35,23 +35,26 @@ double Seconds(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+// For display: values below the printed resolution as 0 (no "-0.0000").
+double Shown(double value) { return std::abs(value) < 5e-5 ? 0.0 : value; }
+
 void PrintTrim(const SteadyCondition& condition, const TrimResult& trim) {
   std::printf("trim: %s\n", condition.description.c_str());
   std::printf("  converged            %s in %d iterations, |r|_inf = %.3e\n",
               trim.converged ? "yes" : "no", trim.iterations,
               trim.residual_max_norm);
   std::printf("  roll, pitch, yaw     %10.4f %10.4f %10.4f deg\n",
-              trim.euler[0] / kDegree, trim.euler[1] / kDegree,
-              trim.euler[2] / kDegree);
-  std::printf("  angle of attack      %10.4f deg\n", trim.alpha_aoa / kDegree);
-  std::printf("  sideslip             %10.4f deg\n", trim.beta / kDegree);
-  std::printf("  aileron              %10.4f deg\n", trim.delta[0] / kDegree);
-  std::printf("  elevator             %10.4f deg\n", trim.delta[1] / kDegree);
-  std::printf("  rudder               %10.4f deg\n", trim.delta[2] / kDegree);
-  std::printf("  throttle             %10.5f\n", trim.delta[3]);
+              Shown(trim.euler[0] / kDegree), Shown(trim.euler[1] / kDegree),
+              Shown(trim.euler[2] / kDegree));
+  std::printf("  angle of attack      %10.4f deg\n", Shown(trim.alpha_aoa / kDegree));
+  std::printf("  sideslip             %10.4f deg\n", Shown(trim.beta / kDegree));
+  std::printf("  aileron              %10.4f deg\n", Shown(trim.delta[0] / kDegree));
+  std::printf("  elevator             %10.4f deg\n", Shown(trim.delta[1] / kDegree));
+  std::printf("  rudder               %10.4f deg\n", Shown(trim.delta[2] / kDegree));
+  std::printf("  throttle             %10.5f\n", Shown(trim.delta[3]));
   std::printf("  body rates p, q, r   %10.4f %10.4f %10.4f deg/s\n",
-              trim.omega_b[0] / kDegree, trim.omega_b[1] / kDegree,
-              trim.omega_b[2] / kDegree);
+              Shown(trim.omega_b[0] / kDegree), Shown(trim.omega_b[1] / kDegree),
+              Shown(trim.omega_b[2] / kDegree));
   std::printf("  load factor          %10.5f\n", trim.load_factor);
 }
 
@@ -131,7 +134,6 @@ int RunTrim(const RunOptions& options) {
     return Fail(kExitFailure, error);
   }
   if (!CheckEnvelope(condition, trim, TrimEnvelope(), &error)) {
-    PrintTrim(condition, trim);
     return Fail(kExitFailure, error);
   }
   PrintTrim(condition, trim);
@@ -228,6 +230,21 @@ int RunInverse(const RunOptions& options) {
     return Fail(kExitFailure, error);
   }
   const TentativeSolution& tentative = solution.tentative;
+  // Control extremes: the inverse problem has no control limits; say where
+  // the maneuver asks for more than the aircraft has.
+  Eigen::Vector4d control_min = Eigen::Vector4d::Constant(1e300);
+  Eigen::Vector4d control_max = -control_min;
+  for (int i = 0; i < n; ++i) {
+    control_min = control_min.cwiseMin(solution.trajectory.controls(i));
+    control_max = control_max.cwiseMax(solution.trajectory.controls(i));
+  }
+  if (control_max[3] > 1.0 || control_min[3] < 0.0) {
+    std::fprintf(stderr,
+                 "ifd: warning: the throttle reaches [%.3f, %.3f] of the "
+                 "maximum thrust: outside [0, 1], the aircraft cannot fly "
+                 "this maneuver as prescribed\n",
+                 control_min[3], control_max[3]);
+  }
   if (!options.quiet) {
     std::printf(
         "converged in %d iterations, |r|_inf = %.3e; trims: %.2f iterations "
@@ -296,6 +313,18 @@ int RunInverse(const RunOptions& options) {
             .Add("continuous_seconds", validation.continuous.seconds)
             .str());
   }
+  const char* control_names[4] = {"aileron", "elevator", "rudder",
+                                  "throttle"};
+  JsonWriter extremes;
+  for (int k = 0; k < 4; ++k) {
+    const double unit = k < 3 ? kDegree : 1.0;
+    const std::string suffix = k < 3 ? "_deg" : "";
+    extremes.Add(std::string(control_names[k]) + "_min" + suffix,
+                 control_min[k] / unit);
+    extremes.Add(std::string(control_names[k]) + "_max" + suffix,
+                 control_max[k] / unit);
+  }
+  summary.AddRaw("control_extremes", extremes.str());
   summary.Add("total_seconds", Seconds(start));
 
   std::map<std::string, std::string> files;
