@@ -74,8 +74,15 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
              " control rows, got " + std::to_string(controls.size());
     return false;
   }
+  for (int j = 0; j <= n; ++j) {
+    if (!std::isfinite(t[j])) {
+      *error = "direct problem: node times must be finite numbers; t[" +
+               std::to_string(j) + "] is not";
+      return false;
+    }
+  }
   for (int i = 0; i < n; ++i) {
-    if (!(t[i + 1] > t[i]) || !std::isfinite(t[i + 1])) {
+    if (!(t[i + 1] > t[i]) || !std::isfinite(t[i + 1] - t[i])) {
       *error = "direct problem: node times must increase strictly; t[" +
                std::to_string(i) + "] = " + std::to_string(t[i]) + ", t[" +
                std::to_string(i + 1) + "] = " + std::to_string(t[i + 1]);

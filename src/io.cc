@@ -35,6 +35,11 @@ std::string JsonString(const std::string& s) {
       out += c;
     } else if (c == '\n') {
       out += "\\n";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escape[8];
+      std::snprintf(escape, sizeof(escape), "\\u%04x",
+                    static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += escape;
     } else {
       out += c;
     }

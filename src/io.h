@@ -46,7 +46,8 @@ bool ReadCsv(const std::string& path, CsvTable* table, std::string* error);
 
 // Reads an elements.csv-style control file: grid t (from t0 of each row and
 // t1 of the last) and controls per element. Checks the columns
-// (element,t0,t1,aileron,elevator,rudder,throttle at least), contiguity
+// (t0,t1,aileron,elevator,rudder,throttle at least; others are ignored),
+// contiguity
 // (t1 of a row equals t0 of the next) and strictly increasing times.
 bool ReadControls(const std::string& path, std::vector<double>* t,
                   std::vector<Eigen::Vector4d>* controls, std::string* error);

@@ -35,6 +35,12 @@ double Seconds(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+std::string FormatNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", value);
+  return buffer;
+}
+
 // For display: values below the printed resolution as 0 (no "-0.0000").
 double Shown(double value) { return std::abs(value) < 5e-5 ? 0.0 : value; }
 
@@ -46,14 +52,20 @@ void PrintTrim(const SteadyCondition& condition, const TrimResult& trim) {
   std::printf("  roll, pitch, yaw     %10.4f %10.4f %10.4f deg\n",
               Shown(trim.euler[0] / kDegree), Shown(trim.euler[1] / kDegree),
               Shown(trim.euler[2] / kDegree));
-  std::printf("  angle of attack      %10.4f deg\n", Shown(trim.alpha_aoa / kDegree));
-  std::printf("  sideslip             %10.4f deg\n", Shown(trim.beta / kDegree));
-  std::printf("  aileron              %10.4f deg\n", Shown(trim.delta[0] / kDegree));
-  std::printf("  elevator             %10.4f deg\n", Shown(trim.delta[1] / kDegree));
-  std::printf("  rudder               %10.4f deg\n", Shown(trim.delta[2] / kDegree));
+  std::printf("  angle of attack      %10.4f deg\n",
+              Shown(trim.alpha_aoa / kDegree));
+  std::printf("  sideslip             %10.4f deg\n",
+              Shown(trim.beta / kDegree));
+  std::printf("  aileron              %10.4f deg\n",
+              Shown(trim.delta[0] / kDegree));
+  std::printf("  elevator             %10.4f deg\n",
+              Shown(trim.delta[1] / kDegree));
+  std::printf("  rudder               %10.4f deg\n",
+              Shown(trim.delta[2] / kDegree));
   std::printf("  throttle             %10.5f\n", Shown(trim.delta[3]));
   std::printf("  body rates p, q, r   %10.4f %10.4f %10.4f deg/s\n",
-              Shown(trim.omega_b[0] / kDegree), Shown(trim.omega_b[1] / kDegree),
+              Shown(trim.omega_b[0] / kDegree),
+              Shown(trim.omega_b[1] / kDegree),
               Shown(trim.omega_b[2] / kDegree));
   std::printf("  load factor          %10.5f\n", trim.load_factor);
 }
@@ -168,7 +180,7 @@ int RunInverse(const RunOptions& options) {
   }
   if (options.period < 0 || !std::isfinite(options.period)) {
     return Fail(kExitBadInput,
-                "--period=" + std::to_string(options.period) +
+                "--period=" + FormatNumber(options.period) +
                     ": the period must be a positive number of seconds");
   }
   const double period =
@@ -177,7 +189,9 @@ int RunInverse(const RunOptions& options) {
       options.elements != 0 ? options.elements : info->default_elements;
   std::string error;
   if (!CheckPeriodicGrid(n, period, &error)) {
-    return Fail(kExitBadInput, "--" + error);
+    return Fail(kExitBadInput, "--elements=" + std::to_string(n) +
+                                   ", --period=" + FormatNumber(period) + ": " +
+                                   error);
   }
   if (!(options.tolerance > 0)) {
     return Fail(kExitBadInput, "--tolerance must be positive");
@@ -313,8 +327,7 @@ int RunInverse(const RunOptions& options) {
             .Add("continuous_seconds", validation.continuous.seconds)
             .str());
   }
-  const char* control_names[4] = {"aileron", "elevator", "rudder",
-                                  "throttle"};
+  const char* control_names[4] = {"aileron", "elevator", "rudder", "throttle"};
   JsonWriter extremes;
   for (int k = 0; k < 4; ++k) {
     const double unit = k < 3 ? kDegree : 1.0;

@@ -81,6 +81,15 @@ void SetNewtonOptions(int max_iterations, ceres::Solver::Options* options) {
   options->gradient_tolerance = 0.0;
   options->parameter_tolerance = 0.0;
   options->update_state_every_iteration = true;
+  // The unknowns are in SI units (momenta of order 1e6 kg m/s) and the
+  // residuals are scaled to order 1, so some Jacobian columns have squared
+  // norms of order 1e-12; Ceres' Jacobi scaling 1/(1 + |column|) leaves such
+  // columns as they are. With the default floor min_lm_diagonal = 1e-6 on
+  // diag(J^T J), dogleg's Gauss-Newton step is then damped by about 1% along
+  // exactly those directions (the slow spurious mode of the periodic
+  // problem) and converges sublinearly. A floor far below every column norm
+  // restores the Newton step; it changes nothing for LM with a 1e16 radius.
+  options->min_lm_diagonal = 1e-20;
   options->minimizer_progress_to_stdout = false;
   options->logging_type = ceres::SILENT;
 }

@@ -55,7 +55,8 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
 
 // Trust-region solver options for Newton-like convergence on a square
 // system: huge initial trust region (LM becomes Gauss-Newton, i.e. Newton on
-// a square system), no stop on cost/gradient/step, and the monitor's stop.
+// a square system), no stop on cost/gradient/step, the monitor's stop, and
+// a floor on the LM/dogleg diagonal below every column norm (see the .cc).
 void SetNewtonOptions(int max_iterations, ceres::Solver::Options* options);
 
 // Parses the names used on the command line ("levenberg_marquardt",

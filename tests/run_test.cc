@@ -1,0 +1,283 @@
+// Tests of the command-line behaviour through ifd::Run (src/run.h): the
+// files of an inverse run (DESIGN.md section 9) and the exit codes, messages
+// and absence of output on bad input or a failed solve (STYLE.md, Errors).
+#include "src/run.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "src/notation.h"
+
+namespace ifd {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+constexpr int kElements = 31;
+const char kAircraftFile[] = IFD_SOURCE_DIR "/data/aircraft/a4d.yaml";
+
+// The headers of DESIGN.md section 9, written out here.
+const char kNodesColumns[] =
+    "node,t,x,y,z,qw,qx,qy,qz,phi,theta,psi,u,v,w,p,q,r";
+const char kElementsColumns[] =
+    "element,t0,t1,aileron,elevator,rudder,throttle,u,v,w,p,q,r,alpha,beta";
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream stream(text);
+  std::string line;
+  while (std::getline(stream, line)) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  return lines;
+}
+
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) fields.push_back(field);
+  return fields;
+}
+
+// Every file name in `dir` (hidden ones included), sorted.
+std::vector<std::string> ListDir(const fs::path& dir) {
+  std::vector<std::string> names;
+  if (!fs::exists(dir)) return names;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class RunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static std::atomic<int> counter{0};
+    const ::testing::TestInfo* info =
+        ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = fs::temp_directory_path() /
+            ("ifd_run_test_" + std::to_string(::getpid()) + "_" +
+             std::to_string(counter++) + "_" + info->name());
+    fs::remove_all(root_);
+    ASSERT_TRUE(fs::create_directories(root_));
+    out_ = root_ / "out";
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+
+  RunOptions InverseOptions() const {
+    RunOptions options;
+    options.problem = "inverse";
+    options.maneuver = "straight_roll";
+    options.aircraft = kAircraftFile;
+    options.output_dir = out_.string();
+    options.elements = kElements;
+    options.quiet = true;
+    options.plots = false;
+    return options;
+  }
+
+  // Runs, capturing stderr; returns the exit code.
+  int RunCapturingStderr(const RunOptions& options) {
+    ::testing::internal::CaptureStderr();
+    const int code = ifd::Run(options);
+    stderr_ = ::testing::internal::GetCapturedStderr();
+    if (std::getenv("IFD_SHOW_STDERR"))
+      std::fprintf(stdout, "[stderr] %s", stderr_.c_str());
+    return code;
+  }
+
+  // A copy of a4d.yaml with `from` replaced by `to` (which must occur).
+  std::string BrokenAircraft(const std::string& from, const std::string& to) {
+    std::string text = ReadFile(kAircraftFile);
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    const fs::path path = root_ / "broken_a4d.yaml";
+    std::ofstream(path, std::ios::binary) << text;
+    return path.string();
+  }
+
+  void ExpectNoOutput() const {
+    EXPECT_TRUE(ListDir(out_).empty())
+        << "files written: " << ::testing::PrintToString(ListDir(out_));
+  }
+
+  fs::path root_;
+  fs::path out_;
+  std::string stderr_;
+};
+
+TEST_F(RunTest, InverseRunWritesTheFilesOfSection9) {
+  const int code = RunCapturingStderr(InverseOptions());
+  ASSERT_EQ(code, 0) << stderr_;
+  EXPECT_EQ(ListDir(out_), (std::vector<std::string>{
+                               "elements.csv", "nodes.csv", "summary.json",
+                               "trim_elements.csv", "trim_nodes.csv"}));
+
+  for (const char* file : {"nodes.csv", "trim_nodes.csv"}) {
+    SCOPED_TRACE(file);
+    const std::vector<std::string> lines = Lines(ReadFile(out_ / file));
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines[0], kNodesColumns);
+    EXPECT_EQ(static_cast<int>(lines.size()) - 1, kElements + 1);
+    const size_t columns = Split(kNodesColumns).size();
+    for (size_t r = 1; r < lines.size(); ++r) {
+      const std::vector<std::string> fields = Split(lines[r]);
+      ASSERT_EQ(fields.size(), columns) << "row " << r;
+      EXPECT_EQ(std::stoi(fields[0]), static_cast<int>(r)) << "row " << r;
+    }
+    // First and last node times span the period.
+    EXPECT_DOUBLE_EQ(std::stod(Split(lines[1])[1]), 0.0);
+    EXPECT_NEAR(std::stod(Split(lines.back())[1]), 6.0, 1e-12);
+  }
+  for (const char* file : {"elements.csv", "trim_elements.csv"}) {
+    SCOPED_TRACE(file);
+    const std::vector<std::string> lines = Lines(ReadFile(out_ / file));
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines[0], kElementsColumns);
+    EXPECT_EQ(static_cast<int>(lines.size()) - 1, kElements);
+    const size_t columns = Split(kElementsColumns).size();
+    for (size_t r = 1; r < lines.size(); ++r) {
+      const std::vector<std::string> fields = Split(lines[r]);
+      ASSERT_EQ(fields.size(), columns) << "row " << r;
+      // t1 - t0 = T / n.
+      EXPECT_NEAR(std::stod(fields[2]) - std::stod(fields[1]), 6.0 / kElements,
+                  1e-12)
+          << "row " << r;
+    }
+  }
+
+  const std::string summary = ReadFile(out_ / "summary.json");
+  EXPECT_EQ(summary.front(), '{');
+  EXPECT_THAT(summary, HasSubstr("\"converged\": true"));
+  EXPECT_THAT(summary, HasSubstr("\"elements\": 31"));
+  EXPECT_THAT(summary, HasSubstr("\"period_s\": 6"));
+  EXPECT_THAT(summary, HasSubstr("\"maneuver\": \"straight_roll\""));
+  for (const char* key :
+       {"iterations", "final_residual_max_norm", "elements", "period_s",
+        "trim_iterations_mean", "trim_iterations_max", "solve_seconds",
+        "total_seconds", "validation", "history"}) {
+    EXPECT_THAT(summary, HasSubstr("\"" + std::string(key) + "\": ")) << key;
+  }
+  // The reported residual meets the tolerance.
+  const std::string key = "\"final_residual_max_norm\": ";
+  const size_t at = summary.find(key);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LE(std::stod(summary.substr(at + key.size())), 1e-10);
+}
+
+TEST_F(RunTest, UnknownManeuverIsBadInput) {
+  RunOptions options = InverseOptions();
+  options.maneuver = "barrel_roll_of_doom";
+  EXPECT_EQ(RunCapturingStderr(options), 2);
+  EXPECT_THAT(stderr_, HasSubstr("barrel_roll_of_doom"));
+  EXPECT_THAT(stderr_, HasSubstr("straight_roll"));  // lists the known ones
+  ExpectNoOutput();
+}
+
+TEST_F(RunTest, EvenNumberOfElementsIsBadInput) {
+  RunOptions options = InverseOptions();
+  options.elements = 30;
+  EXPECT_EQ(RunCapturingStderr(options), 2);
+  EXPECT_THAT(stderr_, HasSubstr("elements 30"));
+  EXPECT_THAT(stderr_, HasSubstr("odd"));
+  EXPECT_THAT(stderr_, HasSubstr("29"));
+  EXPECT_THAT(stderr_, HasSubstr("31"));
+  ExpectNoOutput();
+}
+
+TEST_F(RunTest, NonPositivePeriodIsBadInput) {
+  RunOptions options = InverseOptions();
+  options.period = -1;
+  EXPECT_EQ(RunCapturingStderr(options), 2);
+  EXPECT_THAT(stderr_, HasSubstr("period"));
+  EXPECT_THAT(stderr_, HasSubstr("-1"));
+  ExpectNoOutput();
+}
+
+TEST_F(RunTest, MalformedAircraftFileIsBadInput) {
+  struct Break {
+    const char* what;
+    const char* from;
+    const char* to;
+    const char* key;  // the message names it
+  };
+  for (const Break& b :
+       {Break{"negative mass", "mass_kg: 7973.26", "mass_kg: -1", "mass_kg"},
+        Break{"missing key", "  Izz: 39589.88\n", "", "Izz"},
+        Break{"misspelt key", "  CLa: 3.50", "  CLalpha: 3.50", "CLalpha"}}) {
+    SCOPED_TRACE(b.what);
+    RunOptions options = InverseOptions();
+    options.aircraft = BrokenAircraft(b.from, b.to);
+    EXPECT_EQ(RunCapturingStderr(options), 2);
+    EXPECT_THAT(stderr_, HasSubstr("broken_a4d.yaml"));
+    EXPECT_THAT(stderr_, HasSubstr(b.key));
+    ExpectNoOutput();
+  }
+  // A file that does not exist.
+  RunOptions options = InverseOptions();
+  options.aircraft = (root_ / "no_such_aircraft.yaml").string();
+  EXPECT_EQ(RunCapturingStderr(options), 2);
+  EXPECT_THAT(stderr_, HasSubstr("no_such_aircraft.yaml"));
+  ExpectNoOutput();
+}
+
+TEST_F(RunTest, UnknownSolverNamesAreBadInput) {
+  {
+    RunOptions options = InverseOptions();
+    options.linear_solver = "sparse_shur";
+    EXPECT_EQ(RunCapturingStderr(options), 2);
+    EXPECT_THAT(stderr_, HasSubstr("sparse_shur"));
+    ExpectNoOutput();
+  }
+  {
+    RunOptions options = InverseOptions();
+    options.trust_region = "newton_raphson";
+    EXPECT_EQ(RunCapturingStderr(options), 2);
+    EXPECT_THAT(stderr_, HasSubstr("newton_raphson"));
+    ExpectNoOutput();
+  }
+}
+
+TEST_F(RunTest, UnknownProblemIsBadInput) {
+  RunOptions options = InverseOptions();
+  options.problem = "reverse";
+  EXPECT_EQ(RunCapturingStderr(options), 2);
+  EXPECT_THAT(stderr_, HasSubstr("reverse"));
+  ExpectNoOutput();
+}
+
+TEST_F(RunTest, SolveThatDoesNotConvergeExitsWithOneAndWritesNothing) {
+  RunOptions options = InverseOptions();
+  options.max_iterations = 1;
+  options.tolerance = 1e-14;
+  EXPECT_EQ(RunCapturingStderr(options), 1);
+  EXPECT_THAT(stderr_, HasSubstr("did not converge"));
+  EXPECT_THAT(stderr_, HasSubstr("straight_roll"));
+  EXPECT_FALSE(fs::exists(out_)) << ::testing::PrintToString(ListDir(out_));
+}
+
+}  // namespace
+}  // namespace ifd
