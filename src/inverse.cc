@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "Eigen/Geometry"
 #include "ceres/manifold.h"
@@ -380,7 +381,9 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   solver_options.trust_region_strategy_type = options.trust_region;
   solver_options.linear_solver_type = options.linear_solver;
   solver_options.sparse_linear_algebra_library_type = options.sparse_library;
-  solver_options.num_threads = options.threads;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  solver_options.num_threads =
+      options.threads > 0 ? options.threads : std::max(1, std::min(2, cores));
   solver_options.linear_solver_ordering = periodic->MakeOrdering();
   ResidualMaxNormMonitor monitor(problem, options.tolerance,
                                  options.print_iterations);

@@ -52,7 +52,10 @@ struct InverseOptions {
   ceres::TrustRegionStrategyType trust_region = ceres::LEVENBERG_MARQUARDT;
   ceres::LinearSolverType linear_solver = ceres::SPARSE_SCHUR;
   ceres::SparseLinearAlgebraLibraryType sparse_library = ceres::SUITE_SPARSE;
-  int threads = 1;
+  // Threads for the Jacobian and the Schur elimination; 0: automatic, two
+  // (or the one core there is): the measured best at every n on the 2-core
+  // reference machine (README, Performance).
+  int threads = 0;
   bool print_iterations = true;
   TrimOptions trim;
   // Mesh sequencing: above this many elements the Newton start is the

@@ -210,8 +210,8 @@ int RunInverse(const RunOptions& options) {
                           &inverse_options.sparse_library, &error)) {
     return Fail(kExitBadInput, error);
   }
-  if (options.threads < 1) {
-    return Fail(kExitBadInput, "--threads must be at least 1");
+  if (options.threads < 0) {
+    return Fail(kExitBadInput, "--threads must be 0 (automatic) or more");
   }
   AircraftData aircraft;
   std::unique_ptr<AircraftModel> model;

@@ -12,7 +12,7 @@
 //   iterations            Newton iterations on the final grid
 //   jacobian_s_per_iter   Ceres Jacobian evaluation time / evaluations
 //   linear_s_per_iter     Ceres linear solver time / linear solves
-//   us_per_element_iter   (Jacobian + linear solver time) / iterations / n
+//   us_per_element_iter   (one Jacobian evaluation + one linear solve) / n
 //   total_s               trims + sequencing + solve
 //   peak_rss_mb           the process's peak resident set so far; run one
 //                         case per process (tools/benchmark_table.py does)
@@ -42,14 +42,14 @@ struct Config {
   ceres::LinearSolverType linear_solver;
   ceres::SparseLinearAlgebraLibraryType library;
   ceres::TrustRegionStrategyType trust_region;
-  int threads;
+  int threads;           // 0: the InverseOptions default (automatic)
   int sequencing_above;  // -1: the InverseOptions default
   int max_n;             // skip larger grids (dense solvers)
 };
 
 const Config kConfigs[] = {
     {"default", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
+     ceres::LEVENBERG_MARQUARDT, 0, -1, 1 << 30},
     {"sparse_schur_eigen", ceres::SPARSE_SCHUR, ceres::EIGEN_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
     {"sparse_schur_cxsparse", ceres::SPARSE_SCHUR, ceres::CX_SPARSE,
@@ -63,11 +63,13 @@ const Config kConfigs[] = {
     {"iterative_schur", ceres::ITERATIVE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
     {"dense_schur", ceres::DENSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1001},
-    {"dense_qr", ceres::DENSE_QR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 101},
+    {"dense_qr", ceres::DENSE_QR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 61},
     {"dogleg", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE, ceres::DOGLEG, 1, -1,
      1 << 30},
+    {"threads1", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
     {"threads2", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 2, -1, 1 << 30},
     {"no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
@@ -109,20 +111,21 @@ void BM_StraightRoll(benchmark::State& state, const Config& config) {
   options.linear_solver = config.linear_solver;
   options.sparse_library = config.library;
   options.trust_region = config.trust_region;
-  options.threads = config.threads;
+  if (config.threads > 0) options.threads = config.threads;
   if (config.sequencing_above >= 0) {
     options.sequencing_above = config.sequencing_above;
   }
   InverseSolution solution;
   for (auto _ : state) {
     std::string error;
-    CHECK(SolveInverse(model, *maneuver, n, options, &solution, &error))
-        << error;
+    if (!SolveInverse(model, *maneuver, n, options, &solution, &error)) {
+      state.SkipWithError(error.c_str());
+      return;
+    }
     state.SetIterationTime(solution.tentative_seconds +
                            solution.sequencing_seconds +
                            solution.solve_seconds);
   }
-  const double iterations = std::max(solution.iterations, 1);
   const double jac =
       solution.jacobian_seconds / std::max(solution.jacobian_evaluations, 1);
   const double lin =
@@ -137,9 +140,8 @@ void BM_StraightRoll(benchmark::State& state, const Config& config) {
   state.counters["iterations"] = solution.iterations;
   state.counters["jacobian_s_per_iter"] = jac;
   state.counters["linear_s_per_iter"] = lin;
-  state.counters["us_per_element_iter"] =
-      1e6 * (solution.jacobian_seconds + solution.linear_solver_seconds) /
-      iterations / n;
+  // One Newton iteration = one Jacobian evaluation + one linear solve.
+  state.counters["us_per_element_iter"] = 1e6 * (jac + lin) / n;
   state.counters["peak_rss_mb"] = PeakRssMb();
   state.counters["converged"] = solution.converged ? 1 : 0;
 }

@@ -19,29 +19,57 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BINARY = os.path.join(ROOT, "build", "bin", "ifd_benchmark")
 
 SCALING = [61, 101, 1001, 10001, 100001]
-COMPARISON_GRIDS = [101, 1001, 10001]
+COMPARISON_GRIDS = [61, 1001, 10001]
 COMPARISONS = [
-    "default", "threads2", "dogleg", "no_sequencing", "sequencing_above_100",
+    "default", "threads1", "threads2", "dogleg", "no_sequencing", "sequencing_above_100",
     "sparse_schur_eigen", "sparse_schur_cxsparse",
     "normal_cholesky_suitesparse", "normal_cholesky_eigen",
     "normal_cholesky_cxsparse", "iterative_schur", "dense_schur", "dense_qr",
 ]
 
 
-def run_case(config, n):
+def run_case(config, n, extra=()):
     pattern = "^StraightRoll/%s/%d/" % (config, n)
     out = subprocess.run(
-        [BINARY, "--benchmark_filter=" + pattern, "--benchmark_format=json"],
-        capture_output=True, text=True)
+        [BINARY, "--benchmark_filter=" + pattern, "--benchmark_format=json"] +
+        list(extra), capture_output=True, text=True)
     if out.returncode != 0:
-        return {"error": out.stderr.strip().splitlines()[-1:]}
+        return {"error": ["exit %d" % out.returncode]}
     data = json.loads(out.stdout)
+    runs = []
     for b in data["benchmarks"]:
         if b.get("error_occurred"):
-            return {"error": b.get("error_message", "error")}
+            return {"error": [b.get("error_message", "error")[:60]]}
         if b.get("aggregate_name") == "median":
             return b
-    return {"error": "no median"}
+        if b.get("run_type") == "iteration":
+            runs.append(b)
+    if runs:  # a single repetition has no aggregates
+        return runs[0]
+    return {"error": ["no result"]}
+
+
+def run_pair(config, n):
+    """The configuration and the default in one process, interleaved."""
+    if config == "default":
+        r = run_case("default", n)
+        return r, r
+    pattern = "^StraightRoll/(default|%s)/%d/" % (config, n)
+    out = subprocess.run(
+        [BINARY, "--benchmark_filter=" + pattern, "--benchmark_format=json",
+         "--benchmark_enable_random_interleaving=true"],
+        capture_output=True, text=True)
+    if out.returncode != 0:
+        return {"error": ["exit %d" % out.returncode]}, {}
+    found = {}
+    for b in json.loads(out.stdout)["benchmarks"]:
+        name = b["name"].split("/")[1]
+        if b.get("error_occurred"):
+            found[name] = {"error": [b.get("error_message", "error")[:60]]}
+        elif b.get("aggregate_name") == "median":
+            found[name] = b
+    return (found.get(config, {"error": ["no result"]}),
+            found.get("default", {"error": ["no result"]}))
 
 
 def machine():
@@ -78,37 +106,44 @@ def main():
              " --quick" if args.quick else ""))
     print("| n | trims [s] | tentative [s] | coarse levels [s] | periodic "
           "solve [s] | total [s] | Newton iterations | Jacobian / iter [s] | "
-          "linear solve / iter [s] | us / element / iter | peak RSS [MB] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "linear solve / iter [s] | us / element / iter | same, 1 thread | "
+          "peak RSS [MB] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for n in scaling:
         r = run_case("default", n)
         results["default/%d" % n] = r
-        if "error" in r:
-            print("| %d | error: %s |" % (n, r["error"]))
+        one = run_case("threads1", n)
+        results["threads1/%d" % n] = one
+        if "error" in r or "error" in one:
+            print("| %d | error: %s |" % (n, r.get("error", one.get("error"))))
             continue
-        print("| %d | %s | %s | %s | %s | %s | %d | %s | %s | %.1f | %.0f |" % (
+        print("| %d | %s | %s | %s | %s | %s | %d | %s | %s | %.1f | %.1f | %.0f |" % (
             n, fmt(r["trim_s"]), fmt(r["tentative_s"]), fmt(r["sequencing_s"]),
             fmt(r["solve_s"]), fmt(r["total_s"]), r["iterations"],
             fmt(r["jacobian_s_per_iter"]), fmt(r["linear_s_per_iter"]),
-            r["us_per_element_iter"], r["peak_rss_mb"]))
+            r["us_per_element_iter"], one["us_per_element_iter"],
+            r["peak_rss_mb"]))
     base = {n: results.get("default/%d" % n) for n in scaling}
     if 1001 in base and 100001 in base and "error" not in base[100001]:
-        print("\nus/element/iter at 100001 over 1001: %.2f" % (
-            base[100001]["us_per_element_iter"] /
-            base[1001]["us_per_element_iter"]))
-    print("\nSolver comparison: total time [s] (ratio to the default, run in "
-          "the same session), Newton iterations.\n")
+        one = lambda n: results["threads1/%d" % n]["us_per_element_iter"]
+        print("\nus/element/iter at 100001 over 1001: %.2f (2 threads), "
+              "%.2f (1 thread)" % (
+                  base[100001]["us_per_element_iter"] /
+                  base[1001]["us_per_element_iter"],
+                  one(100001) / one(1001)))
+    print("\nSolver comparison: total time [s], its ratio to the default "
+          "configuration measured in the same process (the two interleaved "
+          "at random, medians of 5 runs, 3 at n = 10001), Newton "
+          "iterations.\n")
     grids = [n for n in COMPARISON_GRIDS if not (args.quick and n > 1001)]
     print("| configuration | " + " | ".join("n = %d" % n for n in grids) + " |")
     print("|---|" + "---|" * len(grids))
     for config in COMPARISONS:
         cells = []
         for n in grids:
-            key = "%s/%d" % (config, n)
-            r = results.get(key) or run_case(config, n)
-            results[key] = r
-            b = results.get("default/%d" % n) or run_case("default", n)
-            results["default/%d" % n] = b
+            r, b = run_pair(config, n)
+            results["%s/%d" % (config, n)] = r
+            results["pair-default-for-%s/%d" % (config, n)] = b
             if "error" in r:
                 cells.append("n/a (%s)" % " ".join(r["error"])[:40])
             elif not r["converged"]:

@@ -27,7 +27,9 @@ DEFINE_string(linear_solver, "sparse_schur",
               "dense_schur | dense_qr | dense_normal_cholesky");
 DEFINE_string(sparse_library, "suite_sparse",
               "suite_sparse | eigen_sparse | cx_sparse");
-DEFINE_int32(threads, 1, "threads for Jacobian evaluation and Schur");
+DEFINE_int32(threads, 0,
+             "threads for Jacobian evaluation and Schur elimination; 0: "
+             "automatic (2, or 1 on a single core)");
 DEFINE_int32(sequencing_above, 1001,
              "start from a solved coarser grid (mesh sequencing) above this "
              "many elements; 0: always start from the trims");

@@ -87,11 +87,13 @@ int main(int argc, char** argv) {
   auto model = ifd::MakeLinearAircraftModel(aircraft);
   auto maneuver = info->make(aircraft, info->default_period);
 
-  std::printf("Continuous 6-DOF flight of the computed controls vs the "
-              "inverse solution (%s):\n\n",
-              FLAGS_maneuver.c_str());
-  std::printf("| n | dt [s] | max position dev. [m] | ratio | max attitude "
-              "dev. [deg] | ratio | direct-problem dev. [m] |\n");
+  std::printf(
+      "Continuous 6-DOF flight of the computed controls vs the "
+      "inverse solution (%s):\n\n",
+      FLAGS_maneuver.c_str());
+  std::printf(
+      "| n | dt [s] | max position dev. [m] | ratio | max attitude "
+      "dev. [deg] | ratio | direct-problem dev. [m] |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   double previous_x = 0, previous_a = 0;
   for (int n : ParseList(FLAGS_grids)) {
@@ -116,10 +118,12 @@ int main(int argc, char** argv) {
     previous_a = da;
   }
 
-  std::printf("\nControl histories at n against 2n+1 (max over the "
-              "maneuver, fine history interpolated at coarse mid-times):\n\n");
-  std::printf("| n -> 2n+1 | aileron [deg] | elevator [deg] | rudder [deg] | "
-              "throttle [-] |\n|---|---|---|---|---|\n");
+  std::printf(
+      "\nControl histories at n against 2n+1 (max over the "
+      "maneuver, fine history interpolated at coarse mid-times):\n\n");
+  std::printf(
+      "| n -> 2n+1 | aileron [deg] | elevator [deg] | rudder [deg] | "
+      "throttle [-] |\n|---|---|---|---|---|\n");
   std::vector<int> chain = ParseList(FLAGS_chain);
   std::unique_ptr<ifd::InverseSolution> coarse;
   for (int n : chain) {
@@ -131,9 +135,9 @@ int main(int argc, char** argv) {
       for (int i = 0; i < c.num_elements(); ++i) {
         const double tm = 0.5 * (c.t[i] + c.t[i + 1]);
         for (int k = 0; k < 4; ++k) {
-          diff[k] = std::max(diff[k], std::abs(c.controls(i)[k] -
-                                               ControlAt(fine->trajectory, k,
-                                                         tm)));
+          diff[k] = std::max(
+              diff[k],
+              std::abs(c.controls(i)[k] - ControlAt(fine->trajectory, k, tm)));
         }
       }
       std::printf("| %d -> %d | %.3e | %.3e | %.3e | %.3e |\n",
