@@ -383,27 +383,41 @@ int RunDirect(const RunOptions& options) {
   if (!ReadControls(options.controls, &t, &controls, &error)) {
     return Fail(kExitBadInput, "--controls: " + error);
   }
-  std::string initial_path = options.initial_state;
-  if (initial_path.empty()) {
-    initial_path =
-        (std::filesystem::path(options.controls).parent_path() / "nodes.csv")
-            .string();
-    if (!std::filesystem::exists(initial_path)) {
-      return Fail(kExitBadInput,
-                  "missing initial state: no --initial_state=FILE and no "
-                  "nodes.csv next to the controls (" +
-                      initial_path + ")");
-    }
-  }
   NodeState initial;
-  double t0 = 0;
-  if (!ReadInitialNode(initial_path, model->body(), &initial, &t0, &error)) {
-    return Fail(kExitBadInput, "initial state: " + error);
-  }
-  if (std::abs(t0 - t[0]) > 1e-9 * (1 + std::abs(t0))) {
-    return Fail(kExitBadInput, "initial state at t = " + std::to_string(t0) +
-                                   " s but the controls start at t0 = " +
-                                   std::to_string(t[0]) + " s");
+  if (options.initial_state == "level_trim") {
+    // The trimmed wings-level flight at the aircraft's (or --speed) speed.
+    const double speed = options.speed > 0 ? options.speed : aircraft.airspeed;
+    const SteadyCondition level = LevelFlight(speed, 0.0);
+    TrimResult trim;
+    DefaultTrimGuess(level, &trim.q, &trim.delta);
+    if (!SolveTrim(*model, level, TrimOptions(), &trim, &error)) {
+      return Fail(kExitFailure, "--initial_state=level_trim: " + error);
+    }
+    initial = MakeNodeState(model->body(), trim.q, Eigen::Vector3d::Zero(),
+                            trim.v_b, trim.omega_b);
+  } else {
+    std::string initial_path = options.initial_state;
+    if (initial_path.empty()) {
+      initial_path =
+          (std::filesystem::path(options.controls).parent_path() / "nodes.csv")
+              .string();
+      if (!std::filesystem::exists(initial_path)) {
+        return Fail(kExitBadInput,
+                    "missing initial state: no --initial_state (a nodes.csv "
+                    "file or level_trim) and no nodes.csv next to the "
+                    "controls (" +
+                        initial_path + ")");
+      }
+    }
+    double t0 = 0;
+    if (!ReadInitialNode(initial_path, model->body(), &initial, &t0, &error)) {
+      return Fail(kExitBadInput, "initial state: " + error);
+    }
+    if (std::abs(t0 - t[0]) > 1e-9 * (1 + std::abs(t0))) {
+      return Fail(kExitBadInput, "initial state at t = " + std::to_string(t0) +
+                                     " s but the controls start at t0 = " +
+                                     std::to_string(t[0]) + " s");
+    }
   }
   Trajectory trajectory;
   DirectReport report;

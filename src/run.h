@@ -34,8 +34,10 @@ struct RunOptions {
   double roll_rate_deg_s = 0;  // steady_roll
   double roll_deg = 0;         // steady_roll: roll angle at the instant
   // Direct:
-  std::string controls;       // elements.csv-style file
-  std::string initial_state;  // nodes.csv-style file; default: next to it
+  std::string controls;  // elements.csv-style file
+  // nodes.csv-style file (first row), or "level_trim" (the trimmed level
+  // flight at --speed); default: the nodes.csv next to the controls.
+  std::string initial_state;
 };
 
 // Returns the process exit code: 0 on success; 1 on a solve that fails or

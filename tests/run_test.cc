@@ -15,7 +15,10 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "src/aircraft.h"
+#include "src/aircraft_model.h"
 #include "src/notation.h"
+#include "src/trim.h"
 
 namespace ifd {
 namespace {
@@ -277,6 +280,48 @@ TEST_F(RunTest, SolveThatDoesNotConvergeExitsWithOneAndWritesNothing) {
   EXPECT_THAT(stderr_, HasSubstr("did not converge"));
   EXPECT_THAT(stderr_, HasSubstr("straight_roll"));
   EXPECT_FALSE(fs::exists(out_)) << ::testing::PrintToString(ListDir(out_));
+}
+
+// --initial_state=level_trim with the level-trim controls: the direct
+// problem must fly the straight line x = V t at constant altitude (closed
+// form), the controls being those of the trim found independently here.
+TEST_F(RunTest, DirectFromLevelTrimFliesStraightAndLevel) {
+  AircraftData aircraft;
+  std::string error;
+  ASSERT_TRUE(LoadAircraft(kAircraftFile, &aircraft, &error)) << error;
+  auto model = MakeLinearAircraftModel(aircraft);
+  const SteadyCondition level = LevelFlight(aircraft.airspeed, 0.0);
+  TrimResult trim;
+  DefaultTrimGuess(level, &trim.q, &trim.delta);
+  TrimOptions trim_options;
+  trim_options.tolerance = 1e-13;
+  ASSERT_TRUE(SolveTrim(*model, level, trim_options, &trim, &error)) << error;
+  const fs::path controls = root_ / "controls.csv";
+  {
+    std::ofstream file(controls);
+    file << "element,t0,t1,aileron,elevator,rudder,throttle\n";
+    file.precision(17);
+    for (int i = 0; i < 20; ++i) {
+      file << i + 1 << "," << 0.25 * i << "," << 0.25 * (i + 1) << ","
+           << trim.delta[0] << "," << trim.delta[1] << "," << trim.delta[2]
+           << "," << trim.delta[3] << "\n";
+    }
+  }
+  RunOptions options;
+  options.problem = "direct";
+  options.aircraft = kAircraftFile;
+  options.controls = controls.string();
+  options.initial_state = "level_trim";
+  options.output_dir = out_.string();
+  options.quiet = true;
+  ASSERT_EQ(RunCapturingStderr(options), 0) << stderr_;
+  const std::vector<std::string> lines = Lines(ReadFile(out_ / "nodes.csv"));
+  ASSERT_EQ(lines.size(), 22u);  // header + 21 nodes
+  const std::vector<std::string> last = Split(lines.back());
+  EXPECT_NEAR(std::stod(last[1]), 5.0, 1e-12);                     // t
+  EXPECT_NEAR(std::stod(last[2]), aircraft.airspeed * 5.0, 1e-6);  // x
+  EXPECT_NEAR(std::stod(last[3]), 0.0, 1e-6);                      // y
+  EXPECT_NEAR(std::stod(last[4]), 0.0, 1e-6);                      // z
 }
 
 }  // namespace

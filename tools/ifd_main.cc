@@ -48,7 +48,8 @@ DEFINE_double(roll_deg, 0, "trim steady_roll: roll angle now [deg]");
 DEFINE_string(controls, "", "direct: control file with elements.csv columns");
 DEFINE_string(initial_state, "",
               "direct: nodes.csv-style file whose first row is the initial "
-              "state (default: nodes.csv next to --controls)");
+              "state, or level_trim (trimmed level flight at --speed); "
+              "default: nodes.csv next to --controls");
 
 int main(int argc, char** argv) {
   gflags::SetUsageMessage(
