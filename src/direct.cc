@@ -139,13 +139,9 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
     problem.SetParameterBlockConstant(node.x.data());
     problem.SetParameterBlockConstant(node.pb.data());
 
-    ceres::Solver::Options solver_options;
-    SetNewtonOptions(options.max_iterations, &solver_options);
-    solver_options.linear_solver_type = ceres::DENSE_QR;
     ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
-    solver_options.callbacks.push_back(&monitor);
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver_options, &problem, &summary);
+    const std::string ceres_message =
+        SolveSmallProblem(options.max_iterations, &problem, &monitor);
     if (!monitor.converged()) {
       std::ostringstream message;
       message << "direct problem: element " << (i + 1) << " of " << n
@@ -153,7 +149,7 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
               << " s) did not converge: scaled residual max-norm "
               << monitor.last_max_norm() << " > tolerance " << options.tolerance
               << " after " << monitor.iterations() << " iterations ("
-              << summary.message << ")";
+              << ceres_message << ")";
       *error = message.str();
       return false;
     }

@@ -40,6 +40,24 @@ void MakeQuaternionsContinuous(Trajectory* trajectory) {
   }
 }
 
+// omega_i from the attitudes by the log map, (d) exactly, and h_i from
+// (e): 1/2 (alpha_i^T + alpha_{i+1}^T) h = J_bar alpha_i^T omega.
+void FillRotationFromAttitudes(const Eigen::Vector4d& q_i,
+                               const Eigen::Vector4d& q_next, double dt,
+                               const Eigen::Matrix3d& inertia,
+                               ElementVector* element) {
+  Eigen::Vector4d dq;
+  const Eigen::Vector4d q_i_conj = Conjugate(q_i);
+  ComposeQuaternions(q_next.data(), q_i_conj.data(), dq.data());
+  const Eigen::Vector3d omega = LogQuaternion(dq) / dt;
+  const Eigen::Matrix3d a_i = QuaternionToMatrix(q_i.data());
+  const Eigen::Matrix3d a_n = QuaternionToMatrix(q_next.data());
+  const Eigen::Matrix3d mean_t = 0.5 * (a_i.transpose() + a_n.transpose());
+  element->segment<3>(ElementLayout::kOmega) = omega;
+  element->segment<3>(ElementLayout::kH) =
+      mean_t.partialPivLu().solve(inertia * (a_i.transpose() * omega));
+}
+
 }  // namespace
 
 bool CheckPeriodicGrid(int n, double period, std::string* error) {
@@ -134,18 +152,9 @@ bool BuildTentativeSolution(const AircraftModel& model,
         path_prescribed
             ? Eigen::Vector3d((traj.nodes[i + 1].x - traj.nodes[i].x) / dt)
             : maneuver.ReferenceVelocity(0.5 * (t[i] + t[i + 1]));
-    Eigen::Vector4d dq;
-    const Eigen::Vector4d q_i_conj = Conjugate(traj.nodes[i].q);
-    ComposeQuaternions(traj.nodes[i + 1].q.data(), q_i_conj.data(), dq.data());
-    const Eigen::Vector3d omega = LogQuaternion(dq) / dt;
-    const Eigen::Matrix3d a_i = QuaternionToMatrix(traj.nodes[i].q.data());
-    const Eigen::Matrix3d a_n = QuaternionToMatrix(traj.nodes[i + 1].q.data());
-    const Eigen::Matrix3d mean_t = 0.5 * (a_i.transpose() + a_n.transpose());
-    const Eigen::Vector3d h =
-        mean_t.partialPivLu().solve(body.inertia * (a_i.transpose() * omega));
     e.segment<3>(ElementLayout::kVelocity) = v;
-    e.segment<3>(ElementLayout::kOmega) = omega;
-    e.segment<3>(ElementLayout::kH) = h;
+    FillRotationFromAttitudes(traj.nodes[i].q, traj.nodes[i + 1].q, dt,
+                              body.inertia, &e);
     e.segment<4>(ElementLayout::kDelta) =
         0.5 * (tentative->trims[i].delta + tentative->trims[(i + 1) % n].delta);
   }
@@ -317,18 +326,8 @@ Trajectory InterpolatePeriodic(const Trajectory& coarse,
     const double s = (tm - m0) / (m1 - m0);
     ElementVector& e = fine.elements[i];
     e = (1 - s) * coarse.elements[e0] + s * coarse.elements[e1];
-    // omega from the attitudes (d), h from (e).
-    const double dt = t[i + 1] - t[i];
-    Eigen::Vector4d dq;
-    const Eigen::Vector4d q_i_conj = Conjugate(fine.nodes[i].q);
-    ComposeQuaternions(fine.nodes[i + 1].q.data(), q_i_conj.data(), dq.data());
-    const Eigen::Vector3d omega = LogQuaternion(dq) / dt;
-    const Eigen::Matrix3d a_i = QuaternionToMatrix(fine.nodes[i].q.data());
-    const Eigen::Matrix3d a_n = QuaternionToMatrix(fine.nodes[i + 1].q.data());
-    const Eigen::Matrix3d mean_t = 0.5 * (a_i.transpose() + a_n.transpose());
-    e.segment<3>(ElementLayout::kOmega) = omega;
-    e.segment<3>(ElementLayout::kH) =
-        mean_t.partialPivLu().solve(inertia * (a_i.transpose() * omega));
+    FillRotationFromAttitudes(fine.nodes[i].q, fine.nodes[i + 1].q,
+                              t[i + 1] - t[i], inertia, &e);
   }
   return fine;
 }

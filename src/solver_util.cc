@@ -94,6 +94,17 @@ void SetNewtonOptions(int max_iterations, ceres::Solver::Options* options) {
   options->logging_type = ceres::SILENT;
 }
 
+std::string SolveSmallProblem(int max_iterations, ceres::Problem* problem,
+                              ResidualMaxNormMonitor* monitor) {
+  ceres::Solver::Options options;
+  SetNewtonOptions(max_iterations, &options);
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.callbacks.push_back(monitor);
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, problem, &summary);
+  return summary.message;
+}
+
 bool ParseTrustRegion(const std::string& name,
                       ceres::TrustRegionStrategyType* type,
                       std::string* error) {

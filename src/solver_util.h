@@ -59,6 +59,12 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
 // a floor on the LM/dogleg diagonal below every column norm (see the .cc).
 void SetNewtonOptions(int max_iterations, ceres::Solver::Options* options);
 
+// Solves a small square problem (a trim, one direct element) by Newton with
+// dense QR until *monitor (built on *problem) sees its tolerance. Returns
+// the Ceres summary message.
+std::string SolveSmallProblem(int max_iterations, ceres::Problem* problem,
+                              ResidualMaxNormMonitor* monitor);
+
 // Parses the names used on the command line ("levenberg_marquardt",
 // "dogleg"; "sparse_schur", "sparse_normal_cholesky", "iterative_schur",
 // "dense_schur", "dense_qr", "dense_normal_cholesky"; "suite_sparse",

@@ -36,13 +36,9 @@ bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
   problem.AddResidualBlock(condition.make_piloting(model.scales()), nullptr,
                            result->q.data());
 
-  ceres::Solver::Options solver_options;
-  SetNewtonOptions(options.max_iterations, &solver_options);
-  solver_options.linear_solver_type = ceres::DENSE_QR;
   ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
-  solver_options.callbacks.push_back(&monitor);
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &problem, &summary);
+  const std::string ceres_message =
+      SolveSmallProblem(options.max_iterations, &problem, &monitor);
 
   result->q.normalize();
   result->iterations = monitor.iterations();
@@ -67,7 +63,7 @@ bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
     message << "trim not found for " << condition.description
             << ": scaled residual max-norm " << result->residual_max_norm
             << " > tolerance " << options.tolerance << " after "
-            << result->iterations << " iterations (" << summary.message << ")";
+            << result->iterations << " iterations (" << ceres_message << ")";
     *error = message.str();
     return false;
   }

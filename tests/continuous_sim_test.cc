@@ -18,37 +18,15 @@
 #include "src/linear_aero_law.h"
 #include "src/notation.h"
 #include "src/rotation.h"
+#include "tests/test_util.h"
 
 namespace ifd {
 namespace {
 
 using ::testing::HasSubstr;
 
-// A-4D of ../shared/aircraft/A4D.md, built in code (the YAML loader is a
-// separate unit).
-AircraftData A4dData() {
-  AircraftData a;
-  a.name = "A-4D";
-  a.mass = 7973.26;
-  const double ixx = 10968.57, iyy = 35115.68, izz = 39589.88, ixz = 1762.56;
-  a.inertia << ixx, 0, -ixz, 0, iyy, 0, -ixz, 0, izz;
-  a.wing_area = 24.15479;
-  a.span = 8.382;
-  a.chord = 3.29184;
-  a.max_thrust = 34251.3;
-  a.altitude = 4572;
-  a.airspeed = 193.2432;
-  a.density = 0.770816;
-  LinearAeroCoefficients& c = a.coefficients;
-  c.CL0 = 0.008, c.CLa = 3.50, c.CLde = 0.377;
-  c.CD0 = 0.0185, c.K = 0.150;
-  c.CYb = -0.984, c.CYda = -0.023, c.CYdr = 0.174;
-  c.Clb = -0.147, c.Clp = -0.271, c.Clr = 0.149, c.Clda = 0.0795,
-  c.Cldr = 0.0392;
-  c.Cm0 = 0.014, c.Cma = -0.399, c.Cmq = -3.71, c.Cmad = -1.10, c.Cmde = -0.534;
-  c.Cnb = 0.253, c.Cnp = 0.028, c.Cnr = -0.348, c.Cnda = 0.0107, c.Cndr = -0.11;
-  return a;
-}
+// A-4D of ../shared/aircraft/A4D.md, built in code (tests/test_util.h).
+AircraftData A4dData() { return test::A4DAircraftData(); }
 
 // Level trim of A4D.md (gamma = 0): alpha = theta, controls (0, de, 0, dT).
 struct LevelTrim {
