@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "ceres/manifold.h"
+#include "ceres/ordered_groups.h"
 #include "ceres/problem.h"
 #include "ceres/solver.h"
 #include "residuals/angular_momentum_residual.h"
@@ -59,6 +61,90 @@ void Predict(const AircraftModel& model, double dt, const NodeState& node,
   }
 }
 
+// Adds the element equations (a)-(e) of element i to `problem`.
+void AddElementEquations(const AircraftModel& model, double dt,
+                         ElementVector* element, NodeState* node,
+                         NodeState* next, ceres::Problem* problem) {
+  problem->AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
+                            element->data(), node->q.data(), node->pb.data(),
+                            next->pb.data());
+  problem->AddResidualBlock(
+      PositionKinematicsResidual::Create(dt, model.scales()), nullptr,
+      element->data(), node->x.data(), next->x.data());
+  problem->AddResidualBlock(
+      RotationKinematicsResidual::Create(dt, model.scales()), nullptr,
+      element->data(), node->q.data(), next->q.data());
+  problem->AddResidualBlock(
+      AngularMomentumResidual::Create(model.body().inertia, model.scales()),
+      nullptr, element->data(), node->q.data(), next->q.data());
+}
+
+// The assembled direct problem: all elements at once from the chained
+// explicit prediction, node 0 held.
+bool SolveAssembled(const AircraftModel& model, const DirectOptions& options,
+                    const std::vector<int>& control_indices,
+                    Trajectory* trajectory, DirectReport* report,
+                    std::chrono::steady_clock::time_point start,
+                    std::string* error) {
+  const int n = trajectory->num_elements();
+  std::vector<NodeState>& nodes = trajectory->nodes;
+  for (int i = 0; i < n; ++i) {
+    Predict(model, trajectory->dt(i), nodes[i], &trajectory->elements[i],
+            &nodes[i + 1]);
+  }
+  ceres::Problem problem;
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  ceres::Manifold* quaternion_manifold = new ceres::QuaternionManifold;
+  for (int i = 0; i < n; ++i) {
+    double* e = trajectory->elements[i].data();
+    problem.AddParameterBlock(
+        e, ElementLayout::kSize,
+        new ceres::SubsetManifold(ElementLayout::kSize, control_indices));
+    ordering->AddElementToGroup(e, 0);
+  }
+  for (int j = 0; j <= n; ++j) {
+    problem.AddParameterBlock(nodes[j].q.data(), 4, quaternion_manifold);
+    problem.AddParameterBlock(nodes[j].x.data(), 3);
+    problem.AddParameterBlock(nodes[j].pb.data(), MomentumLayout::kSize);
+    ordering->AddElementToGroup(nodes[j].q.data(), 1);
+    ordering->AddElementToGroup(nodes[j].x.data(), 1);
+    ordering->AddElementToGroup(nodes[j].pb.data(), 1);
+  }
+  for (int i = 0; i < n; ++i) {
+    AddElementEquations(model, trajectory->dt(i), &trajectory->elements[i],
+                        &nodes[i], &nodes[i + 1], &problem);
+  }
+  problem.SetParameterBlockConstant(nodes[0].q.data());
+  problem.SetParameterBlockConstant(nodes[0].x.data());
+  problem.SetParameterBlockConstant(nodes[0].pb.data());
+  ceres::Solver::Options solver_options;
+  SetNewtonOptions(options.max_iterations, &solver_options);
+  solver_options.linear_solver_type = ceres::SPARSE_SCHUR;
+  solver_options.linear_solver_ordering = ordering;
+  ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
+  solver_options.callbacks.push_back(&monitor);
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+  if (!monitor.converged()) {
+    std::ostringstream message;
+    message << "direct problem (assembled, " << n
+            << " elements) did not converge: scaled residual max-norm "
+            << monitor.last_max_norm() << " > tolerance " << options.tolerance
+            << " after " << monitor.iterations() << " iterations ("
+            << summary.message << ")";
+    *error = message.str();
+    return false;
+  }
+  for (NodeState& node : nodes) node.q.normalize();
+  report->total_iterations = monitor.iterations();
+  report->max_iterations = monitor.iterations();
+  report->max_residual_norm = monitor.last_max_norm();
+  report->seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  return true;
+}
+
 }  // namespace
 
 bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
@@ -107,13 +193,20 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
   for (int k = 0; k < kNumControls; ++k) {
     control_indices.push_back(ElementLayout::kDelta + k);
   }
+  for (int i = 0; i < n; ++i) {
+    trajectory->elements[i].segment<kNumControls>(ElementLayout::kDelta) =
+        controls[i];
+  }
+  if (options.assembled) {
+    return SolveAssembled(model, options, control_indices, trajectory, report,
+                          start, error);
+  }
 
   for (int i = 0; i < n; ++i) {
     const double dt = t[i + 1] - t[i];
     NodeState& node = trajectory->nodes[i];
     NodeState& next = trajectory->nodes[i + 1];
     ElementVector& element = trajectory->elements[i];
-    element.segment<kNumControls>(ElementLayout::kDelta) = controls[i];
     Predict(model, dt, node, &element, &next);
 
     ceres::Problem::Options problem_options;
@@ -123,18 +216,7 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
         new ceres::SubsetManifold(ElementLayout::kSize, control_indices));
     problem.AddParameterBlock(node.q.data(), 4, new ceres::QuaternionManifold);
     problem.AddParameterBlock(next.q.data(), 4, new ceres::QuaternionManifold);
-    problem.AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
-                             element.data(), node.q.data(), node.pb.data(),
-                             next.pb.data());
-    problem.AddResidualBlock(
-        PositionKinematicsResidual::Create(dt, model.scales()), nullptr,
-        element.data(), node.x.data(), next.x.data());
-    problem.AddResidualBlock(
-        RotationKinematicsResidual::Create(dt, model.scales()), nullptr,
-        element.data(), node.q.data(), next.q.data());
-    problem.AddResidualBlock(
-        AngularMomentumResidual::Create(model.body().inertia, model.scales()),
-        nullptr, element.data(), node.q.data(), next.q.data());
+    AddElementEquations(model, dt, &element, &node, &next, &problem);
     problem.SetParameterBlockConstant(node.q.data());
     problem.SetParameterBlockConstant(node.x.data());
     problem.SetParameterBlockConstant(node.pb.data());

@@ -18,7 +18,13 @@ namespace ifd {
 
 struct DirectOptions {
   double tolerance = 1e-12;  // scaled residual max-norm per element
-  int max_iterations = 20;   // Newton iterations per element
+  int max_iterations = 20;   // Newton iterations per element (or in all)
+  // false: march element by element (a 21 x 21 Newton problem each, dense
+  // QR). true: one assembled problem over all elements (node 1 held,
+  // SPARSE_SCHUR with the element blocks eliminated) from the explicit
+  // prediction, the same equations; the faster one is the default
+  // (README, Performance).
+  bool assembled = false;
 };
 
 struct DirectReport {

@@ -353,6 +353,44 @@ TEST_F(DirectA4dTest, DoubletConvergesAtSecondOrder) {
   }
 }
 
+// The assembled direct problem solves the same equations as the march: the
+// two routes give the same trajectory (doublet, 120 elements).
+TEST_F(DirectA4dTest, AssembledSolveEqualsTheMarch) {
+  const int n = 120;
+  const std::vector<double> t = UniformGrid(6.0, n);
+  std::vector<Eigen::Vector4d> controls(n, trim_.delta);
+  for (int i = 0; i < n; ++i) {
+    const double tm = 0.5 * (t[i] + t[i + 1]);
+    if (tm >= 1.0 && tm < 2.0) controls[i][0] += 2.0 * kDegree;
+    if (tm >= 2.0 && tm < 3.0) controls[i][0] -= 2.0 * kDegree;
+  }
+  Trajectory march, assembled;
+  DirectReport march_report, assembled_report;
+  std::string error;
+  ASSERT_TRUE(SolveDirect(*model_, t, controls, initial_, DirectOptions(),
+                          &march, &march_report, &error))
+      << error;
+  DirectOptions options;
+  options.assembled = true;
+  ASSERT_TRUE(SolveDirect(*model_, t, controls, initial_, options, &assembled,
+                          &assembled_report, &error))
+      << error;
+  double max_dx = 0, max_dq = 0;
+  for (int j = 0; j <= n; ++j) {
+    max_dx = std::max(max_dx, (march.nodes[j].x - assembled.nodes[j].x).norm());
+    max_dq = std::max(
+        max_dq, test::FromWxyz(march.nodes[j].q)
+                    .angularDistance(test::FromWxyz(assembled.nodes[j].q)));
+  }
+  std::printf(
+      "march vs assembled: %.3g m, %.3g rad; %d Newton iterations "
+      "assembled\n",
+      max_dx, max_dq, assembled_report.total_iterations);
+  EXPECT_LT(max_dx, 1e-7);
+  EXPECT_LT(max_dq, 1e-9);
+  EXPECT_LE(assembled_report.total_iterations, 10);
+}
+
 // ------------------------------------------------------------- bad input
 
 class DirectBadInputTest : public ::testing::Test {

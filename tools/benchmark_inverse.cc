@@ -28,7 +28,9 @@
 #include "maneuvers/registry.h"
 #include "src/aircraft.h"
 #include "src/aircraft_model.h"
+#include "src/direct.h"
 #include "src/inverse.h"
+#include "src/trim.h"
 
 #ifndef IFD_DEFAULT_AIRCRAFT
 #define IFD_DEFAULT_AIRCRAFT "data/aircraft/a4d.yaml"
@@ -146,7 +148,50 @@ void BM_StraightRoll(benchmark::State& state, const Config& config) {
   state.counters["converged"] = solution.converged ? 1 : 0;
 }
 
+// The direct problem: an aileron doublet (+-2 deg on [1, 3) s) from the
+// level trim over 6 s, marched element by element or assembled.
+void BM_Direct(benchmark::State& state, bool assembled) {
+  const int n = static_cast<int>(state.range(0));
+  const AircraftModel& model = Model();
+  const SteadyCondition level = LevelFlight(model.reference_speed(), 0.0);
+  TrimResult trim;
+  DefaultTrimGuess(level, &trim.q, &trim.delta);
+  std::string error;
+  CHECK(SolveTrim(model, level, TrimOptions(), &trim, &error)) << error;
+  const NodeState initial = MakeNodeState(
+      model.body(), trim.q, Eigen::Vector3d::Zero(), trim.v_b, trim.omega_b);
+  const std::vector<double> t = UniformGrid(6.0, n);
+  std::vector<Eigen::Vector4d> controls(n, trim.delta);
+  for (int i = 0; i < n; ++i) {
+    const double tm = 0.5 * (t[i] + t[i + 1]);
+    if (tm >= 1.0 && tm < 2.0) controls[i][0] += 2.0 * kDegree;
+    if (tm >= 2.0 && tm < 3.0) controls[i][0] -= 2.0 * kDegree;
+  }
+  DirectOptions options;
+  options.assembled = assembled;
+  Trajectory trajectory;
+  DirectReport report;
+  for (auto _ : state) {
+    if (!SolveDirect(model, t, controls, initial, options, &trajectory, &report,
+                     &error)) {
+      state.SkipWithError(error.c_str());
+      return;
+    }
+    state.SetIterationTime(report.seconds);
+  }
+  state.counters["newton_iterations"] = report.total_iterations;
+}
+
 void RegisterAll() {
+  for (int n : {60, 480, 4800}) {
+    for (bool assembled : {false, true}) {
+      auto* b = benchmark::RegisterBenchmark(
+          assembled ? "Direct/assembled" : "Direct/march",
+          [assembled](benchmark::State& s) { BM_Direct(s, assembled); });
+      b->Arg(n)->UseManualTime()->Unit(benchmark::kMillisecond);
+      b->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
+    }
+  }
   const std::vector<int> grids = {61, 101, 1001, 10001, 100001};
   for (const Config& config : kConfigs) {
     for (int n : grids) {

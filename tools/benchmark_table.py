@@ -153,6 +153,29 @@ def main():
                     fmt(r["total_s"]), r["total_s"] / b["total_s"],
                     r["iterations"]))
         print("| %s | %s |" % (config, " | ".join(cells)))
+    print("\nDirect problem (aileron doublet from the level trim, 6 s): "
+          "element-by-element march against one assembled problem, "
+          "interleaved in one process, medians of 5 runs.\n")
+    out = subprocess.run(
+        [BINARY, "--benchmark_filter=^Direct/", "--benchmark_format=json",
+         "--benchmark_enable_random_interleaving=true"],
+        capture_output=True, text=True)
+    direct = {}
+    if out.returncode == 0:
+        for b in json.loads(out.stdout)["benchmarks"]:
+            if b.get("aggregate_name") == "median":
+                _, method, n = b["name"].split("/")[:3]
+                direct[(method, int(n))] = b
+    print("| n | march [ms] (Newton iterations) | assembled [ms] (Newton "
+          "iterations) | assembled / march |")
+    print("|---|---|---|---|")
+    for n in sorted({n for _, n in direct}):
+        m, a = direct.get(("march", n)), direct.get(("assembled", n))
+        if m and a:
+            print("| %d | %.3g (%d) | %.3g (%d) | %.2f |" % (
+                n, m["real_time"], m["newton_iterations"], a["real_time"],
+                a["newton_iterations"], a["real_time"] / m["real_time"]))
+    results["direct"] = {"%s/%d" % k: v for k, v in direct.items()}
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=1)
