@@ -160,12 +160,12 @@ bool BuildTentativeSolution(const AircraftModel& model,
   }
 
   // 4. Boundary momenta: the mean of the adjacent element momenta,
-  // pb_j = ([m v, h]_{j-1} + [m v, h]_j) / 2, smooth in time, so the O(dt)
-  // defects it leaves in (a) and (b) are smooth too. (Taking instead the
-  // mean of the two estimates from (a) of element j and (b) of element
-  // j-1, l_j - dt/2 f_j and l_{j-1} + dt/2 f_{j-1}, leaves defects of
-  // alternating sign, which excite the near-null spurious mode of odd n:
-  // Newton then loses its quadratic start for n in the thousands.)
+  // pb_j = ([m v, h]_{j-1} + [m v, h]_j) / 2. The mean of the two estimates
+  // from (a) of element j and (b) of element j-1 (l_j - dt/2 f_j and
+  // l_{j-1} + dt/2 f_{j-1}) was measured to give the same Newton iterates
+  // (pb enters the equations linearly, and the first step lands on the same
+  // point); this one needs no force evaluation. What limits the trimmed
+  // start at large n is the control correction, see SolveInverse.
   for (int j = 0; j < n; ++j) {
     const int prev = (j + n - 1) % n;
     const ElementVector mean = 0.5 * (traj.elements[prev] + traj.elements[j]);

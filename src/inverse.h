@@ -35,9 +35,10 @@ struct TentativeSolution {
 // Trims every node t_j, j = 1..n, with the maneuver's reference and piloting
 // condition (continuation from the previous node; the first from
 // DefaultTrimGuess), then fills the elements (DESIGN.md section 6):
-// v_i from the reference at mid-element, omega_i = log(alpha_{i+1}
-// alpha_i^T)/dt, delta_i the mean of the two nodal trims, h_i from (e),
-// pb_j from (a) of element j and (b) of element j-1 (their mean), x_j the
+// v_i from the reference at mid-element (the path chord where the path is
+// prescribed), omega_i = log(alpha_{i+1} alpha_i^T)/dt, delta_i the mean of
+// the two nodal trims, h_i from (e), pb_j the mean of the momenta of the two
+// adjacent elements (see the .cc for why not the (a)/(b) estimates), x_j the
 // prescribed path or the integral of v. Returns false with *error if a trim
 // fails (it names the node).
 bool BuildTentativeSolution(const AircraftModel& model,
