@@ -29,6 +29,18 @@
 
 namespace ifd {
 
+// Mid-element attitude alpha_mid = R(omega dt/2) alpha_i, where the force
+// law is evaluated (also used by the element reports, io.cc).
+template <typename T>
+Matrix3<T> MidElementAttitude(const T* omega, double dt, const T* q_i) {
+  const T half_rotation[3] = {omega[0] * T(0.5 * dt), omega[1] * T(0.5 * dt),
+                              omega[2] * T(0.5 * dt)};
+  T q_half[4], q_mid[4];
+  ExpQuaternion(half_rotation, q_half);
+  ComposeQuaternions(q_half, q_i, q_mid);
+  return QuaternionToMatrix(q_mid);
+}
+
 // The element's generalized force (f_i, m_i), inertial components, shared by
 // the residual and by the double-precision reports.
 template <typename Law, typename T>
@@ -38,12 +50,7 @@ bool ElementGeneralizedForce(const Law& law, const RigidBody& body, double dt,
   using L = ElementLayout;
   const Eigen::Map<const Vector3<T>> v(element + L::kVelocity);
   const Eigen::Map<const Vector3<T>> omega(element + L::kOmega);
-  const T half_rotation[3] = {omega[0] * T(0.5 * dt), omega[1] * T(0.5 * dt),
-                              omega[2] * T(0.5 * dt)};
-  T q_half[4], q_mid[4];
-  ExpQuaternion(half_rotation, q_half);
-  ComposeQuaternions(q_half, q_i, q_mid);
-  const Matrix3<T> alpha_mid = QuaternionToMatrix(q_mid);
+  const Matrix3<T> alpha_mid = MidElementAttitude(omega.data(), dt, q_i);
   const Eigen::Map<const Vector3<T>> lb_i(pb_i + MomentumLayout::kLinear);
   const Eigen::Map<const Vector3<T>> lb_next(pb_next + MomentumLayout::kLinear);
   const Vector3<T> v_dot_i =

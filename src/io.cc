@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "residuals/momentum_balance_residual.h"
 #include "src/direct.h"
 #include "src/rotation.h"
 
@@ -68,11 +69,8 @@ std::string Trim(const std::string& s) {
 ElementKinematics ElementBodyKinematics(const Trajectory& trajectory, int i) {
   const ElementVector& e = trajectory.elements[i];
   const Eigen::Vector3d omega = e.segment<3>(ElementLayout::kOmega);
-  const Eigen::Vector3d half_rotation = 0.5 * trajectory.dt(i) * omega;
-  Eigen::Vector4d q_half, q_mid;
-  ExpQuaternion(half_rotation.data(), q_half.data());
-  ComposeQuaternions(q_half.data(), trajectory.nodes[i].q.data(), q_mid.data());
-  const Eigen::Matrix3d alpha_mid = QuaternionToMatrix(q_mid.data());
+  const Eigen::Matrix3d alpha_mid = MidElementAttitude(
+      omega.data(), trajectory.dt(i), trajectory.nodes[i].q.data());
   ElementKinematics k;
   k.v_b = alpha_mid.transpose() * e.segment<3>(ElementLayout::kVelocity);
   k.omega_b = alpha_mid.transpose() * omega;

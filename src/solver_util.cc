@@ -10,18 +10,24 @@
 
 namespace ifd {
 
-double ResidualMaxNorm(const ceres::Problem& problem) {
-  std::vector<ceres::ResidualBlockId> blocks;
-  problem.GetResidualBlocks(&blocks);
+std::vector<ResidualBlockView> ListResidualBlocks(
+    const ceres::Problem& problem) {
+  std::vector<ceres::ResidualBlockId> ids;
+  problem.GetResidualBlocks(&ids);
+  std::vector<ResidualBlockView> blocks(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k) {
+    blocks[k].cost = problem.GetCostFunctionForResidualBlock(ids[k]);
+    problem.GetParameterBlocksForResidualBlock(ids[k], &blocks[k].parameters);
+  }
+  return blocks;
+}
+
+double ResidualMaxNorm(const std::vector<ResidualBlockView>& blocks) {
   double max_norm = 0.0;
   std::vector<double> r;
-  std::vector<double*> parameters;
-  for (ceres::ResidualBlockId id : blocks) {
-    const ceres::CostFunction* cost =
-        problem.GetCostFunctionForResidualBlock(id);
-    problem.GetParameterBlocksForResidualBlock(id, &parameters);
-    r.resize(cost->num_residuals());
-    if (!cost->Evaluate(parameters.data(), r.data(), nullptr)) {
+  for (const ResidualBlockView& block : blocks) {
+    r.resize(block.cost->num_residuals());
+    if (!block.cost->Evaluate(block.parameters.data(), r.data(), nullptr)) {
       return std::numeric_limits<double>::infinity();
     }
     for (double value : r) {
@@ -32,10 +38,16 @@ double ResidualMaxNorm(const ceres::Problem& problem) {
   return max_norm;
 }
 
+double ResidualMaxNorm(const ceres::Problem& problem) {
+  return ResidualMaxNorm(ListResidualBlocks(problem));
+}
+
 ResidualMaxNormMonitor::ResidualMaxNormMonitor(const ceres::Problem& problem,
                                                double tolerance,
                                                bool print_table)
-    : problem_(problem), tolerance_(tolerance), print_table_(print_table) {}
+    : blocks_(ListResidualBlocks(problem)),
+      tolerance_(tolerance),
+      print_table_(print_table) {}
 
 ceres::CallbackReturnType ResidualMaxNormMonitor::operator()(
     const ceres::IterationSummary& summary) {
@@ -45,7 +57,7 @@ ceres::CallbackReturnType ResidualMaxNormMonitor::operator()(
   record.step_norm = summary.step_norm;
   record.seconds = summary.cumulative_time_in_seconds;
   record.step_accepted = summary.step_is_successful;
-  record.residual_max_norm = ResidualMaxNorm(problem_);
+  record.residual_max_norm = ResidualMaxNorm(blocks_);
   last_max_norm_ = record.residual_max_norm;
   history_.push_back(record);
   if (print_table_) {

@@ -13,9 +13,18 @@
 
 namespace ifd {
 
-// Max-norm of all residuals of `problem` at the current parameter values,
-// evaluated block by block (no Jacobians). Returns +inf if a block cannot be
-// evaluated.
+// A residual block as the monitor evaluates it: its cost function and the
+// addresses of its parameter blocks (which hold the current values).
+struct ResidualBlockView {
+  const ceres::CostFunction* cost = nullptr;
+  std::vector<double*> parameters;
+};
+std::vector<ResidualBlockView> ListResidualBlocks(
+    const ceres::Problem& problem);
+
+// Max-norm of all residuals at the current parameter values, evaluated block
+// by block (no Jacobians). Returns +inf if a block cannot be evaluated.
+double ResidualMaxNorm(const std::vector<ResidualBlockView>& blocks);
 double ResidualMaxNorm(const ceres::Problem& problem);
 
 struct IterationRecord {
@@ -45,7 +54,7 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
   int iterations() const;
 
  private:
-  const ceres::Problem& problem_;
+  const std::vector<ResidualBlockView> blocks_;  // listed once
   const double tolerance_;
   const bool print_table_;
   bool converged_ = false;
