@@ -50,7 +50,7 @@
 #   gives +Y force and nose-left yaw).
 #
 # ---------------------------------------------------------------------------
-# PROVENANCE (see also ../shared/aircraft/A4D.md)
+# PROVENANCE (see also docs/aircraft.md)
 # ---------------------------------------------------------------------------
 # The reference paper (Borri, Bottasso, Montelaghi, JGCD 20(4), 1997) uses the
 # A-4D data of McRuer, Ashkenas & Graham (1973), pp. 701-704, at 15,000 ft and
@@ -87,8 +87,8 @@
 #     centre of mass gives Cndr = -CYdr * 5.3 / b = about -0.11) and would need
 #     rudder deflections near 170 deg in the straight roll. We use -0.11 and
 #     say so wherever the data is shown.
-# Checks (A4D.md): level trim at 193.2432 m/s gives alpha = theta = 3.656 deg,
-# elevator = -1.230 deg, throttle = 0.2642, aileron = rudder = 0.
+# Checks (docs/aircraft.md): level trim at 193.2432 m/s gives alpha = theta =
+# 3.656 deg, elevator = -1.230 deg, throttle = 0.2642, aileron = rudder = 0.
 
 name: A-4D
 mass_kg: 7973.26
