@@ -23,6 +23,7 @@ find_package(gflags REQUIRED)
 find_package(glog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(residuals)
 add_subdirectory(src)

@@ -1,5 +1,8 @@
-# The maneuver interface, one .h/.cc pair per maneuver, the explicit table.
+# The maneuver interface, the constraint seam and library, one .h/.cc pair
+# per maneuver, the explicit table.
 add_library(ifd_maneuvers
+  constraint.cc
+  constraints.cc
   maneuver.cc
   straight_roll.cc
   helicoidal_roll.cc

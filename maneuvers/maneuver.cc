@@ -1,21 +1,32 @@
 #include "maneuvers/maneuver.h"
 
-#include <cstdio>
+#include <utility>
+
+#include "glog/logging.h"
 
 namespace ifd {
 
-SteadyCondition Maneuver::SteadyConditionAt(double t) const {
-  SteadyCondition c;
-  char buffer[128];
-  std::snprintf(buffer, sizeof(buffer), "%s at t = %.6g s", name().c_str(), t);
-  c.description = buffer;
-  c.v_i = ReferenceVelocity(t);
-  c.omega_i = ReferenceAngularVelocity(t);
-  c.make_piloting = [this, t](const Scales& s) {
-    return CreateAttitudeConstraint(t, s);
-  };
-  c.roll_guess = RollGuess(t);
-  return c;
+Maneuver::Maneuver(std::string name, double period,
+                   std::unique_ptr<ReferenceMotion> reference)
+    : name_(std::move(name)),
+      period_(period),
+      reference_(std::move(reference)) {
+  CHECK(reference_ != nullptr);
+}
+
+void Maneuver::AddConstraint(std::unique_ptr<Constraint> constraint) {
+  CHECK(constraint != nullptr);
+  constraints_.push_back(std::move(constraint));
+}
+
+ceres::CostFunction* Maneuver::CreatePilotingResidual(
+    double t, const Scales& scales) const {
+  for (const std::unique_ptr<Constraint>& c : constraints_) {
+    if (ceres::CostFunction* cost = c->CreatePilotingResidual(t, scales)) {
+      return cost;
+    }
+  }
+  return nullptr;
 }
 
 }  // namespace ifd

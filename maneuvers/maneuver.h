@@ -1,57 +1,51 @@
-// The maneuver interface. A maneuver states, as functions of time, the
-// steady flight its trim follows (reference velocity and angular velocity,
-// piloting condition) and the constraints it adds to the periodic inverse
-// problem (DESIGN.md section 5): per element and per node, exactly
-// kNumControls = 4 equations in all, one per control.
+// A maneuver: a name, a period, the prescribed motion (ReferenceMotion, which
+// seeds the trims) and the constraints that pose the periodic problem
+// (docs/method.md section 5). In the nominal case the constraints add
+// exactly kNumControls = 4 equations per element and node, one per control;
+// the problem assembly checks the count.
 //
-// Adding a maneuver: one .h/.cc pair here, one row in registry.cc, one test.
+// Adding a maneuver: its reference motion and a factory (one .h/.cc pair
+// here), one row in registry.cc, one test; or, from a user's project, any
+// Maneuver built from a ReferenceMotion and Constraints.
 #ifndef IFD_MANEUVERS_MANEUVER_H_
 #define IFD_MANEUVERS_MANEUVER_H_
 
-#include <optional>
+#include <memory>
 #include <string>
+#include <vector>
 
-#include "Eigen/Core"
 #include "ceres/cost_function.h"
+#include "maneuvers/constraint.h"
+#include "maneuvers/reference_motion.h"
 #include "src/rigid_body.h"
-#include "src/trim.h"
 
 namespace ifd {
 
 class Maneuver {
  public:
-  virtual ~Maneuver() = default;
+  Maneuver(std::string name, double period,
+           std::unique_ptr<ReferenceMotion> reference);
 
-  virtual std::string name() const = 0;
-  virtual double period() const = 0;  // T [s]
+  const std::string& name() const { return name_; }
+  double period() const { return period_; }  // T [s]
+  const ReferenceMotion& reference() const { return *reference_; }
 
-  // Reference steady flight at time t (the trim of the tentative solution):
-  // inertial velocity [m/s] and angular velocity [rad/s].
-  virtual Eigen::Vector3d ReferenceVelocity(double t) const = 0;
-  virtual Eigen::Vector3d ReferenceAngularVelocity(double t) const = 0;
-  // A roll angle near the expected one at time t, to start a trim [rad].
-  virtual double RollGuess(double t) const = 0;
-
-  // Piloting condition on the orientation of the node at time t (one
-  // residual on q). The trim and the periodic problem use the same functor.
-  virtual ceres::CostFunction* CreateAttitudeConstraint(
-      double t, const Scales& scales) const = 0;
-
-  // Constraint on the element block of [t0, t1], or nullptr.
-  virtual ceres::CostFunction* CreateElementConstraint(
-      double /*t0*/, double /*t1*/, const Scales& /*scales*/) const {
-    return nullptr;
+  // The constraints, in the order they are added to the problem.
+  void AddConstraint(std::unique_ptr<Constraint> constraint);
+  const std::vector<std::unique_ptr<Constraint>>& constraints() const {
+    return constraints_;
   }
 
-  // Prescribed position x(t) [m] if the maneuver prescribes the path; then
-  // nodes 2..n+1 get a position constraint and node 1 is held at x(t_1).
-  virtual std::optional<Eigen::Vector3d> PrescribedPosition(
-      double /*t*/) const {
-    return std::nullopt;
-  }
+  // The trim's piloting condition at time t: the residual of the (first)
+  // constraint that gives one, or nullptr if none does.
+  ceres::CostFunction* CreatePilotingResidual(double t,
+                                              const Scales& scales) const;
 
-  // The steady condition the trim at time t solves.
-  SteadyCondition SteadyConditionAt(double t) const;
+ private:
+  std::string name_;
+  double period_;
+  std::unique_ptr<ReferenceMotion> reference_;
+  std::vector<std::unique_ptr<Constraint>> constraints_;
 };
 
 }  // namespace ifd

@@ -6,15 +6,15 @@
 namespace ifd {
 namespace {
 
-std::unique_ptr<Maneuver> MakeStraightRoll(const AircraftData& aircraft,
-                                           double period) {
-  return std::make_unique<StraightRoll>(aircraft.airspeed, period);
+std::unique_ptr<Maneuver> StraightRollFor(const AircraftModel& aircraft,
+                                          double period) {
+  return MakeStraightRoll(aircraft.reference_speed(), period);
 }
 
-std::unique_ptr<Maneuver> MakeHelicoidalRoll(const AircraftData&,
-                                             double period) {
-  return std::make_unique<HelicoidalRoll>(
-      HelicoidalRoll::kDefaultRadius, HelicoidalRoll::kDefaultPitch, period);
+std::unique_ptr<Maneuver> HelicoidalRollFor(const AircraftModel&,
+                                            double period) {
+  return MakeHelicoidalRoll(HelicoidalRollMotion::kDefaultRadius,
+                            HelicoidalRollMotion::kDefaultPitch, period);
 }
 
 }  // namespace
@@ -22,11 +22,11 @@ std::unique_ptr<Maneuver> MakeHelicoidalRoll(const AircraftData&,
 const std::vector<ManeuverInfo>& Maneuvers() {
   static const std::vector<ManeuverInfo> table = {
       {"straight_roll", "360 deg roll along a straight level path",
-       StraightRoll::kDefaultPeriod, StraightRoll::kDefaultElements,
-       &MakeStraightRoll},
+       StraightRollMotion::kDefaultPeriod, StraightRollMotion::kDefaultElements,
+       &StraightRollFor},
       {"helicoidal_roll", "360 deg roll along a helix (R 50 ft, pitch 7608 ft)",
-       HelicoidalRoll::kDefaultPeriod, HelicoidalRoll::kDefaultElements,
-       &MakeHelicoidalRoll},
+       HelicoidalRollMotion::kDefaultPeriod,
+       HelicoidalRollMotion::kDefaultElements, &HelicoidalRollFor},
   };
   return table;
 }

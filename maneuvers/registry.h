@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "maneuvers/maneuver.h"
-#include "src/aircraft.h"
+#include "src/aircraft_model.h"
 
 namespace ifd {
 
@@ -16,8 +16,8 @@ struct ManeuverInfo {
   std::string summary;
   double default_period;  // [s]
   int default_elements;
-  // Makes the maneuver for the aircraft's flight condition and a period.
-  std::unique_ptr<Maneuver> (*make)(const AircraftData& aircraft,
+  // Makes the maneuver for the aircraft (its reference speed) and a period.
+  std::unique_ptr<Maneuver> (*make)(const AircraftModel& aircraft,
                                     double period);
 };
 

@@ -1,40 +1,43 @@
-// Straight roll of 360 deg (paper eq. 11, DESIGN.md section 5): level,
+// Straight roll of 360 deg (paper eq. 11, docs/method.md section 5): level,
 // straight flight at constant velocity V i_1 while the roll angle follows
 //   phi(t) = (2 pi / 16) (cos(3 pi t / T) - 9 cos(pi t / T) + 8),
 // which rises smoothly from 0 to 2 pi with zero rate at both ends.
-// Constraints: per element v_i = V i_1 (3); per node phi(alpha_j) = phi(t_j)
-// (1). Trim reference: v = V i_1, omega = phi_dot(t) i_1.
+// Constraints: element_velocity v_i = V i_1 (3 per element); roll_angle
+// phi(alpha_j) = phi(t_j) (1 per node). Reference motion: v = V i_1,
+// omega = phi_dot(t) i_1.
 #ifndef IFD_MANEUVERS_STRAIGHT_ROLL_H_
 #define IFD_MANEUVERS_STRAIGHT_ROLL_H_
 
+#include <memory>
+
+#include "Eigen/Core"
 #include "maneuvers/maneuver.h"
+#include "maneuvers/reference_motion.h"
 
 namespace ifd {
 
-class StraightRoll final : public Maneuver {
+class StraightRollMotion final : public ReferenceMotion {
  public:
   static constexpr double kDefaultPeriod = 6.0;  // [s]
   static constexpr int kDefaultElements = 61;
 
-  StraightRoll(double speed, double period);
+  StraightRollMotion(double speed, double period);
 
-  std::string name() const override { return "straight_roll"; }
-  double period() const override { return period_; }
-  Eigen::Vector3d ReferenceVelocity(double t) const override;
-  Eigen::Vector3d ReferenceAngularVelocity(double t) const override;
+  Eigen::Vector3d Velocity(double t) const override;
+  Eigen::Vector3d AngularVelocity(double t) const override;
   double RollGuess(double t) const override { return RollAngle(t); }
-  ceres::CostFunction* CreateAttitudeConstraint(
-      double t, const Scales& scales) const override;
-  ceres::CostFunction* CreateElementConstraint(
-      double t0, double t1, const Scales& scales) const override;
 
   double RollAngle(double t) const;  // phi(t) [rad]
   double RollRate(double t) const;   // phi_dot(t) [rad/s]
+  double speed() const { return speed_; }
 
  private:
   double speed_;   // V [m/s]
   double period_;  // T [s]
 };
+
+// The maneuver "straight_roll" at speed V [m/s] and period T [s].
+std::unique_ptr<Maneuver> MakeStraightRoll(double speed, double period);
 
 }  // namespace ifd
 

@@ -1,4 +1,4 @@
-// Angular-momentum constitutive equation of time element i (DESIGN.md
+// Angular-momentum constitutive equation of time element i (docs/method.md
 // section 3, eq. (e); paper eq. 3, omega = 1/2 J_i^{-1} [R^T(omega dt) + I] h
 // with J_i = alpha_i J_bar alpha_i^T, rewritten without a matrix inverse):
 //   J_bar (alpha_i^T omega_i) - 1/2 (alpha_i^T + alpha_{i+1}^T) h_i = 0,

@@ -1,5 +1,5 @@
 // Prescribed element velocity (maneuver constraint of the straight roll;
-// DESIGN.md section 5): v_i - v_ref = 0, divided by V_ref.
+// docs/method.md section 5): v_i - v_ref = 0, divided by V_ref.
 //
 // Parameter blocks:
 //   element (13) [v_i, omega_i, h_i, delta_i]; only v_i [m/s] enters

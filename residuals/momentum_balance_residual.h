@@ -1,6 +1,6 @@
 // Momentum balance of time element i, the half-impulse equations (a), (b)
 // of the energy-preserving scheme (Borri, Bottasso & Montelaghi 1997, eqs.
-// 1-2; DESIGN.md section 3):
+// 1-2; docs/method.md section 3):
 //   (a)  l_i - lb_i - dt/2 f_i = 0          h_i - hb_i - dt/2 m_i = 0
 //   (b)  lb_{i+1} - l_i - dt/2 f_i = 0      hb_{i+1} - h_i - dt/2 m_i = 0
 // with l_i = m v_i and the generalized force, constant on the element,

@@ -1,5 +1,5 @@
 // Prescribed node position (maneuver constraint of the helicoidal roll;
-// DESIGN.md section 5): x_j - x_ref(t_j) = 0, divided by a length scale
+// docs/method.md section 5): x_j - x_ref(t_j) = 0, divided by a length scale
 // (V_ref dt, the same scale as the position kinematics).
 //
 // Parameter blocks:

@@ -1,4 +1,4 @@
-// Position kinematics of time element i (DESIGN.md section 3, eq. (c)):
+// Position kinematics of time element i (docs/method.md section 3, eq. (c)):
 //   x_{i+1} - x_i - dt v_i = 0,
 // divided by V_ref dt (so the residual is a relative speed defect).
 //

@@ -1,5 +1,5 @@
-// Prescribed roll angle (piloting condition; DESIGN.md section 5): the 3-2-1
-// roll angle of alpha equals phi_ref,
+// Prescribed roll angle (piloting condition; docs/method.md section 5): the
+// 3-2-1 roll angle of alpha equals phi_ref,
 //   r = atan2(sin(phi - phi_ref), cos(phi - phi_ref))
 //     = atan2(a32 cos phi_ref - a33 sin phi_ref, a33 cos phi_ref + a32 sin
 //       phi_ref),

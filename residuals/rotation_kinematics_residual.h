@@ -1,4 +1,4 @@
-// Rotation kinematics of time element i (DESIGN.md section 3, eq. (d)):
+// Rotation kinematics of time element i (docs/method.md section 3, eq. (d)):
 //   alpha_{i+1} = R(omega_i dt) alpha_i,
 // written as the sign-invariant SO(3) defect (rotation.h)
 //   r = OrientationDefect(q_{i+1}, exp(omega_i dt) * q_i) / angle_scale,

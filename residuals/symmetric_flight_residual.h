@@ -1,5 +1,5 @@
 // Symmetric (zero-sideslip) flight at a prescribed inertial velocity
-// (piloting condition of coordinated trims; DESIGN.md section 6):
+// (piloting condition of coordinated trims; docs/method.md section 6):
 //   r = (v . e_2) / V_ref = (alpha^T v)_2 / V_ref = sin(beta) |v| / V_ref.
 //
 // Parameter blocks:

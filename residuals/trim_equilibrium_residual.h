@@ -1,7 +1,7 @@
-// Equilibrium of a steady (helicoidal) maneuver (paper eqs. 14-17, DESIGN.md
-// section 6). With prescribed inertial velocity v and angular velocity omega,
-// body components v_bar = alpha^T v, omega_bar = alpha^T omega, and
-// v_bar_dot = 0 (steady in the body frame):
+// Equilibrium of a steady (helicoidal) maneuver (paper eqs. 14-17,
+// docs/method.md section 6). With prescribed inertial velocity v and angular
+// velocity omega, body components v_bar = alpha^T v, omega_bar = alpha^T omega,
+// and v_bar_dot = 0 (steady in the body frame):
 //   m omega_bar x v_bar - A_bar - m alpha^T (g i_3) = 0      (3, / m g0)
 //   omega_bar x (J_bar omega_bar) - G_bar = 0                 (3, / m g0 c)
 //

@@ -1,5 +1,5 @@
 // Wing axis normal to a prescribed inertial direction (piloting condition of
-// the helicoidal roll; DESIGN.md section 5):
+// the helicoidal roll; docs/method.md section 5):
 //   r = e_2 . e_0 = (alpha i_2) . e_0,   e_0 = R(chi i_1) i_3 for the
 // helicoidal roll (passed in as the unit vector e_0). Dimensionless.
 //

@@ -1,15 +1,38 @@
-// Aircraft data: rigid-body properties, geometry, flight condition, thrust
-// model and the coefficients of the linear force law (linear_aero_law.h),
-// loaded from a YAML file (data/aircraft/*.yaml; format in that folder's
-// a4d.yaml, which documents every key).
+// Aircraft data files (YAML, data/aircraft/*.yaml; docs/aircraft.md and the
+// head of data/aircraft/a4d.yaml document every key). Every file has the
+// keys of AircraftBodyData (name, law, mass, inertia, flight condition); the
+// `law:` key names the force law (src/force_laws.h), which reads its own
+// sections. AircraftData is the data of the linear-derivatives law
+// (linear_aero_law.h), the A-4D's.
 #ifndef IFD_SRC_AIRCRAFT_H_
 #define IFD_SRC_AIRCRAFT_H_
 
 #include <string>
+#include <vector>
 
 #include "Eigen/Core"
+#include "src/yaml_reader.h"
 
 namespace ifd {
+
+// The keys every aircraft file has, whatever its force law.
+struct AircraftBodyData {
+  std::string name;
+  std::string law;                                    // force-law name
+  double mass = 0;                                    // [kg]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // J_bar [kg m^2]
+  double altitude = 0;                                // flight condition [m]
+  double airspeed = 0;                                // reference speed V [m/s]
+  double density = 0;  // rho, held constant [kg/m^3]
+};
+
+// The top-level keys of AircraftBodyData, in the order messages list them.
+const std::vector<std::string>& AircraftBodyKeys();
+
+// Reads the AircraftBodyData keys of the top-level mapping `root`; problems
+// go to *reader.
+void ReadAircraftBody(const YamlEntries& root, YamlReader* reader,
+                      AircraftBodyData* body);
 
 // Non-dimensional coefficients of the linear force law, body axes, per rad.
 struct LinearAeroCoefficients {
@@ -21,25 +44,26 @@ struct LinearAeroCoefficients {
   double Cnb = 0, Cnp = 0, Cnr = 0, Cnda = 0, Cndr = 0;  // yawing moment
 };
 
-struct AircraftData {
-  std::string name;
-  double mass = 0;                                    // [kg]
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // J_bar [kg m^2]
-  double wing_area = 0;                               // S [m^2]
-  double span = 0;                                    // b [m]
-  double chord = 0;                                   // mean chord c [m]
-  double max_thrust = 0;                              // T_max along e_1 [N]
-  double altitude = 0;                                // flight condition [m]
-  double airspeed = 0;                                // reference speed V [m/s]
-  double density = 0;  // rho, held constant [kg/m^3]
+// An aircraft of the linear-derivatives law (law: linear_derivatives).
+struct AircraftData : AircraftBodyData {
+  double wing_area = 0;   // S [m^2]
+  double span = 0;        // b [m]
+  double chord = 0;       // mean chord c [m]
+  double max_thrust = 0;  // T_max along e_1 [N]
   LinearAeroCoefficients coefficients;
 };
 
-// Reads and validates an aircraft file. On success returns true and fills
-// *aircraft. On failure returns false and sets *error to a message naming the
-// file, the key and the problem (missing or unknown key, non-finite number,
-// non-positive mass or geometry, inertia not positive definite, non-positive
-// density, ...). Never aborts on bad input.
+// The linear-derivatives law's own top-level keys, and their reader.
+const std::vector<std::string>& LinearDerivativesKeys();
+void ReadLinearDerivatives(const YamlEntries& root, YamlReader* reader,
+                           AircraftData* aircraft);
+
+// Reads and validates a linear-derivatives aircraft file. On success
+// returns true and fills *aircraft. On failure returns false and sets
+// *error to a message naming the file, the key and the problem (missing or
+// unknown key, non-finite number, non-positive mass or geometry, inertia not
+// positive definite, non-positive density, another law, ...). Never aborts
+// on bad input.
 bool LoadAircraft(const std::string& path, AircraftData* aircraft,
                   std::string* error);
 

@@ -1,33 +1,45 @@
-// The aircraft-model interface the solvers use: a rigid body plus a force law
-// (linear_aero_law.h), type-erased so that the non-templated drivers
-// (trim, direct, inverse) never name the law. A new force law plugs in by
-// writing a templated law struct and wrapping it with MakeAircraftModel().
+// The aircraft-model interface the solvers use: a rigid body plus a force
+// law, type-erased so that the non-templated drivers (trim, direct, inverse)
+// never name the law. This header names no law and no residual template: the
+// templated adapter is src/aircraft_model_impl.h, and the laws are chosen by
+// the aircraft file's `law:` key from the table of src/force_laws.h.
 #ifndef IFD_SRC_AIRCRAFT_MODEL_H_
 #define IFD_SRC_AIRCRAFT_MODEL_H_
 
-#include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "Eigen/Core"
 #include "ceres/cost_function.h"
-#include "residuals/momentum_balance_residual.h"
-#include "residuals/trim_equilibrium_residual.h"
-#include "src/aircraft.h"
-#include "src/linear_aero_law.h"
 #include "src/rigid_body.h"
 
 namespace ifd {
 
+// One control of the aircraft: the CSV column, plot and console name, and
+// its units. Controls are stored in SI (rad, or a fraction) and shown in
+// display units: shown = value / display_scale.
+struct ControlInfo {
+  std::string name;          // e.g. "aileron"; a CSV column name
+  std::string unit;          // SI unit of the stored value: "rad" or "-"
+  std::string display_unit;  // "deg" or "" (a fraction)
+  double display_scale = 1;  // kDegree for angles
+};
+
+// The controls of a fixed-wing aircraft: aileron, elevator, rudder [rad],
+// throttle [-] (the order of the element block's delta).
+std::vector<ControlInfo> AirplaneControls();
+
 class AircraftModel {
  public:
   AircraftModel(std::string name, const RigidBody& body, double reference_speed,
-                double reference_length)
+                double reference_length, std::vector<ControlInfo> controls)
       : name_(std::move(name)),
         body_(body),
         reference_speed_(reference_speed),
         reference_length_(reference_length),
-        scales_(Scales::For(body, reference_speed, reference_length)) {}
+        scales_(Scales::For(body, reference_speed, reference_length)),
+        controls_(std::move(controls)) {}
   virtual ~AircraftModel() = default;
 
   const std::string& name() const { return name_; }
@@ -35,6 +47,8 @@ class AircraftModel {
   const Scales& scales() const { return scales_; }
   double reference_speed() const { return reference_speed_; }    // [m/s]
   double reference_length() const { return reference_length_; }  // [m]
+  // kNumControls entries, in the order of the element block's delta.
+  const std::vector<ControlInfo>& controls() const { return controls_; }
 
   // Body force A_bar [N] and moment G_bar [N m] (no gravity), in doubles.
   virtual bool BodyForces(const Eigen::Vector3d& v_b,
@@ -62,70 +76,8 @@ class AircraftModel {
   double reference_speed_;
   double reference_length_;
   Scales scales_;
+  std::vector<ControlInfo> controls_;
 };
-
-template <typename Law>
-class AircraftModelWithLaw final : public AircraftModel {
- public:
-  AircraftModelWithLaw(std::string name, const RigidBody& body, const Law& law,
-                       double reference_speed, double reference_length)
-      : AircraftModel(std::move(name), body, reference_speed, reference_length),
-        law_(law) {}
-
-  const Law& law() const { return law_; }
-
-  bool BodyForces(const Eigen::Vector3d& v_b, const Eigen::Vector3d& omega_b,
-                  const Eigen::Vector3d& vdot_b, const Eigen::Vector4d& delta,
-                  Eigen::Vector3d* force_b,
-                  Eigen::Vector3d* moment_b) const override {
-    return law_(v_b.data(), omega_b.data(), vdot_b.data(), delta.data(),
-                force_b->data(), moment_b->data());
-  }
-
-  ceres::CostFunction* CreateMomentumBalance(double dt) const override {
-    return MomentumBalanceResidual<Law>::Create(law_, body(), dt, scales());
-  }
-
-  ceres::CostFunction* CreateTrimEquilibrium(
-      const Eigen::Vector3d& v_i,
-      const Eigen::Vector3d& omega_i) const override {
-    return TrimEquilibriumResidual<Law>::Create(law_, body(), v_i, omega_i,
-                                                scales());
-  }
-
-  bool ElementForce(double dt, const double* element, const double* q_i,
-                    const double* pb_i, const double* pb_next,
-                    Eigen::Vector3d* f, Eigen::Vector3d* m) const override {
-    return ElementGeneralizedForce(law_, body(), dt, element, q_i, pb_i,
-                                   pb_next, f, m);
-  }
-
- private:
-  Law law_;
-};
-
-template <typename Law>
-std::unique_ptr<AircraftModel> MakeAircraftModel(std::string name,
-                                                 const RigidBody& body,
-                                                 const Law& law,
-                                                 double reference_speed,
-                                                 double reference_length) {
-  return std::make_unique<AircraftModelWithLaw<Law>>(
-      std::move(name), body, law, reference_speed, reference_length);
-}
-
-// The aircraft of a data file with the linear force law; reference speed
-// and length are the file's airspeed and mean chord.
-inline std::unique_ptr<AircraftModel> MakeLinearAircraftModel(
-    const AircraftData& aircraft) {
-  RigidBody body;
-  body.mass = aircraft.mass;
-  body.inertia = aircraft.inertia;
-  body.gravity = kStandardGravity;
-  return MakeAircraftModel(aircraft.name, body,
-                           LinearAeroLaw::FromAircraft(aircraft),
-                           aircraft.airspeed, aircraft.chord);
-}
 
 }  // namespace ifd
 

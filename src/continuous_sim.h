@@ -1,6 +1,6 @@
 // The independent second route to every trajectory: the continuous 6-DOF
 // Newton-Euler equations in body components, integrated with Boost.Odeint's
-// adaptive Dormand-Prince 5(4) (DESIGN.md section 7). Nothing here shares
+// adaptive Dormand-Prince 5(4) (docs/method.md section 7). Nothing here shares
 // code with the time-element scheme except the aircraft model (rigid body +
 // force law) and the quaternion-to-matrix helper of rotation.h.
 //

@@ -10,26 +10,11 @@
 #include "ceres/ordered_groups.h"
 #include "ceres/problem.h"
 #include "ceres/solver.h"
-#include "residuals/angular_momentum_residual.h"
-#include "residuals/position_kinematics_residual.h"
-#include "residuals/rotation_kinematics_residual.h"
 #include "src/rotation.h"
 #include "src/solver_util.h"
+#include "src/time_element.h"
 
 namespace ifd {
-
-NodeState MakeNodeState(const RigidBody& body, const Eigen::Vector4d& q_ib,
-                        const Eigen::Vector3d& x, const Eigen::Vector3d& v_b,
-                        const Eigen::Vector3d& omega_b) {
-  NodeState node;
-  node.q = q_ib.normalized();
-  node.x = x;
-  const Eigen::Matrix3d alpha = QuaternionToMatrix(node.q.data());
-  node.pb.segment<3>(MomentumLayout::kLinear) = body.mass * (alpha * v_b);
-  node.pb.segment<3>(MomentumLayout::kAngular) =
-      alpha * (body.inertia * omega_b);
-  return node;
-}
 
 namespace {
 
@@ -39,11 +24,10 @@ void Predict(const AircraftModel& model, double dt, const NodeState& node,
              ElementVector* element, NodeState* next) {
   const RigidBody& body = model.body();
   const Eigen::Matrix3d alpha = QuaternionToMatrix(node.q.data());
-  const Eigen::Vector3d lb = node.pb.segment<3>(MomentumLayout::kLinear);
   const Eigen::Vector3d hb = node.pb.segment<3>(MomentumLayout::kAngular);
-  const Eigen::Vector3d v = lb / body.mass;
-  const Eigen::Vector3d omega =
-      alpha * body.inertia.ldlt().solve(alpha.transpose() * hb);
+  const Eigen::Vector3d v =
+      node.pb.segment<3>(MomentumLayout::kLinear) / body.mass;
+  const Eigen::Vector3d omega = alpha * NodeBodyRates(body, node);
   element->segment<3>(ElementLayout::kVelocity) = v;
   element->segment<3>(ElementLayout::kOmega) = omega;
   element->segment<3>(ElementLayout::kH) = hb;
@@ -61,24 +45,6 @@ void Predict(const AircraftModel& model, double dt, const NodeState& node,
   }
 }
 
-// Adds the element equations (a)-(e) of element i to `problem`.
-void AddElementEquations(const AircraftModel& model, double dt,
-                         ElementVector* element, NodeState* node,
-                         NodeState* next, ceres::Problem* problem) {
-  problem->AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
-                            element->data(), node->q.data(), node->pb.data(),
-                            next->pb.data());
-  problem->AddResidualBlock(
-      PositionKinematicsResidual::Create(dt, model.scales()), nullptr,
-      element->data(), node->x.data(), next->x.data());
-  problem->AddResidualBlock(
-      RotationKinematicsResidual::Create(dt, model.scales()), nullptr,
-      element->data(), node->q.data(), next->q.data());
-  problem->AddResidualBlock(
-      AngularMomentumResidual::Create(model.body().inertia, model.scales()),
-      nullptr, element->data(), node->q.data(), next->q.data());
-}
-
 // The assembled direct problem: all elements at once from the chained
 // explicit prediction, node 0 held.
 bool SolveAssembled(const AircraftModel& model, const DirectOptions& options,
@@ -93,34 +59,19 @@ bool SolveAssembled(const AircraftModel& model, const DirectOptions& options,
             &nodes[i + 1]);
   }
   ceres::Problem problem;
-  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-  ceres::Manifold* quaternion_manifold = new ceres::QuaternionManifold;
-  for (int i = 0; i < n; ++i) {
-    double* e = trajectory->elements[i].data();
-    problem.AddParameterBlock(
-        e, ElementLayout::kSize,
-        new ceres::SubsetManifold(ElementLayout::kSize, control_indices));
-    ordering->AddElementToGroup(e, 0);
-  }
-  for (int j = 0; j <= n; ++j) {
-    problem.AddParameterBlock(nodes[j].q.data(), 4, quaternion_manifold);
-    problem.AddParameterBlock(nodes[j].x.data(), 3);
-    problem.AddParameterBlock(nodes[j].pb.data(), MomentumLayout::kSize);
-    ordering->AddElementToGroup(nodes[j].q.data(), 1);
-    ordering->AddElementToGroup(nodes[j].x.data(), 1);
-    ordering->AddElementToGroup(nodes[j].pb.data(), 1);
-  }
-  for (int i = 0; i < n; ++i) {
-    AddElementEquations(model, trajectory->dt(i), &trajectory->elements[i],
-                        &nodes[i], &nodes[i + 1], &problem);
-  }
+  AddTrajectoryBlocks(
+      trajectory, /*periodic=*/false,
+      new ceres::SubsetManifold(ElementLayout::kSize, control_indices),
+      &problem);
+  AddAllElementEquations(model, trajectory, /*periodic=*/false, &problem);
   problem.SetParameterBlockConstant(nodes[0].q.data());
   problem.SetParameterBlockConstant(nodes[0].x.data());
   problem.SetParameterBlockConstant(nodes[0].pb.data());
   ceres::Solver::Options solver_options;
   SetNewtonOptions(options.max_iterations, &solver_options);
   solver_options.linear_solver_type = ceres::SPARSE_SCHUR;
-  solver_options.linear_solver_ordering = ordering;
+  solver_options.linear_solver_ordering =
+      MakeSchurOrdering(*trajectory, problem);
   ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
   solver_options.callbacks.push_back(&monitor);
   ceres::Solver::Summary summary;
@@ -216,7 +167,9 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
         new ceres::SubsetManifold(ElementLayout::kSize, control_indices));
     problem.AddParameterBlock(node.q.data(), 4, new ceres::QuaternionManifold);
     problem.AddParameterBlock(next.q.data(), 4, new ceres::QuaternionManifold);
-    AddElementEquations(model, dt, &element, &node, &next, &problem);
+    AddElementEquations(model, dt,
+                        BlocksOfElement(trajectory, i, /*periodic=*/false),
+                        &problem);
     problem.SetParameterBlockConstant(node.q.data());
     problem.SetParameterBlockConstant(node.x.data());
     problem.SetParameterBlockConstant(node.pb.data());

@@ -1,4 +1,4 @@
-// The direct problem (DESIGN.md section 7): the element equations (a)-(e)
+// The direct problem (docs/method.md section 7): the element equations (a)-(e)
 // with the controls given, marched element by element from a node state.
 // On element i the unknowns are v_i, omega_i, h_i (the element block with
 // its controls held) and alpha_{i+1}, x_{i+1}, pb_{i+1}: 21 equations, 21
@@ -12,6 +12,7 @@
 
 #include "Eigen/Core"
 #include "src/aircraft_model.h"
+#include "src/time_element.h"  // MakeNodeState
 #include "src/trajectory.h"
 
 namespace ifd {
@@ -33,12 +34,6 @@ struct DirectReport {
   double max_residual_norm = 0;  // worst element, at convergence
   double seconds = 0;
 };
-
-// Nodal state from physical quantities: lb = m alpha v_b,
-// hb = alpha J_bar omega_b.
-NodeState MakeNodeState(const RigidBody& body, const Eigen::Vector4d& q_ib,
-                        const Eigen::Vector3d& x, const Eigen::Vector3d& v_b,
-                        const Eigen::Vector3d& omega_b);
 
 // Marches from `initial` over the grid `t` (n+1 times) with controls[i] on
 // element i. Fills *trajectory (n elements, n+1 nodes). Returns false with

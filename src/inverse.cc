@@ -12,11 +12,9 @@
 #include "ceres/ordered_groups.h"
 #include "ceres/problem.h"
 #include "ceres/solver.h"
-#include "residuals/angular_momentum_residual.h"
-#include "residuals/node_position_residual.h"
-#include "residuals/position_kinematics_residual.h"
-#include "residuals/rotation_kinematics_residual.h"
+#include "maneuvers/constraint.h"
 #include "src/rotation.h"
+#include "src/time_element.h"
 
 namespace ifd {
 namespace {
@@ -24,38 +22,6 @@ namespace {
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
       .count();
-}
-
-Eigen::Vector4d Conjugate(const Eigen::Vector4d& q) {
-  return Eigen::Vector4d(q[0], -q[1], -q[2], -q[3]);
-}
-
-// Makes the stored quaternions continuous along the grid (q_j . q_{j-1} >= 0)
-// and normalizes them; rotations are unchanged.
-void MakeQuaternionsContinuous(Trajectory* trajectory) {
-  for (size_t j = 0; j < trajectory->nodes.size(); ++j) {
-    Eigen::Vector4d& q = trajectory->nodes[j].q;
-    q.normalize();
-    if (j > 0 && q.dot(trajectory->nodes[j - 1].q) < 0.0) q = -q;
-  }
-}
-
-// omega_i from the attitudes by the log map, (d) exactly, and h_i from
-// (e): 1/2 (alpha_i^T + alpha_{i+1}^T) h = J_bar alpha_i^T omega.
-void FillRotationFromAttitudes(const Eigen::Vector4d& q_i,
-                               const Eigen::Vector4d& q_next, double dt,
-                               const Eigen::Matrix3d& inertia,
-                               ElementVector* element) {
-  Eigen::Vector4d dq;
-  const Eigen::Vector4d q_i_conj = Conjugate(q_i);
-  ComposeQuaternions(q_next.data(), q_i_conj.data(), dq.data());
-  const Eigen::Vector3d omega = LogQuaternion(dq) / dt;
-  const Eigen::Matrix3d a_i = QuaternionToMatrix(q_i.data());
-  const Eigen::Matrix3d a_n = QuaternionToMatrix(q_next.data());
-  const Eigen::Matrix3d mean_t = 0.5 * (a_i.transpose() + a_n.transpose());
-  element->segment<3>(ElementLayout::kOmega) = omega;
-  element->segment<3>(ElementLayout::kH) =
-      mean_t.partialPivLu().solve(inertia * (a_i.transpose() * omega));
 }
 
 }  // namespace
@@ -82,101 +48,6 @@ bool CheckPeriodicGrid(int n, double period, std::string* error) {
   return false;
 }
 
-bool BuildTentativeSolution(const AircraftModel& model,
-                            const Maneuver& maneuver,
-                            const std::vector<double>& t,
-                            const TrimOptions& options,
-                            TentativeSolution* tentative, std::string* error) {
-  const auto start = std::chrono::steady_clock::now();
-  const int n = static_cast<int>(t.size()) - 1;
-  CHECK_GE(n, 1);
-  const RigidBody& body = model.body();
-  *tentative = TentativeSolution();
-  Trajectory& traj = tentative->trajectory;
-  traj.t = t;
-  traj.nodes.resize(n + 1);
-  traj.elements.resize(n);
-  tentative->trims.resize(n);
-
-  // 1. Trim every distinct node (node n is node 0), by continuation.
-  int iterations_sum = 0;
-  for (int j = 0; j < n; ++j) {
-    const SteadyCondition condition = maneuver.SteadyConditionAt(t[j]);
-    TrimResult& trim = tentative->trims[j];
-    if (j == 0) {
-      DefaultTrimGuess(condition, &trim.q, &trim.delta);
-    } else {
-      const TrimResult& previous = tentative->trims[j - 1];
-      const Eigen::Vector3d rotation =
-          maneuver.ReferenceAngularVelocity(0.5 * (t[j - 1] + t[j])) *
-          (t[j] - t[j - 1]);
-      Eigen::Vector4d q_step;
-      ExpQuaternion(rotation.data(), q_step.data());
-      ComposeQuaternions(q_step.data(), previous.q.data(), trim.q.data());
-      trim.delta = previous.delta;
-    }
-    std::string trim_error;
-    if (!SolveTrim(model, condition, options, &trim, &trim_error)) {
-      *error = "tentative solution: node " + std::to_string(j + 1) + ": " +
-               trim_error;
-      return false;
-    }
-    iterations_sum += trim.iterations;
-    tentative->trim_iterations_max =
-        std::max(tentative->trim_iterations_max, trim.iterations);
-    traj.nodes[j].q = trim.q;
-  }
-  tentative->trim_iterations_mean = static_cast<double>(iterations_sum) / n;
-  traj.nodes[n].q = traj.nodes[0].q;
-  MakeQuaternionsContinuous(&traj);
-  tentative->trim_seconds = SecondsSince(start);
-  const auto fill_start = std::chrono::steady_clock::now();
-
-  // 2. Positions: the prescribed path, else the integral of the velocity.
-  const bool path_prescribed = maneuver.PrescribedPosition(t[0]).has_value();
-  for (int j = 0; j <= n; ++j) {
-    if (path_prescribed) {
-      traj.nodes[j].x = *maneuver.PrescribedPosition(t[j]);
-    } else if (j > 0) {
-      traj.nodes[j].x = traj.nodes[j - 1].x +
-                        (t[j] - t[j - 1]) *
-                            maneuver.ReferenceVelocity(0.5 * (t[j - 1] + t[j]));
-    }
-  }
-
-  // 3. Elements from consecutive nodes.
-  for (int i = 0; i < n; ++i) {
-    const double dt = t[i + 1] - t[i];
-    ElementVector& e = traj.elements[i];
-    const Eigen::Vector3d v =
-        path_prescribed
-            ? Eigen::Vector3d((traj.nodes[i + 1].x - traj.nodes[i].x) / dt)
-            : maneuver.ReferenceVelocity(0.5 * (t[i] + t[i + 1]));
-    e.segment<3>(ElementLayout::kVelocity) = v;
-    FillRotationFromAttitudes(traj.nodes[i].q, traj.nodes[i + 1].q, dt,
-                              body.inertia, &e);
-    e.segment<4>(ElementLayout::kDelta) =
-        0.5 * (tentative->trims[i].delta + tentative->trims[(i + 1) % n].delta);
-  }
-
-  // 4. Boundary momenta: the mean of the adjacent element momenta,
-  // pb_j = ([m v, h]_{j-1} + [m v, h]_j) / 2. The mean of the two estimates
-  // from (a) of element j and (b) of element j-1 (l_j - dt/2 f_j and
-  // l_{j-1} + dt/2 f_{j-1}) was measured to give the same Newton iterates
-  // (pb enters the equations linearly, and the first step lands on the same
-  // point); this one needs no force evaluation. What limits the trimmed
-  // start at large n is the control correction, see SolveInverse.
-  for (int j = 0; j < n; ++j) {
-    const int prev = (j + n - 1) % n;
-    const ElementVector mean = 0.5 * (traj.elements[prev] + traj.elements[j]);
-    traj.nodes[j].pb << body.mass * mean.segment<3>(ElementLayout::kVelocity),
-        mean.segment<3>(ElementLayout::kH);
-  }
-  traj.nodes[n].pb = traj.nodes[0].pb;
-  tentative->fill_seconds = SecondsSince(fill_start);
-  return true;
-}
-
 PeriodicProblem::PeriodicProblem(Trajectory* trajectory)
     : trajectory_(trajectory) {}
 
@@ -184,71 +55,28 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
     const AircraftModel& model, const Maneuver& maneuver,
     Trajectory* trajectory, std::string* error) {
   std::unique_ptr<PeriodicProblem> periodic(new PeriodicProblem(trajectory));
-  Trajectory& traj = *trajectory;
-  const int n = traj.num_elements();
-  CHECK_EQ(static_cast<int>(traj.nodes.size()), n + 1);
-  const std::vector<double>& t = traj.t;
-  const Scales& scales = model.scales();
+  const int n = trajectory->num_elements();
+  CHECK_EQ(static_cast<int>(trajectory->nodes.size()), n + 1);
   ceres::Problem& problem = periodic->problem_;
-
-  // Parameter blocks; node n shares attitude and momenta with node 0.
-  auto q_block = [&](int j) { return traj.nodes[j % n].q.data(); };
-  auto pb_block = [&](int j) { return traj.nodes[j % n].pb.data(); };
-  auto x_block = [&](int j) { return traj.nodes[j].x.data(); };
-  auto element_block = [&](int i) { return traj.elements[i].data(); };
-
-  ceres::Manifold* quaternion_manifold = new ceres::QuaternionManifold;
-  for (int i = 0; i < n; ++i) {
-    problem.AddParameterBlock(element_block(i), ElementLayout::kSize);
-  }
-  for (int j = 0; j < n; ++j) {
-    problem.AddParameterBlock(q_block(j), 4, quaternion_manifold);
-    problem.AddParameterBlock(pb_block(j), MomentumLayout::kSize);
-  }
-  for (int j = 0; j <= n; ++j) problem.AddParameterBlock(x_block(j), 3);
+  AddTrajectoryBlocks(trajectory, /*periodic=*/true, nullptr, &problem);
   // Translation gauge: x_1 is held (at the prescribed x(t_1), or the origin).
-  problem.SetParameterBlockConstant(x_block(0));
+  problem.SetParameterBlockConstant(trajectory->nodes[0].x.data());
+  AddAllElementEquations(model, trajectory, /*periodic=*/true, &problem);
 
-  // Element equations (a)-(e).
-  int constraint_equations = 0;
-  for (int i = 0; i < n; ++i) {
-    const double dt = t[i + 1] - t[i];
-    problem.AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
-                             element_block(i), q_block(i), pb_block(i),
-                             pb_block(i + 1));
-    problem.AddResidualBlock(PositionKinematicsResidual::Create(dt, scales),
-                             nullptr, element_block(i), x_block(i),
-                             x_block(i + 1));
-    problem.AddResidualBlock(RotationKinematicsResidual::Create(dt, scales),
-                             nullptr, element_block(i), q_block(i),
-                             q_block(i + 1));
-    problem.AddResidualBlock(
-        AngularMomentumResidual::Create(model.body().inertia, scales), nullptr,
-        element_block(i), q_block(i), q_block(i + 1));
-    // Maneuver constraints of element i and node i+1 (attitude of nodes
-    // 1..n, i.e. all distinct ones; positions of nodes 2..n+1).
-    if (ceres::CostFunction* c =
-            maneuver.CreateElementConstraint(t[i], t[i + 1], scales)) {
-      constraint_equations += c->num_residuals();
-      problem.AddResidualBlock(c, nullptr, element_block(i));
-    }
-    ceres::CostFunction* attitude =
-        maneuver.CreateAttitudeConstraint(t[i], scales);
-    constraint_equations += attitude->num_residuals();
-    problem.AddResidualBlock(attitude, nullptr, q_block(i));
-    if (const auto x_ref = maneuver.PrescribedPosition(t[i + 1])) {
-      ceres::CostFunction* c =
-          NodePositionResidual::Create(*x_ref, scales.speed * dt);
-      constraint_equations += c->num_residuals();
-      problem.AddResidualBlock(c, nullptr, x_block(i + 1));
-    }
+  ConstraintBuilder builder(trajectory, model.scales(), &problem);
+  std::string names;
+  for (const std::unique_ptr<Constraint>& constraint : maneuver.constraints()) {
+    constraint->AddTo(&builder);
+    names += (names.empty() ? "" : ", ") + constraint->name();
   }
-  if (constraint_equations != kNumControls * n) {
+  if (builder.equations() != kNumControls * n) {
     std::ostringstream message;
-    message << "maneuver " << maneuver.name() << " adds "
-            << constraint_equations << " constraint equations for " << n
-            << " elements; a periodic problem needs exactly " << kNumControls
-            << " per element and node (one per control)";
+    message << "maneuver " << maneuver.name() << " adds " << builder.equations()
+            << " constraint equations for " << n << " elements ("
+            << (names.empty() ? "no constraints" : names)
+            << "); a periodic problem needs exactly " << kNumControls
+            << " per element and node (one per control), i.e. "
+            << kNumControls * n;
     *error = message.str();
     return nullptr;
   }
@@ -257,20 +85,7 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
 
 std::shared_ptr<ceres::ParameterBlockOrdering> PeriodicProblem::MakeOrdering()
     const {
-  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-  Trajectory& traj = *trajectory_;
-  const int n = traj.num_elements();
-  for (int i = 0; i < n; ++i) {
-    ordering->AddElementToGroup(traj.elements[i].data(), 0);
-  }
-  for (int j = 0; j < n; ++j) {
-    ordering->AddElementToGroup(traj.nodes[j].q.data(), 1);
-    ordering->AddElementToGroup(traj.nodes[j].pb.data(), 1);
-  }
-  for (int j = 0; j <= n; ++j) {
-    ordering->AddElementToGroup(traj.nodes[j].x.data(), 1);
-  }
-  return ordering;
+  return MakeSchurOrdering(*trajectory_, problem_);
 }
 
 void PeriodicProblem::FinishSolution() {

@@ -1,4 +1,4 @@
-// The periodic inverse problem (DESIGN.md sections 2-5 and 8): the time
+// The periodic inverse problem (docs/method.md sections 2-5 and 8): the time
 // elements assembled over the maneuver period, node n+1 identified with
 // node 1 for attitude and boundary momenta, x_1 held, the maneuver's
 // constraints added, and the whole square nonlinear system solved by Newton
@@ -17,35 +17,11 @@
 #include "maneuvers/maneuver.h"
 #include "src/aircraft_model.h"
 #include "src/solver_util.h"
+#include "src/tentative.h"
 #include "src/trajectory.h"
 #include "src/trim.h"
 
 namespace ifd {
-
-// Tentative solution: trims at the nodes and the elements filled from them.
-struct TentativeSolution {
-  Trajectory trajectory;
-  std::vector<TrimResult> trims;  // one per distinct node (n for periodic)
-  double trim_iterations_mean = 0;
-  int trim_iterations_max = 0;
-  double trim_seconds = 0;  // the nodal trims
-  double fill_seconds = 0;  // filling the element unknowns
-};
-
-// Trims every node t_j, j = 1..n, with the maneuver's reference and piloting
-// condition (continuation from the previous node; the first from
-// DefaultTrimGuess), then fills the elements (DESIGN.md section 6):
-// v_i from the reference at mid-element (the path chord where the path is
-// prescribed), omega_i = log(alpha_{i+1} alpha_i^T)/dt, delta_i the mean of
-// the two nodal trims, h_i from (e), pb_j the mean of the momenta of the two
-// adjacent elements (see the .cc for why not the (a)/(b) estimates), x_j the
-// prescribed path or the integral of v. Returns false with *error if a trim
-// fails (it names the node).
-bool BuildTentativeSolution(const AircraftModel& model,
-                            const Maneuver& maneuver,
-                            const std::vector<double>& t,
-                            const TrimOptions& options,
-                            TentativeSolution* tentative, std::string* error);
 
 struct InverseOptions {
   double tolerance = 1e-10;  // scaled residual max-norm
@@ -97,15 +73,17 @@ struct InverseSolution {
 // its attitude and momenta blocks with node 0; x_0 is held constant.
 class PeriodicProblem {
  public:
-  // Returns nullptr with *error if the maneuver does not add exactly
-  // kNumControls constraint equations per element and node.
+  // The blocks and equations (a)-(e) of src/time_element.h with the cycle
+  // closed, x_1 held, and the maneuver's constraints added through a
+  // ConstraintBuilder. Returns nullptr with *error if the constraints do not
+  // add exactly kNumControls equations per element and node.
   static std::unique_ptr<PeriodicProblem> Create(const AircraftModel& model,
                                                  const Maneuver& maneuver,
                                                  Trajectory* trajectory,
                                                  std::string* error);
 
   ceres::Problem& problem() { return problem_; }
-  // Group 0: all element blocks (an independent set); group 1: the rest.
+  // MakeSchurOrdering: group 0 all element blocks, group 1 the rest.
   std::shared_ptr<ceres::ParameterBlockOrdering> MakeOrdering() const;
   // After a solve: node n copies node 0, quaternions made continuous.
   void FinishSolution();

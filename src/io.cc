@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "residuals/momentum_balance_residual.h"
-#include "src/direct.h"
+#include "glog/logging.h"
 #include "src/rotation.h"
+#include "src/time_element.h"
 
 namespace ifd {
 namespace {
@@ -19,33 +19,6 @@ void AppendValues(std::ostringstream* out, std::initializer_list<double> v) {
     std::snprintf(buffer, sizeof(buffer), ",%.17g", value);
     *out << buffer;
   }
-}
-
-std::string JsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";
-  char buffer[40];
-  std::snprintf(buffer, sizeof(buffer), "%.10g", value);
-  return buffer;
-}
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escape[8];
-      std::snprintf(escape, sizeof(escape), "\\u%04x",
-                    static_cast<unsigned>(static_cast<unsigned char>(c)));
-      out += escape;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {
@@ -66,31 +39,14 @@ std::string Trim(const std::string& s) {
 
 }  // namespace
 
-ElementKinematics ElementBodyKinematics(const Trajectory& trajectory, int i) {
-  const ElementVector& e = trajectory.elements[i];
-  const Eigen::Vector3d omega = e.segment<3>(ElementLayout::kOmega);
-  const Eigen::Matrix3d alpha_mid = MidElementAttitude(
-      omega.data(), trajectory.dt(i), trajectory.nodes[i].q.data());
-  ElementKinematics k;
-  k.v_b = alpha_mid.transpose() * e.segment<3>(ElementLayout::kVelocity);
-  k.omega_b = alpha_mid.transpose() * omega;
-  k.alpha_aoa = std::atan2(k.v_b[2], k.v_b[0]);
-  k.beta = std::asin(k.v_b[1] / k.v_b.norm());
-  return k;
-}
-
 std::string NodesCsv(const RigidBody& body, const Trajectory& trajectory) {
   std::ostringstream out;
   out << kNodesHeader << "\n";
   for (size_t j = 0; j < trajectory.nodes.size(); ++j) {
     const NodeState& node = trajectory.nodes[j];
-    const Eigen::Matrix3d alpha = QuaternionToMatrix(node.q.data());
     const Eigen::Vector3d euler = QuaternionToEuler321(node.q.data());
-    const Eigen::Vector3d v_b = alpha.transpose() *
-                                node.pb.segment<3>(MomentumLayout::kLinear) /
-                                body.mass;
-    const Eigen::Vector3d omega_b = body.inertia.ldlt().solve(
-        alpha.transpose() * node.pb.segment<3>(MomentumLayout::kAngular));
+    const Eigen::Vector3d v_b = NodeBodyVelocity(body, node);
+    const Eigen::Vector3d omega_b = NodeBodyRates(body, node);
     out << (j + 1);
     AppendValues(&out,
                  {trajectory.t[j], node.x[0], node.x[1], node.x[2], node.q[0],
@@ -101,9 +57,17 @@ std::string NodesCsv(const RigidBody& body, const Trajectory& trajectory) {
   return out.str();
 }
 
-std::string ElementsCsv(const Trajectory& trajectory) {
+std::string ElementsHeader(const std::vector<ControlInfo>& controls) {
+  CHECK_EQ(static_cast<int>(controls.size()), kNumControls);
+  std::string header = "element,t0,t1";
+  for (const ControlInfo& c : controls) header += "," + c.name;
+  return header + ",u,v,w,p,q,r,alpha,beta";
+}
+
+std::string ElementsCsv(const Trajectory& trajectory,
+                        const std::vector<ControlInfo>& controls) {
   std::ostringstream out;
-  out << kElementsHeader << "\n";
+  out << ElementsHeader(controls) << "\n";
   for (int i = 0; i < trajectory.num_elements(); ++i) {
     const ElementKinematics k = ElementBodyKinematics(trajectory, i);
     const Eigen::Vector4d d = trajectory.controls(i);
@@ -173,18 +137,20 @@ bool ReadCsv(const std::string& path, CsvTable* table, std::string* error) {
 }
 
 bool ReadControls(const std::string& path, std::vector<double>* t,
-                  std::vector<Eigen::Vector4d>* controls, std::string* error) {
+                  std::vector<Eigen::Vector4d>* controls, std::string* error,
+                  const std::vector<ControlInfo>& names) {
   CsvTable table;
   if (!ReadCsv(path, &table, error)) return false;
-  const char* required[] = {"t0",       "t1",     "aileron",
-                            "elevator", "rudder", "throttle"};
+  CHECK_EQ(static_cast<int>(names.size()), kNumControls);
+  std::vector<std::string> required = {"t0", "t1"};
+  for (const ControlInfo& c : names) required.push_back(c.name);
   int col[6];
   for (int k = 0; k < 6; ++k) {
     col[k] = table.Column(required[k]);
     if (col[k] < 0) {
       *error = path + ": missing column '" + required[k] +
                "' (a control file has the columns of elements.csv: " +
-               kElementsHeader + ")";
+               ElementsHeader(names) + ")";
       return false;
     }
   }
@@ -243,45 +209,6 @@ bool ReadInitialNode(const std::string& path, const RigidBody& body,
                         Eigen::Vector3d(value[8], value[9], value[10]),
                         Eigen::Vector3d(value[11], value[12], value[13]));
   return true;
-}
-
-JsonWriter& JsonWriter::Add(const std::string& key, double value) {
-  entries_.emplace_back(key, JsonNumber(value));
-  return *this;
-}
-JsonWriter& JsonWriter::Add(const std::string& key, int value) {
-  entries_.emplace_back(key, std::to_string(value));
-  return *this;
-}
-JsonWriter& JsonWriter::Add(const std::string& key, bool value) {
-  entries_.emplace_back(key, value ? "true" : "false");
-  return *this;
-}
-JsonWriter& JsonWriter::Add(const std::string& key, const std::string& value) {
-  entries_.emplace_back(key, JsonString(value));
-  return *this;
-}
-JsonWriter& JsonWriter::Add(const std::string& key, const char* value) {
-  return Add(key, std::string(value));
-}
-JsonWriter& JsonWriter::AddRaw(const std::string& key,
-                               const std::string& json) {
-  entries_.emplace_back(key, json);
-  return *this;
-}
-std::string JsonWriter::str() const {
-  std::string out = "{";
-  for (size_t k = 0; k < entries_.size(); ++k) {
-    out += (k ? ", " : "") + JsonString(entries_[k].first) + ": " +
-           entries_[k].second;
-  }
-  return out + "}";
-}
-
-std::string JsonArray(const std::vector<std::string>& items) {
-  std::string out = "[";
-  for (size_t k = 0; k < items.size(); ++k) out += (k ? ", " : "") + items[k];
-  return out + "]";
 }
 
 bool WriteFiles(const std::string& dir,

@@ -1,4 +1,4 @@
-// Output and input files of a solve (DESIGN.md section 9; stable names and
+// Output and input files of a solve (docs/method.md section 9; stable names and
 // columns, other tools read them):
 //   nodes.csv     node,t,x,y,z,qw,qx,qy,qz,phi,theta,psi,u,v,w,p,q,r
 //   elements.csv  element,t0,t1,aileron,elevator,rudder,throttle,u,v,w,p,q,r,
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "src/aircraft_model.h"
 #include "src/rigid_body.h"
 #include "src/trajectory.h"
 
@@ -21,18 +22,16 @@ namespace ifd {
 
 inline constexpr const char* kNodesHeader =
     "node,t,x,y,z,qw,qx,qy,qz,phi,theta,psi,u,v,w,p,q,r";
+// The airplane's elements.csv header; other aircraft name their own
+// controls in the four control columns (ElementsHeader).
 inline constexpr const char* kElementsHeader =
     "element,t0,t1,aileron,elevator,rudder,throttle,u,v,w,p,q,r,alpha,beta";
+std::string ElementsHeader(const std::vector<ControlInfo>& controls);
 
 std::string NodesCsv(const RigidBody& body, const Trajectory& trajectory);
-std::string ElementsCsv(const Trajectory& trajectory);
-
-// Element body velocity, rates and aerodynamic angles, as in elements.csv.
-struct ElementKinematics {
-  Eigen::Vector3d v_b, omega_b;
-  double alpha_aoa = 0, beta = 0;
-};
-ElementKinematics ElementBodyKinematics(const Trajectory& trajectory, int i);
+std::string ElementsCsv(
+    const Trajectory& trajectory,
+    const std::vector<ControlInfo>& controls = AirplaneControls());
 
 // A CSV table with a header row; values parsed as doubles.
 struct CsvTable {
@@ -49,28 +48,14 @@ bool ReadCsv(const std::string& path, CsvTable* table, std::string* error);
 // (t0,t1,aileron,elevator,rudder,throttle at least; others are ignored),
 // contiguity
 // (t1 of a row equals t0 of the next) and strictly increasing times.
+// The control columns are those named by `names` (the aircraft's).
 bool ReadControls(const std::string& path, std::vector<double>* t,
-                  std::vector<Eigen::Vector4d>* controls, std::string* error);
+                  std::vector<Eigen::Vector4d>* controls, std::string* error,
+                  const std::vector<ControlInfo>& names = AirplaneControls());
 
 // Reads the first row of a nodes.csv file as a node state.
 bool ReadInitialNode(const std::string& path, const RigidBody& body,
                      NodeState* node, double* t0, std::string* error);
-
-// A minimal ordered JSON object writer for summary.json.
-class JsonWriter {
- public:
-  JsonWriter& Add(const std::string& key, double value);
-  JsonWriter& Add(const std::string& key, int value);
-  JsonWriter& Add(const std::string& key, bool value);
-  JsonWriter& Add(const std::string& key, const std::string& value);
-  JsonWriter& Add(const std::string& key, const char* value);
-  JsonWriter& AddRaw(const std::string& key, const std::string& json);
-  std::string str() const;  // {"k": v, ...}
-
- private:
-  std::vector<std::pair<std::string, std::string>> entries_;
-};
-std::string JsonArray(const std::vector<std::string>& items);
 
 // Writes files into `dir` (created if needed) only when all can be written:
 // each goes to a temporary name first and is renamed into place.

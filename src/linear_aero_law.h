@@ -23,7 +23,7 @@
 
 namespace ifd {
 
-// The linear stability-derivative model of ../shared/aircraft/A4D.md:
+// The linear stability-derivative model of docs/aircraft.md:
 //   V = |v_bar|, alpha = atan2(w, u), beta = asin(v / V), qbar = rho V^2 / 2
 //   p^ = p b/(2V), q^ = q c/(2V), r^ = r b/(2V), alpha_dot^ = alpha_dot c/(2V)
 //   alpha_dot = (u w_dot - w u_dot) / (u^2 + w^2)

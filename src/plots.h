@@ -5,12 +5,17 @@
 #define IFD_SRC_PLOTS_H_
 
 #include <string>
+#include <vector>
+
+#include "src/aircraft_model.h"
 
 namespace ifd {
 
 // The gnuplot script that reads elements.csv and trim_elements.csv in the
-// current directory and writes the PNGs there.
-std::string PlotScript(const std::string& title);
+// current directory and writes the PNGs there: alpha.png, beta.png and one
+// <control>.png per control (the airplane's throttle as thrust.png).
+std::string PlotScript(const std::string& title,
+                       const std::vector<ControlInfo>& controls);
 
 // Runs gnuplot on `script_name` inside `dir`. Returns false with *error if
 // gnuplot is missing or fails (the CSV outputs are unaffected).

@@ -1,5 +1,5 @@
 // Newton-like Ceres settings and the stop on the max-norm of the scaled
-// residual (DESIGN.md section 8), shared by the trim, direct and inverse
+// residual (docs/method.md section 8), shared by the trim, direct and inverse
 // drivers.
 #ifndef IFD_SRC_SOLVER_UTIL_H_
 #define IFD_SRC_SOLVER_UTIL_H_
@@ -73,18 +73,6 @@ void SetNewtonOptions(int max_iterations, ceres::Solver::Options* options);
 // the Ceres summary message.
 std::string SolveSmallProblem(int max_iterations, ceres::Problem* problem,
                               ResidualMaxNormMonitor* monitor);
-
-// Parses the names used on the command line ("levenberg_marquardt",
-// "dogleg"; "sparse_schur", "sparse_normal_cholesky", "iterative_schur",
-// "dense_schur", "dense_qr", "dense_normal_cholesky"; "suite_sparse",
-// "eigen_sparse", "cx_sparse"). Return false with *error on unknown names.
-bool ParseTrustRegion(const std::string& name,
-                      ceres::TrustRegionStrategyType* type, std::string* error);
-bool ParseLinearSolver(const std::string& name, ceres::LinearSolverType* type,
-                       std::string* error);
-bool ParseSparseLibrary(const std::string& name,
-                        ceres::SparseLinearAlgebraLibraryType* type,
-                        std::string* error);
 
 }  // namespace ifd
 

@@ -1,4 +1,4 @@
-// The discrete trajectory: the unknowns of DESIGN.md section 2 on a time
+// The discrete trajectory: the unknowns of docs/method.md section 2 on a time
 // grid, the common currency of the trim (tentative), inverse and direct
 // drivers and of the output files.
 #ifndef IFD_SRC_TRAJECTORY_H_

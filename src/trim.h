@@ -1,7 +1,7 @@
-// Trim: steady (helicoidal) maneuvers, paper eqs. 14-17, DESIGN.md section 6.
-// Given the inertial velocity v and angular velocity omega of a steady
-// maneuver (the most general one is a helix about the omega axis) and one
-// piloting condition on the orientation, find alpha (SO(3), 3 unknowns) and
+// Trim: steady (helicoidal) maneuvers, paper eqs. 14-17, docs/method.md
+// section 6. Given the inertial velocity v and angular velocity omega of a
+// steady maneuver (the most general one is a helix about the omega axis) and
+// one piloting condition on the orientation, find alpha (SO(3), 3 unknowns) and
 // the 4 controls from the 6 equilibrium equations in body components plus
 // the piloting condition: 7 equations, 7 unknowns, Newton (Ceres) to 1e-10.
 #ifndef IFD_SRC_TRIM_H_

@@ -7,6 +7,7 @@
 #include "src/continuous_sim.h"
 #include "src/direct.h"
 #include "src/rotation.h"
+#include "src/time_element.h"
 
 namespace ifd {
 namespace {
@@ -62,14 +63,11 @@ bool ValidateByFlying(const AircraftModel& model, const Trajectory& solution,
   start = std::chrono::steady_clock::now();
   const RigidBody& body = model.body();
   const NodeState& node = solution.nodes[0];
-  const Eigen::Matrix3d alpha = QuaternionToMatrix(node.q.data());
   ContinuousState initial;
   initial.x = node.x;
   initial.q = node.q.normalized();
-  initial.v_b = alpha.transpose() *
-                node.pb.segment<3>(MomentumLayout::kLinear) / body.mass;
-  initial.omega_b = body.inertia.ldlt().solve(
-      alpha.transpose() * node.pb.segment<3>(MomentumLayout::kAngular));
+  initial.v_b = NodeBodyVelocity(body, node);
+  initial.omega_b = NodeBodyRates(body, node);
   std::vector<ContinuousState> states;
   if (!SimulateContinuous(model, solution.t, controls, initial,
                           ContinuousOptions(), &states, error)) {

@@ -1,4 +1,4 @@
-// Validation of an inverse solution by flying its controls (DESIGN.md
+// Validation of an inverse solution by flying its controls (docs/method.md
 // section 7): from the solution's node-1 state, (1) the direct problem with
 // the same element, which must reproduce the trajectory to solver precision
 // (it is the same discrete system), and (2) the continuous 6-DOF equations

@@ -70,7 +70,7 @@ std::string ParseError(const std::string& text) {
 }
 
 // Every number of the file, with its full key path and documented value
-// (../shared/aircraft/A4D.md).
+// (docs/aircraft.md).
 struct Leaf {
   const char* section;  // "" for the top level
   const char* key;
@@ -176,8 +176,8 @@ TEST(AircraftTest, LoadAndParseAgree) {
   EXPECT_EQ(loaded.coefficients.Cndr, parsed.coefficients.Cndr);
 }
 
-// The file's density is ISA at its altitude (A4D.md: held constant at the
-// flight condition).
+// The file's density is ISA at its altitude (docs/aircraft.md: held constant at
+// the flight condition).
 TEST(AircraftTest, DensityIsIsaAtTheFileAltitude) {
   AircraftData a;
   std::string error;
@@ -310,18 +310,27 @@ TEST(AircraftTest, NonPositiveQuantities) {
     const char* problem;
   };
   const Case kCases[] = {
-      {"mass_kg", "mass_kg", "-1", "must be > 0, got -1"},
-      {"mass_kg", "mass_kg", "0", "must be > 0, got 0"},
-      {"wing_area_m2", "geometry.wing_area_m2", "0", "must be > 0, got 0"},
-      {"span_m", "geometry.span_m", "-8.382", "must be > 0, got -8.382"},
-      {"chord_m", "geometry.chord_m", "0", "must be > 0, got 0"},
+      {"mass_kg", "mass_kg", "-1", "must be >= 0.001, got -1"},
+      {"mass_kg", "mass_kg", "0", "must be >= 0.001, got 0"},
+      {"wing_area_m2", "geometry.wing_area_m2", "0", "must be >= 1e-06, got 0"},
+      {"span_m", "geometry.span_m", "-8.382", "must be >= 0.001, got -8.382"},
+      {"chord_m", "geometry.chord_m", "0", "must be >= 0.001, got 0"},
       {"airspeed_m_s", "flight_condition.airspeed_m_s", "0",
-       "must be > 0, got 0"},
+       "must be >= 0.01, got 0"},
       {"density_kg_m3", "flight_condition.density_kg_m3", "0",
-       "must be > 0, got 0"},
+       "must be >= 1e-06, got 0"},
       {"density_kg_m3", "flight_condition.density_kg_m3", "-0.77",
-       "must be > 0, got -0.77"},
+       "must be >= 1e-06, got -0.77"},
       {"max_thrust_N", "thrust.max_thrust_N", "-1", "must be >= 0, got -1"},
+      // Positive but too small or too large for the computation to mean
+      // anything (the residual scales under- or overflow).
+      {"mass_kg", "mass_kg", "1e-200", "must be >= 0.001, got 1e-200"},
+      {"chord_m", "geometry.chord_m", "1e-200", "must be >= 0.001, got 1e-200"},
+      {"airspeed_m_s", "flight_condition.airspeed_m_s", "1e-300",
+       "must be >= 0.01, got 1e-300"},
+      {"mass_kg", "mass_kg", "1e30", "must be <= 1000000000, got 1e+30"},
+      {"max_thrust_N", "thrust.max_thrust_N", "1e300",
+       "must be <= 1e+12, got 1e+300"},
   };
   for (const Case& c : kCases) {
     SCOPED_TRACE(std::string(c.full_key) + " = " + c.value);
@@ -382,7 +391,7 @@ TEST(AircraftTest, ReportsEveryProblemAtOnce) {
   text = std::regex_replace(text, std::regex("density_kg_m3: [^\n]*"),
                             "density_kg_m3: .nan");
   const std::string error = ParseError(text);
-  EXPECT_THAT(error, HasSubstr("mass_kg: must be > 0"));
+  EXPECT_THAT(error, HasSubstr("mass_kg: must be >= 0.001"));
   EXPECT_THAT(error, HasSubstr("coefficients.Cmq: missing key"));
   EXPECT_THAT(error, HasSubstr("flight_condition.density_kg_m3: non-finite"));
   EXPECT_EQ(std::count(error.begin(), error.end(), '\n'), 2) << error;

@@ -52,7 +52,7 @@ TEST(IsaAtmosphereTest, SeaLevelIsExact) {
   EXPECT_NEAR(state.density, 1.225, 1e-7);
 }
 
-// The reference flight condition of ../shared/aircraft/A4D.md.
+// The reference flight condition of docs/aircraft.md.
 TEST(IsaAtmosphereTest, FifteenThousandFeet) {
   AtmosphereState state;
   ASSERT_TRUE(IsaAtmosphere(15000.0 * kFoot, &state));

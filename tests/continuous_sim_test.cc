@@ -15,6 +15,8 @@
 #include "gtest/gtest.h"
 #include "src/aircraft.h"
 #include "src/aircraft_model.h"
+#include "src/aircraft_model_impl.h"
+#include "src/force_laws.h"
 #include "src/linear_aero_law.h"
 #include "src/notation.h"
 #include "src/rotation.h"
@@ -25,10 +27,11 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// A-4D of ../shared/aircraft/A4D.md, built in code (tests/test_util.h).
+// A-4D of docs/aircraft.md, built in code (tests/test_util.h).
 AircraftData A4dData() { return test::A4DAircraftData(); }
 
-// Level trim of A4D.md (gamma = 0): alpha = theta, controls (0, de, 0, dT).
+// Level trim of docs/aircraft.md (gamma = 0): alpha = theta, controls (0, de,
+// 0, dT).
 struct LevelTrim {
   double alpha = 3.6563 * kDegree;  // [rad]
   double elevator = -1.2298 * kDegree;
@@ -243,7 +246,7 @@ TrimDeviation FlyTrim(const AircraftModel& model, double speed,
 }
 
 TEST_F(A4dTest, LevelTrimOfA4dMdIsSteady) {
-  const LevelTrim trim;  // the rounded check values of A4D.md
+  const LevelTrim trim;  // the rounded check values of docs/aircraft.md
   const double V = aircraft_.airspeed;
   ContinuousState d;
   std::string error;
@@ -251,7 +254,7 @@ TEST_F(A4dTest, LevelTrimOfA4dMdIsSteady) {
                                    TrimControls(trim), &d, &error))
       << error;
   std::printf(
-      "A-4D trim of A4D.md: residual v_b_dot = (%.3g, %.3g, %.3g) "
+      "A-4D trim of docs/aircraft.md: residual v_b_dot = (%.3g, %.3g, %.3g) "
       "m/s^2, omega_b_dot = (%.3g, %.3g, %.3g) rad/s^2\n",
       d.v_b[0], d.v_b[1], d.v_b[2], d.omega_b[0], d.omega_b[1], d.omega_b[2]);
   // Rounding of the check values (alpha and elevator to 5e-5 deg = 8.7e-7
@@ -265,7 +268,7 @@ TEST_F(A4dTest, LevelTrimOfA4dMdIsSteady) {
 
   const TrimDeviation dev = FlyTrim(*model_, V, trim);
   std::printf(
-      "A-4D trim of A4D.md, 5 s: max deviation position %.3g m, "
+      "A-4D trim of docs/aircraft.md, 5 s: max deviation position %.3g m, "
       "body velocity %.3g m/s, rates %.3g rad/s, attitude %.3g rad\n",
       dev.position, dev.velocity, dev.rate, dev.attitude);
   // Over T = 5 s a residual a <= 2e-4 m/s^2 moves the velocity by at most
@@ -286,7 +289,7 @@ TEST_F(A4dTest, RefinedLevelTrimIsSteadyToRoundOff) {
       "A-4D refined level trim: alpha %.7f deg, elevator %.7f deg, "
       "throttle %.8f\n",
       trim.alpha / kDegree, trim.elevator / kDegree, trim.throttle);
-  // The refined trim rounds to the check values of A4D.md (3.656 deg,
+  // The refined trim rounds to the check values of docs/aircraft.md (3.656 deg,
   // -1.230 deg, 0.2642).
   EXPECT_NEAR(trim.alpha / kDegree, 3.656, 5e-4);
   EXPECT_NEAR(trim.elevator / kDegree, -1.230, 5e-4);

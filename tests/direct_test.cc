@@ -18,7 +18,9 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "src/aircraft_model.h"
+#include "src/aircraft_model_impl.h"
 #include "src/continuous_sim.h"
+#include "src/force_laws.h"
 #include "src/linear_aero_law.h"
 #include "src/notation.h"
 #include "src/rotation.h"
@@ -58,7 +60,7 @@ double NodalEnergy(const RigidBody& body, const NodeState& node) {
 
 // ------------------------------------------------------- torque-free body
 
-// The energy-preserving property (DESIGN.md section 3): for a torque-free
+// The energy-preserving property (docs/method.md section 3): for a torque-free
 // body the nodal kinetic energy and |hb| are constant for any step size.
 // The spin starts near the unstable middle axis, so the body tumbles (the
 // middle-axis rate reverses again and again) over the 5000 s flown.

@@ -1,5 +1,5 @@
 // End-to-end tests of the periodic inverse problem (src/inverse.h) on the
-// two reference maneuvers of DESIGN.md section 5, at small n. Every result
+// two reference maneuvers of docs/method.md section 5, at small n. Every result
 // of SolveInverse is checked by an independent route:
 //   - the scaled residual re-evaluated on a fresh PeriodicProblem assembled
 //     over a copy of the solution;
@@ -31,6 +31,7 @@
 #include "gtest/gtest.h"
 #include "maneuvers/registry.h"
 #include "src/aircraft_model.h"
+#include "src/force_laws.h"
 #include "src/notation.h"
 #include "src/rotation.h"
 #include "src/solver_util.h"
@@ -43,7 +44,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// The reference maneuvers of DESIGN.md section 5, written out here.
+// The reference maneuvers of docs/method.md section 5, written out here.
 constexpr double kRollPeriod = 6.0;             // T [s]
 constexpr double kRollSpeed = 634.0 * kFoot;    // V [m/s]
 constexpr double kHelixPeriod = 12.0;           // T [s]
@@ -93,7 +94,7 @@ std::unique_ptr<Maneuver> MakeManeuver(const std::string& name) {
   const ManeuverInfo* info = FindManeuver(name);
   CHECK(info != nullptr) << name;
   const double period = name == "straight_roll" ? kRollPeriod : kHelixPeriod;
-  return info->make(test::A4DAircraftData(), period);
+  return info->make(A4DModel(), period);
 }
 
 InverseOptions QuietOptions() {
@@ -309,8 +310,8 @@ TEST_P(ElementEquationsTest, HoldOnEveryElement) {
   const int n = traj.num_elements();
 
   // Defects are measured relative to the reference scales of the residual
-  // blocks (DESIGN.md section 3: m V_ref, J_ref V_ref / c_ref, V_ref dt, one
-  // radian), in which the solve reached |r|_inf <= 1e-10.
+  // blocks (docs/method.md section 3: m V_ref, J_ref V_ref / c_ref, V_ref dt,
+  // one radian), in which the solve reached |r|_inf <= 1e-10.
   const Scales& scales = model.scales();
   double worst_l = 0, worst_h = 0, worst_x = 0, worst_q = 0, worst_e = 0;
   double worst_f = 0;

@@ -1,5 +1,5 @@
-// Tests of the output and input files (src/io.h, DESIGN.md section 9) and of
-// the direct problem through the command-line path Run() (src/run.h).
+// Tests of the output and input files (src/io.h, docs/method.md section 9) and
+// of the direct problem through the command-line path Run() (src/run.h).
 // Columns are recomputed here from a hand-built trajectory whose attitudes,
 // body velocities and rates are known by construction (Eigen rotations, not
 // rotation.h), and files are read back with a parser of this file.
@@ -25,7 +25,9 @@
 #include "src/aircraft.h"
 #include "src/aircraft_model.h"
 #include "src/direct.h"
+#include "src/force_laws.h"
 #include "src/notation.h"
+#include "src/report.h"
 #include "src/run.h"
 #include "src/trajectory.h"
 #include "src/trim.h"
@@ -139,142 +141,8 @@ ParsedCsv ParseCsvText(const std::string& text) {
   return csv;
 }
 
-// A small strict JSON validator (RFC 8259): value, object, array, string
-// (with the escapes and without raw control characters), number, literals.
-class JsonValidator {
- public:
-  static bool Valid(const std::string& text) {
-    JsonValidator v(text);
-    v.SkipSpace();
-    if (!v.Value()) return false;
-    v.SkipSpace();
-    return v.pos_ == text.size();
-  }
-
- private:
-  explicit JsonValidator(const std::string& text) : s_(text) {}
-
-  bool Value() {
-    SkipSpace();
-    if (pos_ >= s_.size()) return false;
-    const char c = s_[pos_];
-    if (c == '{') return Object();
-    if (c == '[') return Array();
-    if (c == '"') return String();
-    if (c == '-' || std::isdigit(static_cast<unsigned char>(c))) {
-      return Number();
-    }
-    return Literal("true") || Literal("false") || Literal("null");
-  }
-  bool Object() {
-    ++pos_;  // {
-    SkipSpace();
-    if (Peek('}')) return ++pos_, true;
-    while (true) {
-      SkipSpace();
-      if (!String()) return false;
-      SkipSpace();
-      if (!Peek(':')) return false;
-      ++pos_;
-      if (!Value()) return false;
-      SkipSpace();
-      if (Peek('}')) return ++pos_, true;
-      if (!Peek(',')) return false;
-      ++pos_;
-    }
-  }
-  bool Array() {
-    ++pos_;  // [
-    SkipSpace();
-    if (Peek(']')) return ++pos_, true;
-    while (true) {
-      if (!Value()) return false;
-      SkipSpace();
-      if (Peek(']')) return ++pos_, true;
-      if (!Peek(',')) return false;
-      ++pos_;
-    }
-  }
-  bool String() {
-    if (!Peek('"')) return false;
-    ++pos_;
-    while (pos_ < s_.size()) {
-      const unsigned char c = s_[pos_++];
-      if (c == '"') return true;
-      if (c < 0x20) return false;  // raw control character
-      if (c == '\\') {
-        if (pos_ >= s_.size()) return false;
-        const char e = s_[pos_++];
-        if (e == 'u') {
-          for (int k = 0; k < 4; ++k) {
-            if (pos_ >= s_.size() ||
-                !std::isxdigit(static_cast<unsigned char>(s_[pos_++]))) {
-              return false;
-            }
-          }
-        } else if (std::string("\"\\/bfnrt").find(e) == std::string::npos) {
-          return false;
-        }
-      }
-    }
-    return false;
-  }
-  bool Number() {
-    const size_t start = pos_;
-    if (Peek('-')) ++pos_;
-    if (Peek('0')) {
-      ++pos_;
-    } else if (!Digits()) {
-      return false;
-    }
-    if (Peek('.')) {
-      ++pos_;
-      if (!Digits()) return false;
-    }
-    if (Peek('e') || Peek('E')) {
-      ++pos_;
-      if (Peek('+') || Peek('-')) ++pos_;
-      if (!Digits()) return false;
-    }
-    return pos_ > start;
-  }
-  bool Digits() {
-    const size_t start = pos_;
-    while (pos_ < s_.size() &&
-           std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
-      ++pos_;
-    }
-    return pos_ > start;
-  }
-  bool Literal(const char* word) {
-    const std::string w(word);
-    if (s_.compare(pos_, w.size(), w) != 0) return false;
-    pos_ += w.size();
-    return true;
-  }
-  bool Peek(char c) const { return pos_ < s_.size() && s_[pos_] == c; }
-  void SkipSpace() {
-    while (pos_ < s_.size() &&
-           std::string(" \t\n\r").find(s_[pos_]) != std::string::npos) {
-      ++pos_;
-    }
-  }
-
-  const std::string& s_;
-  size_t pos_ = 0;
-};
-
-TEST(JsonValidatorSelfTest, AcceptsJsonAndRejectsNonJson) {
-  EXPECT_TRUE(JsonValidator::Valid(
-      R"({"a": [1, -2.5e-3, 0, true, null], "b": {"c": "x\"\\\n\u00e9"}})"));
-  EXPECT_TRUE(JsonValidator::Valid("{}"));
-  EXPECT_FALSE(JsonValidator::Valid(R"({"a": 1,})"));
-  EXPECT_FALSE(JsonValidator::Valid(R"({"a": nan})"));
-  EXPECT_FALSE(JsonValidator::Valid(R"({"a": 01})"));
-  EXPECT_FALSE(JsonValidator::Valid("{\"a\": \"tab\there\"}"));
-  EXPECT_FALSE(JsonValidator::Valid(R"({"a": 1} x)"));
-  EXPECT_FALSE(JsonValidator::Valid(R"({a: 1})"));
-}
+// Strict JSON (RFC 8259), as other tools read summary.json.
+bool ValidJson(const std::string& text) { return nlohmann::json::accept(text); }
 
 // ------------------------------------------------ a hand-built trajectory
 
@@ -644,39 +512,26 @@ TEST(WriteFilesTest, UnwritableDirectoryFailsWithoutFiles) {
   EXPECT_EQ(ReadText(blocker), "not a directory\n");
 }
 
-// ------------------------------------------------------------ JsonWriter
+// ------------------------------------------------------------ summary.json
 
-TEST(JsonWriterTest, ExactOutputIsValidJson) {
-  const std::string json =
-      JsonWriter()
-          .Add("problem", "direct")
-          .Add("n", 61)
-          .Add("T", 6.0)
-          .Add("residual", 1.25e-13)
-          .Add("negative", -0.5)
-          .Add("converged", true)
-          .Add("failed", false)
-          .Add("not_finite", std::numeric_limits<double>::quiet_NaN())
-          .Add("quoted", std::string("say \"hi\"\\ then\nnew line"))
-          .AddRaw("history", JsonArray({JsonWriter().Add("it", 0).str(),
-                                        JsonWriter().Add("it", 1).str()}))
-          .AddRaw("empty", JsonArray({}))
-          .str();
-  EXPECT_EQ(json,
-            R"({"problem": "direct", "n": 61, "T": 6, "residual": 1.25e-13, )"
-            R"("negative": -0.5, "converged": true, "failed": false, )"
-            R"("not_finite": null, "quoted": "say \"hi\"\\ then\nnew line", )"
-            R"("history": [{"it": 0}, {"it": 1}], "empty": []})");
-  EXPECT_TRUE(JsonValidator::Valid(json)) << json;
-  EXPECT_EQ(JsonWriter().str(), "{}");
-  EXPECT_TRUE(JsonValidator::Valid(JsonWriter().str()));
-}
-
-// RFC 8259: every control character below 0x20 is escaped in strings.
-TEST(JsonWriterTest, EscapesAllControlCharacters) {
-  const std::string json =
-      JsonWriter().Add("file", std::string("a\tb\rc\x01")).str();
-  EXPECT_TRUE(JsonValidator::Valid(json)) << json;
+// The report's JSON: non-finite numbers become null (strict JSON has no NaN),
+// strings are escaped, the output parses back with the same values.
+TEST(SummaryJsonTest, StrictJsonWithNullForNonFinite) {
+  const Json summary = {
+      {"problem", "direct"},
+      {"n", 61},
+      {"residual", 1.25e-13},
+      {"not_finite", std::numeric_limits<double>::quiet_NaN()},
+      {"quoted", "say \"hi\"\\ then\nnew line\x01"},
+      {"history", Json::array({{{"it", 0}}, {{"it", 1}}})}};
+  const std::string text = summary.dump(1);
+  ASSERT_TRUE(ValidJson(text)) << text;
+  const nlohmann::json back = nlohmann::json::parse(text);
+  EXPECT_TRUE(back["not_finite"].is_null());
+  EXPECT_EQ(back["residual"].get<double>(), 1.25e-13);
+  EXPECT_EQ(back["quoted"].get<std::string>(),
+            "say \"hi\"\\ then\nnew line\x01");
+  EXPECT_EQ(back["history"][1]["it"].get<int>(), 1);
 }
 
 // ------------------------------------------- the CLI path: --problem=direct
@@ -791,7 +646,7 @@ TEST_F(RunDirectTest, FliesTheControlsAndWritesTheFiles) {
 
   const std::string summary =
       ReadText((output_dir() / "summary.json").string());
-  EXPECT_TRUE(JsonValidator::Valid(summary)) << summary;
+  EXPECT_TRUE(ValidJson(summary)) << summary;
   EXPECT_THAT(summary, HasSubstr("\"problem\": \"direct\""));
   EXPECT_THAT(summary, HasSubstr("\"elements\": 20"));
   EXPECT_THAT(summary, HasSubstr("\"converged\": true"));

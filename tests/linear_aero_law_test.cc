@@ -49,7 +49,7 @@ Vector6d Evaluate(const LinearAeroLaw& law, const State& s) {
 }
 
 // --------------------------------------------------------------------------
-// (a) Level trim of ../shared/aircraft/A4D.md.
+// (a) Level trim of docs/aircraft.md.
 
 // Longitudinal equilibrium of level flight at speed V with alpha = theta,
 // scaled: X + weight_x, Z + weight_z by m g; M by qbar S c.
@@ -131,7 +131,7 @@ TEST(LinearAeroLawTest, LevelTrimOfTheDocumentedCheckValues) {
   EXPECT_NEAR(x[0] / kDegree, kAlphaDeg, 0.5e-4);
   EXPECT_NEAR(x[1] / kDegree, kElevatorDeg, 0.5e-4);
   EXPECT_NEAR(x[2], kThrottle, 0.5e-5);
-  // And with A4D.md's rounder check values.
+  // And with docs/aircraft.md's rounder check values.
   EXPECT_NEAR(x[0] / kDegree, 3.656, 0.5e-3);
   EXPECT_NEAR(x[1] / kDegree, -1.230, 0.5e-3);
   EXPECT_NEAR(x[2], 0.2642, 0.5e-4);
@@ -139,7 +139,8 @@ TEST(LinearAeroLawTest, LevelTrimOfTheDocumentedCheckValues) {
 
 // --------------------------------------------------------------------------
 // (b) Each coefficient's effect, by finite differences in the coefficient,
-// against the partial derivative of the A4D.md formula written out here.
+// against the partial derivative of the docs/aircraft.md formula written out
+// here.
 
 struct Derived {
   double alpha, beta, qbar_S, p_hat, q_hat, r_hat, ad_hat, CL;

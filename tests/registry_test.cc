@@ -13,6 +13,7 @@
 #include "gtest/gtest.h"
 #include "maneuvers/helicoidal_roll.h"
 #include "maneuvers/straight_roll.h"
+#include "src/force_laws.h"
 #include "src/inverse.h"
 #include "tests/test_util.h"
 
@@ -26,7 +27,8 @@ struct Expected {
 };
 
 TEST(Registry, PaperManeuversWithTheirDefaults) {
-  const AircraftData aircraft = test::A4DAircraftData();
+  const std::unique_ptr<AircraftModel> aircraft =
+      MakeLinearAircraftModel(test::A4DAircraftData());
   for (const Expected& e : {Expected{"straight_roll", 6.0, 61},
                             Expected{"helicoidal_roll", 12.0, 101}}) {
     SCOPED_TRACE(e.name);
@@ -42,12 +44,12 @@ TEST(Registry, PaperManeuversWithTheirDefaults) {
         << error;
     ASSERT_NE(info->make, nullptr);
     const std::unique_ptr<Maneuver> maneuver =
-        info->make(aircraft, info->default_period);
+        info->make(*aircraft, info->default_period);
     ASSERT_NE(maneuver, nullptr);
     EXPECT_EQ(maneuver->name(), e.name);
     EXPECT_EQ(maneuver->period(), e.period);
     // The factory honours another period.
-    const std::unique_ptr<Maneuver> other = info->make(aircraft, 9.0);
+    const std::unique_ptr<Maneuver> other = info->make(*aircraft, 9.0);
     EXPECT_EQ(other->period(), 9.0);
   }
 }
@@ -55,18 +57,21 @@ TEST(Registry, PaperManeuversWithTheirDefaults) {
 // The straight roll flies at the aircraft's airspeed; the helix is the
 // paper's (R 50 ft, p 7608 ft), whatever the aircraft.
 TEST(Registry, FactoriesUseTheAircraftAndThePaperGeometry) {
-  AircraftData aircraft = test::A4DAircraftData();
-  aircraft.airspeed = 150.0;
+  AircraftData data = test::A4DAircraftData();
+  data.airspeed = 150.0;
+  const std::unique_ptr<AircraftModel> aircraft = MakeLinearAircraftModel(data);
   const std::unique_ptr<Maneuver> roll =
-      FindManeuver("straight_roll")->make(aircraft, 6.0);
-  EXPECT_EQ(roll->ReferenceVelocity(2.0), Eigen::Vector3d(150.0, 0, 0));
-  ASSERT_NE(dynamic_cast<const StraightRoll*>(roll.get()), nullptr);
+      FindManeuver("straight_roll")->make(*aircraft, 6.0);
+  EXPECT_EQ(roll->reference().Velocity(2.0), Eigen::Vector3d(150.0, 0, 0));
+  ASSERT_NE(dynamic_cast<const StraightRollMotion*>(&roll->reference()),
+            nullptr);
 
   const std::unique_ptr<Maneuver> helix =
-      FindManeuver("helicoidal_roll")->make(aircraft, 12.0);
-  ASSERT_NE(dynamic_cast<const HelicoidalRoll*>(helix.get()), nullptr);
-  const Eigen::Vector3d x0 = *helix->PrescribedPosition(0.0);
-  const Eigen::Vector3d xT = *helix->PrescribedPosition(12.0);
+      FindManeuver("helicoidal_roll")->make(*aircraft, 12.0);
+  ASSERT_NE(dynamic_cast<const HelicoidalRollMotion*>(&helix->reference()),
+            nullptr);
+  const Eigen::Vector3d x0 = *helix->reference().Position(0.0);
+  const Eigen::Vector3d xT = *helix->reference().Position(12.0);
   EXPECT_NEAR(x0[1], 50.0 * 0.3048, 1e-12);           // R
   EXPECT_NEAR(xT[0] - x0[0], 7608.0 * 0.3048, 1e-9);  // p
 }

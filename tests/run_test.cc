@@ -1,6 +1,7 @@
 // Tests of the command-line behaviour through ifd::Run (src/run.h): the
-// files of an inverse run (DESIGN.md section 9) and the exit codes, messages
-// and absence of output on bad input or a failed solve (STYLE.md, Errors).
+// files of an inverse run (docs/method.md section 9) and the exit codes,
+// messages and absence of output on bad input or a failed solve (docs/method.md
+// section 9).
 #include "src/run.h"
 
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include "gtest/gtest.h"
 #include "src/aircraft.h"
 #include "src/aircraft_model.h"
+#include "src/force_laws.h"
 #include "src/notation.h"
 #include "src/trim.h"
 
@@ -29,7 +31,7 @@ using ::testing::HasSubstr;
 constexpr int kElements = 31;
 const char kAircraftFile[] = IFD_SOURCE_DIR "/data/aircraft/a4d.yaml";
 
-// The headers of DESIGN.md section 9, written out here.
+// The headers of docs/method.md section 9, written out here.
 const char kNodesColumns[] =
     "node,t,x,y,z,qw,qx,qy,qz,phi,theta,psi,u,v,w,p,q,r";
 const char kElementsColumns[] =

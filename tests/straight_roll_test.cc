@@ -1,5 +1,5 @@
 // Tests of the straight roll of 360 deg (maneuvers/straight_roll.h,
-// DESIGN.md section 5): the roll law phi(t) = (2 pi/16)(cos(3 pi t/T) -
+// docs/method.md section 5): the roll law phi(t) = (2 pi/16)(cos(3 pi t/T) -
 // 9 cos(pi t/T) + 8) against its closed-form end values and a central
 // difference, the reference steady flight, and the constraints it adds (one
 // roll angle per node, v_i = V i_1 per element: 3 + 1 = 4 equations per
@@ -14,8 +14,10 @@
 
 #include "gtest/gtest.h"
 #include "src/aircraft_model.h"
+#include "src/force_laws.h"
 #include "src/inverse.h"
 #include "src/rotation.h"
+#include "src/tentative.h"
 #include "src/trajectory.h"
 #include "tests/test_util.h"
 
@@ -28,10 +30,18 @@ using test::RandomUniform;
 constexpr double kSpeed = 193.2432;  // [m/s]
 constexpr double kPeriod = 6.0;      // [s]
 
-double AttitudeResidual(const StraightRoll& roll, double t,
+// The maneuver and its reference motion.
+struct Roll {
+  std::unique_ptr<Maneuver> maneuver = MakeStraightRoll(kSpeed, kPeriod);
+  const StraightRollMotion& motion =
+      dynamic_cast<const StraightRollMotion&>(maneuver->reference());
+};
+
+// The piloting residual, the same functor as the roll_angle constraint.
+double AttitudeResidual(const Maneuver& roll, double t,
                         const Eigen::Vector4d& q) {
   std::unique_ptr<ceres::CostFunction> cost(
-      roll.CreateAttitudeConstraint(t, test::A4DScales()));
+      roll.CreatePilotingResidual(t, test::A4DScales()));
   EXPECT_EQ(cost->num_residuals(), 1);
   return EvaluateResidual(*cost, {q.data()})[0];
 }
@@ -43,18 +53,20 @@ Eigen::Vector4d Euler(double phi, double theta, double psi) {
 }
 
 TEST(StraightRoll, Defaults) {
-  EXPECT_EQ(StraightRoll::kDefaultPeriod, 6.0);
-  EXPECT_EQ(StraightRoll::kDefaultElements, 61);
-  const StraightRoll roll(kSpeed, kPeriod);
-  EXPECT_EQ(roll.name(), "straight_roll");
-  EXPECT_EQ(roll.period(), kPeriod);
-  EXPECT_FALSE(roll.PrescribedPosition(1.0).has_value());
+  EXPECT_EQ(StraightRollMotion::kDefaultPeriod, 6.0);
+  EXPECT_EQ(StraightRollMotion::kDefaultElements, 61);
+  const Roll paper;
+  [[maybe_unused]] const StraightRollMotion& roll = paper.motion;
+  EXPECT_EQ(paper.maneuver->name(), "straight_roll");
+  EXPECT_EQ(paper.maneuver->period(), kPeriod);
+  EXPECT_FALSE(roll.Position(1.0).has_value());
 }
 
 // phi(0) = 0, phi(T/2) = pi, phi(T) = 2 pi, zero rate at both ends, peak
 // rate (2 pi/16)(pi/T) 12 at T/2, and phi increases monotonically.
 TEST(StraightRoll, RollLawEndValues) {
-  const StraightRoll roll(kSpeed, kPeriod);
+  const Roll paper;
+  [[maybe_unused]] const StraightRollMotion& roll = paper.motion;
   EXPECT_NEAR(roll.RollAngle(0.0), 0.0, 1e-14);
   EXPECT_NEAR(roll.RollAngle(kPeriod / 2), kPi, 1e-14);
   EXPECT_NEAR(roll.RollAngle(kPeriod), 2 * kPi, 1e-14);
@@ -70,13 +82,14 @@ TEST(StraightRoll, RollLawEndValues) {
     previous = roll.RollAngle(t);
   }
   // Another period scales time: phi_T'(t T'/T) = phi_T(t).
-  const StraightRoll slow(kSpeed, 2 * kPeriod);
+  const StraightRollMotion slow(kSpeed, 2 * kPeriod);
   EXPECT_NEAR(slow.RollAngle(2.0), roll.RollAngle(1.0), 1e-14);
   EXPECT_NEAR(slow.RollRate(2.0), 0.5 * roll.RollRate(1.0), 1e-14);
 }
 
 TEST(StraightRoll, RollRateIsTheDerivativeOfRollAngle) {
-  const StraightRoll roll(kSpeed, kPeriod);
+  const Roll paper;
+  [[maybe_unused]] const StraightRollMotion& roll = paper.motion;
   const double h = 1e-5;
   for (double t : {0.0, 0.3, 1.0, 2.2, 3.0, 4.1, 5.5, 6.0}) {
     const double fd = (roll.RollAngle(t + h) - roll.RollAngle(t - h)) / (2 * h);
@@ -85,15 +98,15 @@ TEST(StraightRoll, RollRateIsTheDerivativeOfRollAngle) {
 }
 
 TEST(StraightRoll, ReferenceSteadyFlight) {
-  const StraightRoll roll(kSpeed, kPeriod);
+  const Roll paper;
+  [[maybe_unused]] const StraightRollMotion& roll = paper.motion;
   for (double t : {0.0, 1.3, 3.0, 6.0}) {
-    EXPECT_EQ(roll.ReferenceVelocity(t), Eigen::Vector3d(kSpeed, 0, 0));
-    EXPECT_EQ(roll.ReferenceAngularVelocity(t),
-              Eigen::Vector3d(roll.RollRate(t), 0, 0));
+    EXPECT_EQ(roll.Velocity(t), Eigen::Vector3d(kSpeed, 0, 0));
+    EXPECT_EQ(roll.AngularVelocity(t), Eigen::Vector3d(roll.RollRate(t), 0, 0));
     EXPECT_EQ(roll.RollGuess(t), roll.RollAngle(t));
-    const SteadyCondition c = roll.SteadyConditionAt(t);
-    EXPECT_EQ(c.v_i, roll.ReferenceVelocity(t));
-    EXPECT_EQ(c.omega_i, roll.ReferenceAngularVelocity(t));
+    const SteadyCondition c = SteadyConditionOf(*paper.maneuver, t);
+    EXPECT_EQ(c.v_i, roll.Velocity(t));
+    EXPECT_EQ(c.omega_i, roll.AngularVelocity(t));
     EXPECT_NE(c.description.find("straight_roll"), std::string::npos);
     ASSERT_TRUE(c.make_piloting);
   }
@@ -102,7 +115,8 @@ TEST(StraightRoll, ReferenceSteadyFlight) {
 // Zero at Euler321ToQuaternion(phi(t), theta, psi) for any pitch and yaw and
 // either quaternion sign; equals the roll offset otherwise.
 TEST(StraightRoll, AttitudeConstraintZeroAtPrescribedRoll) {
-  const StraightRoll roll(kSpeed, kPeriod);
+  const Roll paper;
+  [[maybe_unused]] const StraightRollMotion& roll = paper.motion;
   std::mt19937 rng(20240611);
   for (int k = 0; k < 50; ++k) {
     const double t = RandomUniform(0.0, kPeriod, &rng);
@@ -110,11 +124,14 @@ TEST(StraightRoll, AttitudeConstraintZeroAtPrescribedRoll) {
     const double psi = RandomUniform(-kPi, kPi, &rng);
     const double phi = roll.RollAngle(t);
     const Eigen::Vector4d q = Euler(phi, theta, psi);
-    EXPECT_NEAR(AttitudeResidual(roll, t, q), 0.0, 1e-12) << "t = " << t;
-    EXPECT_NEAR(AttitudeResidual(roll, t, -q), 0.0, 1e-12) << "t = " << t;
+    EXPECT_NEAR(AttitudeResidual(*paper.maneuver, t, q), 0.0, 1e-12)
+        << "t = " << t;
+    EXPECT_NEAR(AttitudeResidual(*paper.maneuver, t, -q), 0.0, 1e-12)
+        << "t = " << t;
     const double offset = RandomUniform(-0.5, 0.5, &rng);
-    EXPECT_NEAR(AttitudeResidual(roll, t, Euler(phi + offset, theta, psi)),
-                offset, 1e-12)
+    EXPECT_NEAR(
+        AttitudeResidual(*paper.maneuver, t, Euler(phi + offset, theta, psi)),
+        offset, 1e-12)
         << "t = " << t;
   }
 }
@@ -122,7 +139,8 @@ TEST(StraightRoll, AttitudeConstraintZeroAtPrescribedRoll) {
 // Near phi = pi (t = T/2) the residual has no 2 pi jump: the same offset
 // whether the quaternion's roll is written near +pi or near -pi.
 TEST(StraightRoll, AttitudeConstraintWrapSafeNearPi) {
-  const StraightRoll roll(kSpeed, kPeriod);
+  const Roll paper;
+  [[maybe_unused]] const StraightRollMotion& roll = paper.motion;
   const double theta = 0.2, psi = -0.7;
   for (double dt : {-1e-3, 0.0, 1e-3}) {
     const double t = kPeriod / 2 + dt;
@@ -130,24 +148,29 @@ TEST(StraightRoll, AttitudeConstraintWrapSafeNearPi) {
     for (double offset : {-0.02, -1e-6, 0.0, 1e-6, 0.02}) {
       SCOPED_TRACE("dt = " + std::to_string(dt) +
                    ", offset = " + std::to_string(offset));
-      EXPECT_NEAR(AttitudeResidual(roll, t, Euler(phi + offset, theta, psi)),
-                  offset, 1e-12);
       EXPECT_NEAR(
-          AttitudeResidual(roll, t, Euler(phi + offset - 2 * kPi, theta, psi)),
+          AttitudeResidual(*paper.maneuver, t, Euler(phi + offset, theta, psi)),
           offset, 1e-12);
+      EXPECT_NEAR(AttitudeResidual(*paper.maneuver, t,
+                                   Euler(phi + offset - 2 * kPi, theta, psi)),
+                  offset, 1e-12);
     }
   }
   // At the end of the roll phi(T) = 2 pi is the same attitude as phi = 0.
-  EXPECT_NEAR(AttitudeResidual(roll, kPeriod, Euler(0.0, theta, psi)), 0.0,
-              1e-12);
+  EXPECT_NEAR(
+      AttitudeResidual(*paper.maneuver, kPeriod, Euler(0.0, theta, psi)), 0.0,
+      1e-12);
 }
 
 TEST(StraightRoll, ElementConstraintZeroAtLevelVelocity) {
-  const StraightRoll roll(kSpeed, kPeriod);
+  const Roll paper;
+  [[maybe_unused]] const StraightRollMotion& roll = paper.motion;
   const Scales scales = test::A4DScales();
-  std::unique_ptr<ceres::CostFunction> cost(
-      roll.CreateElementConstraint(1.0, 1.1, scales));
-  ASSERT_NE(cost, nullptr);
+  test::ConstraintHarness harness(*paper.maneuver, 61, scales);
+  const std::vector<const ceres::CostFunction*> costs = harness.CostsOn(
+      harness.trajectory().elements[10].data());  // [t_11, t_12]
+  ASSERT_EQ(costs.size(), 1u);
+  const ceres::CostFunction* cost = costs[0];
   ASSERT_EQ(cost->num_residuals(), 3);
   ASSERT_EQ(cost->parameter_block_sizes().size(), 1u);
   EXPECT_EQ(cost->parameter_block_sizes()[0], ElementLayout::kSize);
@@ -169,17 +192,21 @@ TEST(StraightRoll, ElementConstraintZeroAtLevelVelocity) {
 // and node, no position constraints; and the assembled periodic problem has
 // 21 + 4 = 25 equations per element and node.
 TEST(StraightRoll, FourConstraintsPerElementAndNode) {
-  const StraightRoll roll(kSpeed, kPeriod);
+  const Roll paper;
+  [[maybe_unused]] const StraightRollMotion& roll = paper.motion;
   const Scales scales = test::A4DScales();
-  std::unique_ptr<ceres::CostFunction> element(
-      roll.CreateElementConstraint(0.0, 0.1, scales));
-  std::unique_ptr<ceres::CostFunction> attitude(
-      roll.CreateAttitudeConstraint(0.1, scales));
-  ASSERT_NE(element, nullptr);
-  ASSERT_NE(attitude, nullptr);
-  EXPECT_EQ(element->num_residuals() + attitude->num_residuals(), kNumControls);
-  EXPECT_EQ(attitude->num_residuals(), 1);
-  EXPECT_FALSE(roll.PrescribedPosition(0.1).has_value());
+  test::ConstraintHarness harness(*paper.maneuver, 7, scales);
+  const std::vector<const ceres::CostFunction*> element =
+      harness.CostsOn(harness.trajectory().elements[0].data());
+  const std::vector<const ceres::CostFunction*> attitude =
+      harness.CostsOn(harness.trajectory().nodes[1].q.data());
+  ASSERT_EQ(element.size(), 1u);
+  ASSERT_EQ(attitude.size(), 1u);
+  EXPECT_EQ(element[0]->num_residuals() + attitude[0]->num_residuals(),
+            kNumControls);
+  EXPECT_EQ(attitude[0]->num_residuals(), 1);
+  EXPECT_EQ(harness.equations(), kNumControls * 7);
+  EXPECT_FALSE(roll.Position(0.1).has_value());
 
   const auto model = MakeLinearAircraftModel(test::A4DAircraftData());
   const int n = 7;
@@ -189,7 +216,7 @@ TEST(StraightRoll, FourConstraintsPerElementAndNode) {
   trajectory.elements.assign(n, ElementVector::Zero());
   std::string error;
   std::unique_ptr<PeriodicProblem> periodic =
-      PeriodicProblem::Create(*model, roll, &trajectory, &error);
+      PeriodicProblem::Create(*model, *paper.maneuver, &trajectory, &error);
   ASSERT_NE(periodic, nullptr) << error;
   EXPECT_EQ(periodic->problem().NumResiduals(), 25 * n);
 }

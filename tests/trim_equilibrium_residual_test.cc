@@ -5,7 +5,7 @@
 // Consistent states by independent routes: the coordinated level turn
 // (forces and gyroscopic moment derived by hand), the torque-free spin about
 // a principal axis, and the published A-4D level trim of
-// shared/aircraft/A4D.md.
+// docs/aircraft.md.
 #include "residuals/trim_equilibrium_residual.h"
 
 #include <cmath>
@@ -112,7 +112,7 @@ TEST(TrimEquilibriumResidual, ZeroForTorqueFreeSpinAboutPrincipalAxis) {
   }
 }
 
-// 1c. The published level trim of the A-4D (shared/aircraft/A4D.md:
+// 1c. The published level trim of the A-4D (docs/aircraft.md:
 // alpha = theta = 3.656 deg, elevator -1.230 deg, throttle 0.2642), to the
 // rounding of the published digits.
 TEST(TrimEquilibriumResidual, PublishedA4DLevelTrimBalances) {

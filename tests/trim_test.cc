@@ -1,5 +1,5 @@
-// Tests of the trim (src/trim.h, DESIGN.md section 6) on the A-4D of
-// shared/aircraft/A4D.md. Every trim is checked by an independent route:
+// Tests of the trim (src/trim.h, docs/method.md section 6) on the A-4D of
+// docs/aircraft.md. Every trim is checked by an independent route:
 // the equilibrium m omega_bar x v_bar = A_bar + m alpha^T (g i_3),
 // omega_bar x (J_bar omega_bar) = G_bar is recomputed here by hand from
 // AircraftModel::BodyForces, with the rotation matrix built by Eigen (not by
@@ -25,6 +25,7 @@
 #include "gtest/gtest.h"
 #include "maneuvers/registry.h"
 #include "src/aircraft_model.h"
+#include "src/force_laws.h"
 #include "src/inverse.h"
 #include "src/rotation.h"
 #include "src/run.h"
@@ -94,7 +95,7 @@ double Wrap(double angle) {
 // ---------------------------------------------------------------------------
 // Level flight.
 
-// The check values of shared/aircraft/A4D.md: alpha = theta = 3.656 deg,
+// The check values of docs/aircraft.md: alpha = theta = 3.656 deg,
 // elevator -1.230 deg, throttle 0.2642, aileron = rudder = 0.
 TEST(Trim, LevelFlightReproducesA4DCheckValues) {
   const auto model = A4DModel();
@@ -398,7 +399,7 @@ TEST(Trim, SteadyRollBodyRatesAreAlphaTransposeP) {
 // ---------------------------------------------------------------------------
 // The tentative solution of the paper maneuvers: every node trims.
 
-double PaperRollAngle(double t, double period) {  // DESIGN.md section 5
+double PaperRollAngle(double t, double period) {  // docs/method.md section 5
   const double a = kPi * t / period;
   return (2.0 * kPi / 16.0) * (std::cos(3 * a) - 9 * std::cos(a) + 8);
 }
@@ -421,7 +422,7 @@ TEST(Trim, PaperManeuversTrimAtEveryNode) {
        {PaperCase{"straight_roll", 6.0}, PaperCase{"helicoidal_roll", 12.0}}) {
     const ManeuverInfo* info = FindManeuver(c.name);
     ASSERT_NE(info, nullptr) << c.name;
-    const std::unique_ptr<Maneuver> maneuver = info->make(aircraft, c.period);
+    const std::unique_ptr<Maneuver> maneuver = info->make(*model, c.period);
     const double T = c.period;
     const bool helix = std::string(c.name) == "helicoidal_roll";
     for (int n : {61, 101}) {

@@ -29,6 +29,7 @@
 #include "src/aircraft.h"
 #include "src/aircraft_model.h"
 #include "src/direct.h"
+#include "src/force_laws.h"
 #include "src/inverse.h"
 #include "src/trim.h"
 
@@ -107,7 +108,7 @@ void BM_StraightRoll(benchmark::State& state, const Config& config) {
   AircraftData aircraft;
   const AircraftModel& model = Model(&aircraft);
   std::unique_ptr<Maneuver> maneuver =
-      FindManeuver("straight_roll")->make(aircraft, 6.0);
+      FindManeuver("straight_roll")->make(model, 6.0);
   InverseOptions options;
   options.print_iterations = false;
   options.linear_solver = config.linear_solver;

@@ -18,6 +18,7 @@
 #include "maneuvers/registry.h"
 #include "src/aircraft.h"
 #include "src/aircraft_model.h"
+#include "src/force_laws.h"
 #include "src/inverse.h"
 #include "src/validation.h"
 
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   auto model = ifd::MakeLinearAircraftModel(aircraft);
-  auto maneuver = info->make(aircraft, info->default_period);
+  auto maneuver = info->make(*model, info->default_period);
 
   std::printf(
       "Continuous 6-DOF flight of the computed controls vs the "

@@ -9,6 +9,7 @@
 # except `name`.
 #
 #   name                 display name of the aircraft (string)
+#   law                  the force law: linear_derivatives (the model below)
 #   mass_kg              mass m [kg], > 0
 #   inertia_kg_m2        body-axis inertia about the centre of mass [kg m^2]:
 #     Ixx, Iyy, Izz        moments of inertia about e_1 (nose), e_2 (right
@@ -91,6 +92,7 @@
 # 3.656 deg, elevator = -1.230 deg, throttle = 0.2642, aileron = rudder = 0.
 
 name: A-4D
+law: linear_derivatives
 mass_kg: 7973.26
 
 inertia_kg_m2:

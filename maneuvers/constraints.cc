@@ -1,0 +1,99 @@
+#include "maneuvers/constraints.h"
+
+#include "glog/logging.h"
+#include "residuals/element_velocity_residual.h"
+#include "residuals/node_position_residual.h"
+#include "residuals/roll_angle_residual.h"
+#include "residuals/wing_axis_residual.h"
+
+namespace ifd {
+
+void NodeAttitudeConstraint::AddTo(ConstraintBuilder* builder) const {
+  for (int j = 0; j < builder->num_elements(); ++j) {
+    builder->AddOnAttitude(j, make_(builder->t()[j], builder->scales()));
+  }
+}
+
+ceres::CostFunction* NodeAttitudeConstraint::CreatePilotingResidual(
+    double t, const Scales& scales) const {
+  return piloting_ ? make_(t, scales) : nullptr;
+}
+
+void ElementBlockConstraint::AddTo(ConstraintBuilder* builder) const {
+  const std::vector<double>& t = builder->t();
+  for (int i = 0; i < builder->num_elements(); ++i) {
+    builder->AddOnElement(i, make_(t[i], t[i + 1], builder->scales()));
+  }
+}
+
+void NodePositionConstraint::AddTo(ConstraintBuilder* builder) const {
+  const std::vector<double>& t = builder->t();
+  for (int j = 1; j <= builder->num_elements(); ++j) {
+    builder->AddOnPosition(j, make_(t[j], t[j] - t[j - 1], builder->scales()));
+  }
+}
+
+namespace {
+
+std::unique_ptr<Constraint> MakeRollAngle(const ConstraintLaws& laws) {
+  CHECK(laws.scalar);
+  const std::function<double(double)> phi = laws.scalar;
+  return std::make_unique<NodeAttitudeConstraint>(
+      "roll_angle",
+      [phi](double t, const Scales& s) {
+        return RollAngleResidual::Create(phi(t), s);
+      },
+      /*piloting=*/true);
+}
+
+std::unique_ptr<Constraint> MakeWingAxis(const ConstraintLaws& laws) {
+  CHECK(laws.vector);
+  const std::function<Eigen::Vector3d(double)> e0 = laws.vector;
+  return std::make_unique<NodeAttitudeConstraint>(
+      "wing_axis",
+      [e0](double t, const Scales&) { return WingAxisResidual::Create(e0(t)); },
+      /*piloting=*/true);
+}
+
+std::unique_ptr<Constraint> MakeElementVelocity(const ConstraintLaws& laws) {
+  CHECK(laws.vector);
+  const std::function<Eigen::Vector3d(double)> v = laws.vector;
+  return std::make_unique<ElementBlockConstraint>(
+      "element_velocity", [v](double t0, double t1, const Scales& s) {
+        return ElementVelocityResidual::Create(v(0.5 * (t0 + t1)), s);
+      });
+}
+
+std::unique_ptr<Constraint> MakePath(const ConstraintLaws& laws) {
+  CHECK(laws.vector);
+  const std::function<Eigen::Vector3d(double)> x = laws.vector;
+  return std::make_unique<NodePositionConstraint>(
+      "path", [x](double t, double dt, const Scales& s) {
+        return NodePositionResidual::Create(x(t), s.speed * dt);
+      });
+}
+
+}  // namespace
+
+const std::vector<ConstraintKind>& ConstraintKinds() {
+  static const std::vector<ConstraintKind> table = {
+      {"roll_angle",
+       "3-2-1 roll angle of every node = phi(t_j), wrap-safe (1 per node)",
+       &MakeRollAngle},
+      {"wing_axis", "e_2 . e_0(t_j) = 0 at every node (1 per node)",
+       &MakeWingAxis},
+      {"element_velocity", "v_i = v(t_mid) on every element (3 per element)",
+       &MakeElementVelocity},
+      {"path", "x_j = x(t_j) at nodes 2..n+1 (3 per node)", &MakePath},
+  };
+  return table;
+}
+
+const ConstraintKind* FindConstraintKind(const std::string& name) {
+  for (const ConstraintKind& kind : ConstraintKinds()) {
+    if (kind.name == name) return &kind;
+  }
+  return nullptr;
+}
+
+}  // namespace ifd

@@ -1,0 +1,247 @@
+#include "src/report.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "src/io.h"
+#include "src/notation.h"
+#include "src/plots.h"
+
+namespace ifd {
+namespace {
+
+// For display: values below the printed resolution as 0 (no "-0.0000").
+double Shown(double value) { return std::abs(value) < 5e-5 ? 0.0 : value; }
+
+// "  aileron              %10.4f deg" for an angle, "%10.5f" for a fraction.
+void PrintControl(const ControlInfo& control, double value) {
+  if (control.display_unit.empty()) {
+    std::printf("  %-21s%10.5f\n", control.name.c_str(), Shown(value));
+  } else {
+    std::printf("  %-21s%10.4f %s\n", control.name.c_str(),
+                Shown(value / control.display_scale),
+                control.display_unit.c_str());
+  }
+}
+
+Json HistoryJson(const std::vector<IterationRecord>& history) {
+  Json items = Json::array();
+  for (const IterationRecord& r : history) {
+    items.push_back({{"iteration", r.iteration},
+                     {"cost", r.cost},
+                     {"residual_max_norm", r.residual_max_norm},
+                     {"step_norm", r.step_norm},
+                     {"seconds", r.seconds},
+                     {"step_accepted", r.step_accepted}});
+  }
+  return items;
+}
+
+std::string Dump(const Json& json) { return json.dump(1) + "\n"; }
+
+}  // namespace
+
+void PrintTrim(const AircraftModel& model, const SteadyCondition& condition,
+               const TrimResult& trim) {
+  std::printf("trim: %s\n", condition.description.c_str());
+  std::printf("  converged            %s in %d iterations, |r|_inf = %.3e\n",
+              trim.converged ? "yes" : "no", trim.iterations,
+              trim.residual_max_norm);
+  std::printf("  roll, pitch, yaw     %10.4f %10.4f %10.4f deg\n",
+              Shown(trim.euler[0] / kDegree), Shown(trim.euler[1] / kDegree),
+              Shown(trim.euler[2] / kDegree));
+  std::printf("  angle of attack      %10.4f deg\n",
+              Shown(trim.alpha_aoa / kDegree));
+  std::printf("  sideslip             %10.4f deg\n",
+              Shown(trim.beta / kDegree));
+  for (int k = 0; k < kNumControls; ++k) {
+    PrintControl(model.controls()[k], trim.delta[k]);
+  }
+  std::printf("  body rates p, q, r   %10.4f %10.4f %10.4f deg/s\n",
+              Shown(trim.omega_b[0] / kDegree),
+              Shown(trim.omega_b[1] / kDegree),
+              Shown(trim.omega_b[2] / kDegree));
+  std::printf("  load factor          %10.5f\n", trim.load_factor);
+}
+
+ControlExtremes FindControlExtremes(const Trajectory& trajectory) {
+  ControlExtremes e;
+  for (int i = 0; i < trajectory.num_elements(); ++i) {
+    e.min = e.min.cwiseMin(trajectory.controls(i));
+    e.max = e.max.cwiseMax(trajectory.controls(i));
+  }
+  return e;
+}
+
+void WarnControlExtremes(const InverseReport& r) {
+  // The inverse problem has no control limits; say where the maneuver asks
+  // for more thrust than the aircraft has.
+  for (int k = 0; k < kNumControls; ++k) {
+    const ControlInfo& control = r.model->controls()[k];
+    if (control.unit != "-") continue;
+    if (r.extremes.max[k] > 1.0 || r.extremes.min[k] < 0.0) {
+      std::fprintf(stderr,
+                   "ifd: warning: the %s reaches [%.3f, %.3f] of its "
+                   "maximum: outside [0, 1], the aircraft cannot fly this "
+                   "maneuver as prescribed\n",
+                   control.name.c_str(), r.extremes.min[k], r.extremes.max[k]);
+    }
+  }
+}
+
+void PrintInverseStart(const InverseReport& r) {
+  if (r.options->quiet) return;
+  std::printf("ifd: %s, %s, T = %g s, n = %d elements, tolerance %.1e\n",
+              r.maneuver->name().c_str(), r.model->name().c_str(), r.period,
+              r.elements, r.options->tolerance);
+}
+
+void PrintInverseSummary(const InverseReport& r) {
+  if (r.options->quiet) return;
+  const InverseSolution& s = *r.solution;
+  std::printf(
+      "converged in %d iterations, |r|_inf = %.3e; trims: %.2f iterations "
+      "per node (max %d)\n",
+      s.iterations, s.final_residual_max_norm, s.tentative.trim_iterations_mean,
+      s.tentative.trim_iterations_max);
+  std::printf(
+      "time: tentative %.4f s, periodic solve %.4f s (Jacobians %.4f s, "
+      "linear solver %.4f s)\n",
+      s.tentative_seconds, s.solve_seconds, s.jacobian_seconds,
+      s.linear_solver_seconds);
+  if (!s.sequence.empty()) {
+    std::string levels;
+    for (int nc : s.sequence) levels += std::to_string(nc) + " -> ";
+    std::printf(
+        "mesh sequencing: %s%d elements (%.4f s on the coarse levels)\n",
+        levels.c_str(), r.elements, s.sequencing_seconds);
+  }
+  if (r.validation != nullptr) {
+    const ValidationReport& v = *r.validation;
+    std::printf(
+        "validation: direct problem max deviation %.3e m, %.3e deg; "
+        "continuous 6-DOF %.3e m, %.3e deg\n",
+        v.direct.max_position, v.direct.max_attitude / kDegree,
+        v.continuous.max_position, v.continuous.max_attitude / kDegree);
+  }
+}
+
+Json InverseSummaryJson(const InverseReport& r, double total_seconds) {
+  const RunOptions& o = *r.options;
+  const InverseSolution& s = *r.solution;
+  const TentativeSolution& tentative = s.tentative;
+  Json summary = {
+      {"problem", "inverse"},
+      {"maneuver", r.maneuver->name()},
+      {"aircraft", r.model->name()},
+      {"aircraft_file", o.aircraft},
+      {"elements", r.elements},
+      {"period_s", r.period},
+      {"tolerance", o.tolerance},
+      {"trust_region", o.trust_region},
+      {"linear_solver", o.linear_solver},
+      {"converged", s.converged},
+      {"iterations", s.iterations},
+      {"final_residual_max_norm", s.final_residual_max_norm},
+      {"history", HistoryJson(s.history)},
+      {"trim_iterations_mean", tentative.trim_iterations_mean},
+      {"trim_iterations_max", tentative.trim_iterations_max},
+      {"trim_seconds", tentative.trim_seconds},
+      {"tentative_seconds", s.tentative_seconds},
+      {"solve_seconds", s.solve_seconds},
+      {"jacobian_seconds", s.jacobian_seconds},
+      {"linear_solver_seconds", s.linear_solver_seconds},
+      {"num_residuals", s.num_residuals},
+      {"num_parameters", s.num_parameters},
+  };
+  if (r.validation != nullptr) {
+    const ValidationReport& v = *r.validation;
+    summary["validation"] = {
+        {"direct_max_position_m", v.direct.max_position},
+        {"direct_max_attitude_deg", v.direct.max_attitude / kDegree},
+        {"continuous_max_position_m", v.continuous.max_position},
+        {"continuous_max_attitude_deg", v.continuous.max_attitude / kDegree},
+        {"direct_seconds", v.direct.seconds},
+        {"continuous_seconds", v.continuous.seconds},
+    };
+  }
+  Json extremes = Json::object();
+  for (int k = 0; k < kNumControls; ++k) {
+    const ControlInfo& c = r.model->controls()[k];
+    const std::string suffix =
+        c.display_unit.empty() ? "" : "_" + c.display_unit;
+    extremes[c.name + "_min" + suffix] = r.extremes.min[k] / c.display_scale;
+    extremes[c.name + "_max" + suffix] = r.extremes.max[k] / c.display_scale;
+  }
+  summary["control_extremes"] = extremes;
+  summary["total_seconds"] = total_seconds;
+  return summary;
+}
+
+OutputFiles InverseFiles(const InverseReport& r, const Json& summary) {
+  const RigidBody& body = r.model->body();
+  const std::vector<ControlInfo>& controls = r.model->controls();
+  OutputFiles files;
+  files["nodes.csv"] = NodesCsv(body, r.solution->trajectory);
+  files["elements.csv"] = ElementsCsv(r.solution->trajectory, controls);
+  files["trim_nodes.csv"] = NodesCsv(body, r.solution->tentative.trajectory);
+  files["trim_elements.csv"] =
+      ElementsCsv(r.solution->tentative.trajectory, controls);
+  files["summary.json"] = Dump(summary);
+  if (r.options->plots) {
+    files["plots.gp"] = PlotScript(r.maneuver->name(), controls);
+  }
+  return files;
+}
+
+void PrintDirectSummary(const DirectRunReport& r) {
+  if (r.options->quiet) return;
+  const Trajectory& trajectory = *r.trajectory;
+  const NodeState& last = trajectory.nodes.back();
+  std::printf(
+      "direct: %d elements, %d Newton iterations in all (max %d per "
+      "element), worst |r|_inf %.2e, %.4f s\n",
+      trajectory.num_elements(), r.direct->total_iterations,
+      r.direct->max_iterations, r.direct->max_residual_norm, r.direct->seconds);
+  std::printf("final position (%.4f, %.4f, %.4f) m at t = %.4f s\n", last.x[0],
+              last.x[1], last.x[2], trajectory.t.back());
+}
+
+Json DirectSummaryJson(const DirectRunReport& r, double total_seconds) {
+  const Trajectory& trajectory = *r.trajectory;
+  return {
+      {"problem", "direct"},
+      {"aircraft", r.model->name()},
+      {"controls_file", r.options->controls},
+      {"elements", trajectory.num_elements()},
+      {"t0_s", trajectory.t.front()},
+      {"t1_s", trajectory.t.back()},
+      {"converged", true},
+      {"iterations", r.direct->total_iterations},
+      {"max_iterations_per_element", r.direct->max_iterations},
+      {"final_residual_max_norm", r.direct->max_residual_norm},
+      {"solve_seconds", r.direct->seconds},
+      {"total_seconds", total_seconds},
+  };
+}
+
+OutputFiles DirectFiles(const DirectRunReport& r, const Json& summary) {
+  OutputFiles files;
+  files["nodes.csv"] = NodesCsv(r.model->body(), *r.trajectory);
+  files["elements.csv"] = ElementsCsv(*r.trajectory, r.model->controls());
+  files["summary.json"] = Dump(summary);
+  return files;
+}
+
+bool WriteOutput(const std::string& dir, const OutputFiles& files, bool plots,
+                 std::string* error) {
+  if (!WriteFiles(dir, files, error)) return false;
+  std::string plot_error;
+  if (plots && files.count("plots.gp") > 0 &&
+      !RunGnuplot(dir, "plots.gp", &plot_error)) {
+    std::fprintf(stderr, "ifd: warning: %s\n", plot_error.c_str());
+  }
+  return true;
+}
+
+}  // namespace ifd

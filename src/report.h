@@ -1,0 +1,77 @@
+// The report step of every problem: the console tables, summary.json (with
+// nlohmann::json), the CSV files and the plots. The runners of src/run_*.cc
+// call these and nothing else prints results or writes files.
+#ifndef IFD_SRC_REPORT_H_
+#define IFD_SRC_REPORT_H_
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "Eigen/Core"
+#include "maneuvers/maneuver.h"
+#include "nlohmann/json.hpp"
+#include "src/aircraft_model.h"
+#include "src/direct.h"
+#include "src/inverse.h"
+#include "src/run.h"
+#include "src/trim.h"
+#include "src/validation.h"
+
+namespace ifd {
+
+using Json = nlohmann::ordered_json;
+using OutputFiles = std::map<std::string, std::string>;  // name -> contents
+
+// The trim table on stdout, in the aircraft's control names and units.
+void PrintTrim(const AircraftModel& model, const SteadyCondition& condition,
+               const TrimResult& trim);
+
+// Control extremes over the elements of a trajectory.
+struct ControlExtremes {
+  Eigen::Vector4d min = Eigen::Vector4d::Constant(1e300);
+  Eigen::Vector4d max = Eigen::Vector4d::Constant(-1e300);
+};
+ControlExtremes FindControlExtremes(const Trajectory& trajectory);
+
+// Everything the inverse report shows.
+struct InverseReport {
+  const RunOptions* options = nullptr;
+  const AircraftModel* model = nullptr;
+  const Maneuver* maneuver = nullptr;
+  int elements = 0;
+  double period = 0;
+  const InverseSolution* solution = nullptr;
+  const ValidationReport* validation = nullptr;  // nullptr: not validated
+  ControlExtremes extremes;
+};
+
+// Warns on stderr where a fraction control (the throttle) leaves [0, 1].
+void WarnControlExtremes(const InverseReport& report);
+// The header line before the solve, and the summary lines after it.
+void PrintInverseStart(const InverseReport& report);
+void PrintInverseSummary(const InverseReport& report);
+Json InverseSummaryJson(const InverseReport& report, double total_seconds);
+// nodes.csv, elements.csv, trim_nodes.csv, trim_elements.csv,
+// summary.json and, with --plots, plots.gp.
+OutputFiles InverseFiles(const InverseReport& report, const Json& summary);
+
+// The direct problem's report.
+struct DirectRunReport {
+  const RunOptions* options = nullptr;
+  const AircraftModel* model = nullptr;
+  const Trajectory* trajectory = nullptr;
+  const DirectReport* direct = nullptr;
+};
+void PrintDirectSummary(const DirectRunReport& report);
+Json DirectSummaryJson(const DirectRunReport& report, double total_seconds);
+OutputFiles DirectFiles(const DirectRunReport& report, const Json& summary);
+
+// Writes the files all-or-nothing (WriteFiles), then, if `plots`, runs
+// gnuplot on plots.gp (a failure there is a warning: the files stand).
+bool WriteOutput(const std::string& dir, const OutputFiles& files, bool plots,
+                 std::string* error);
+
+}  // namespace ifd
+
+#endif  // IFD_SRC_REPORT_H_

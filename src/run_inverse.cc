@@ -1,0 +1,137 @@
+// --problem=inverse: parse -> load -> solve -> validate -> report.
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "maneuvers/registry.h"
+#include "src/inverse.h"
+#include "src/report.h"
+#include "src/run_common.h"
+#include "src/validation.h"
+
+namespace ifd {
+namespace {
+
+// What the flags ask for, checked before any work.
+struct InverseSetup {
+  const ManeuverInfo* maneuver = nullptr;
+  double period = 0;
+  int elements = 0;
+  InverseOptions solver;
+};
+
+bool ParseInverse(const RunOptions& options, InverseSetup* setup,
+                  std::string* error) {
+  if (options.output_dir.empty()) {
+    *error = "--output_dir is required";
+    return false;
+  }
+  setup->maneuver = FindManeuver(options.maneuver);
+  if (setup->maneuver == nullptr) {
+    *error = "--maneuver=" + options.maneuver +
+             ": unknown maneuver (known: " + ManeuverNames() + ")";
+    return false;
+  }
+  if (options.period < 0 || !std::isfinite(options.period)) {
+    *error = "--period=" + FormatNumber(options.period) +
+             ": the period must be a positive number of seconds";
+    return false;
+  }
+  setup->period =
+      options.period > 0 ? options.period : setup->maneuver->default_period;
+  setup->elements = options.elements != 0 ? options.elements
+                                          : setup->maneuver->default_elements;
+  if (!CheckPeriodicGrid(setup->elements, setup->period, error)) {
+    *error = "--elements=" + std::to_string(setup->elements) +
+             ", --period=" + FormatNumber(setup->period) + ": " + *error;
+    return false;
+  }
+  if (!(options.tolerance > 0)) {
+    *error = "--tolerance must be positive";
+    return false;
+  }
+  if (options.threads < 0) {
+    *error = "--threads must be 0 (automatic) or more";
+    return false;
+  }
+  InverseOptions& s = setup->solver;
+  s.tolerance = options.tolerance;
+  s.max_iterations = options.max_iterations;
+  s.threads = options.threads;
+  s.sequencing_above = options.sequencing_above;
+  s.print_iterations = !options.quiet;
+  return ParseTrustRegion(options.trust_region, &s.trust_region, error) &&
+         ParseLinearSolver(options.linear_solver, &s.linear_solver, error) &&
+         ParseSparseLibrary(options.sparse_library, &s.sparse_library, error);
+}
+
+std::string NotConverged(const InverseReport& r, double tolerance) {
+  std::ostringstream message;
+  message << "the periodic solve of " << r.maneuver->name()
+          << " (n = " << r.elements
+          << ") did not converge: scaled residual max-norm "
+          << r.solution->final_residual_max_norm << " > tolerance " << tolerance
+          << " after " << r.solution->iterations << " iterations ("
+          << r.solution->ceres_message << "); no output written";
+  return message.str();
+}
+
+}  // namespace
+
+int RunInverse(const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  // Parse.
+  InverseSetup setup;
+  if (!ParseInverse(options, &setup, &error)) {
+    return Fail(kExitBadInput, error);
+  }
+  // Load.
+  std::unique_ptr<AircraftModel> model;
+  if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
+  const std::unique_ptr<Maneuver> maneuver =
+      setup.maneuver->make(*model, setup.period);
+  InverseReport report;
+  report.options = &options;
+  report.model = model.get();
+  report.maneuver = maneuver.get();
+  report.elements = setup.elements;
+  report.period = setup.period;
+  PrintInverseStart(report);
+  // Solve.
+  InverseSolution solution;
+  if (!SolveInverse(*model, *maneuver, setup.elements, setup.solver, &solution,
+                    &error)) {
+    return Fail(kExitFailure, error);
+  }
+  report.solution = &solution;
+  if (!solution.converged) {
+    return Fail(kExitFailure, NotConverged(report, options.tolerance));
+  }
+  // Validate.
+  ValidationReport validation;
+  if (options.validate) {
+    if (!ValidateByFlying(*model, solution.trajectory, &validation, &error)) {
+      return Fail(kExitFailure, error);
+    }
+    report.validation = &validation;
+  }
+  // Report.
+  report.extremes = FindControlExtremes(solution.trajectory);
+  WarnControlExtremes(report);
+  PrintInverseSummary(report);
+  const Json summary = InverseSummaryJson(report, SecondsSince(start));
+  if (!WriteOutput(options.output_dir, InverseFiles(report, summary),
+                   options.plots, &error)) {
+    return Fail(kExitFailure, error);
+  }
+  if (!options.quiet) {
+    std::printf(
+        "wrote %s/{nodes,elements,trim_nodes,trim_elements}.csv, "
+        "summary.json%s\n",
+        options.output_dir.c_str(), options.plots ? ", plots" : "");
+  }
+  return kExitOk;
+}
+
+}  // namespace ifd

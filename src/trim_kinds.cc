@@ -1,0 +1,140 @@
+#include "src/trim_kinds.h"
+
+#include <cmath>
+
+#include "maneuvers/registry.h"
+#include "src/notation.h"
+#include "src/tentative.h"
+
+namespace ifd {
+namespace {
+
+bool Finite(double value, const std::string& flag, std::string* error) {
+  if (std::isfinite(value)) return true;
+  *error = "--" + flag + " must be a finite number";
+  return false;
+}
+
+bool MakeLevel(const TrimRequest& r, SteadyCondition* condition,
+               std::unique_ptr<Maneuver>*, std::string* error) {
+  const double gamma_deg = r.options->gamma_deg;
+  if (!Finite(gamma_deg, "gamma_deg", error)) return false;
+  if (!(std::abs(gamma_deg) < 90)) {
+    *error = "--gamma_deg must lie in (-90, 90)";
+    return false;
+  }
+  *condition = LevelFlight(r.speed, gamma_deg * kDegree);
+  return true;
+}
+
+bool MakeTurn(const TrimRequest& r, SteadyCondition* condition,
+              std::unique_ptr<Maneuver>*, std::string* error) {
+  const RunOptions& o = *r.options;
+  if (!Finite(o.bank_deg, "bank_deg", error) ||
+      !Finite(o.turn_rate_deg_s, "turn_rate_deg_s", error) ||
+      !Finite(o.load_factor, "load_factor", error)) {
+    return false;
+  }
+  const int given =
+      (o.bank_deg != 0) + (o.turn_rate_deg_s != 0) + (o.load_factor != 0);
+  if (given != 1) {
+    *error =
+        "--maneuver=turn needs exactly one of --bank_deg, "
+        "--turn_rate_deg_s, --load_factor";
+    return false;
+  }
+  if (o.bank_deg != 0) {
+    if (std::abs(o.bank_deg) >= 90) {
+      *error = "--bank_deg must lie in (-90, 90)";
+      return false;
+    }
+    *condition = CoordinatedTurnFromBank(r.speed, o.bank_deg * kDegree);
+  } else if (o.turn_rate_deg_s != 0) {
+    // |Omega| V / g = tan(phi) < tan(89.9 deg): a bank short of 90 deg.
+    const double tan_bank =
+        std::abs(o.turn_rate_deg_s * kDegree) * r.speed / kStandardGravity;
+    if (!(tan_bank < std::tan(89.9 * kDegree))) {
+      *error = "--turn_rate_deg_s=" + std::to_string(o.turn_rate_deg_s) +
+               ": needs a bank of 90 deg or more at this speed";
+      return false;
+    }
+    *condition = CoordinatedTurnFromRate(r.speed, o.turn_rate_deg_s * kDegree);
+  } else {
+    if (!(o.load_factor >= 1.0) || !(o.load_factor < 100.0)) {
+      *error = "--load_factor must lie in [1, 100) for a level turn";
+      return false;
+    }
+    *condition = CoordinatedTurnFromLoadFactor(r.speed, o.load_factor);
+  }
+  return true;
+}
+
+bool MakeSteadyRoll(const TrimRequest& r, SteadyCondition* condition,
+                    std::unique_ptr<Maneuver>*, std::string* error) {
+  const RunOptions& o = *r.options;
+  if (!Finite(o.roll_rate_deg_s, "roll_rate_deg_s", error) ||
+      !Finite(o.roll_deg, "roll_deg", error)) {
+    return false;
+  }
+  *condition =
+      SteadyRoll(r.speed, o.roll_rate_deg_s * kDegree, o.roll_deg * kDegree);
+  return true;
+}
+
+// A registered maneuver's trim at --time.
+bool MakeManeuverTrim(const TrimRequest& r, SteadyCondition* condition,
+                      std::unique_ptr<Maneuver>* maneuver, std::string* error) {
+  const RunOptions& o = *r.options;
+  const ManeuverInfo* info = FindManeuver(o.maneuver);
+  if (info == nullptr) {
+    *error = "--maneuver=" + o.maneuver + ": unknown trim";
+    return false;
+  }
+  if (o.period < 0 || !std::isfinite(o.period)) {
+    *error = "--period must be a positive number of s";
+    return false;
+  }
+  const double period = o.period > 0 ? o.period : info->default_period;
+  if (!(o.time >= 0 && o.time <= period)) {
+    *error = "--time must lie in [0, period]";
+    return false;
+  }
+  *maneuver = info->make(*r.model, period);
+  *condition = SteadyConditionOf(**maneuver, o.time);
+  return true;
+}
+
+const TrimKind kManeuverTrim = {
+    "<maneuver>", "a registered maneuver's trim at --time", &MakeManeuverTrim};
+
+}  // namespace
+
+const std::vector<TrimKind>& TrimKinds() {
+  static const std::vector<TrimKind> table = {
+      {"level", "wings-level flight at --gamma_deg", &MakeLevel},
+      {"turn",
+       "coordinated level turn at one of --bank_deg, --turn_rate_deg_s, "
+       "--load_factor",
+       &MakeTurn},
+      {"steady_roll", "steady roll at --roll_rate_deg_s, at --roll_deg",
+       &MakeSteadyRoll},
+  };
+  return table;
+}
+
+const TrimKind* FindTrimKind(const std::string& name) {
+  for (const TrimKind& kind : TrimKinds()) {
+    if (kind.name == name) return &kind;
+  }
+  return FindManeuver(name) != nullptr ? &kManeuverTrim : nullptr;
+}
+
+std::string TrimKindNames() {
+  std::string names;
+  for (const TrimKind& kind : TrimKinds()) {
+    names += (names.empty() ? "" : ", ") + kind.name;
+  }
+  return names + ", " + ManeuverNames();
+}
+
+}  // namespace ifd
