@@ -6,6 +6,7 @@ add_library(ifd_core
   continuous_sim.cc
   direct.cc
   io.cc
+  periodic_scales.cc
   plots.cc
   validation.cc
   solver_util.cc

@@ -16,6 +16,7 @@
 #include "residuals/node_position_residual.h"
 #include "residuals/position_kinematics_residual.h"
 #include "residuals/rotation_kinematics_residual.h"
+#include "src/periodic_scales.h"
 #include "src/rotation.h"
 
 namespace ifd {
@@ -393,6 +394,11 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
     return false;
   }
   ceres::Solver::Summary summary;
+  // Issue 15 hook: the step test of the stop.
+  if (options.step_tolerance > 0.0) {
+    monitor.EnableStepTest(PeriodicStepScales(traj, model),
+                           options.step_tolerance);
+  }
   ceres::Solve(solver_options, &problem, &summary);
 
   periodic->FinishSolution();

@@ -65,6 +65,10 @@ struct InverseOptions {
   // See SolveInverse. 0 disables it.
   int sequencing_above = 1001;
   int coarsening = 8;
+  // Issue 15. The stop also needs the error of the scaled unknowns
+  // (PeriodicStepScales) estimated from the last Newton steps at most
+  // step_tolerance (see ResidualMaxNormMonitor); 0 turns the step test off.
+  double step_tolerance = 1e-6;
 };
 
 struct InverseSolution {

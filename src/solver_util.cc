@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <unordered_map>
+#include <utility>
 
 #include "ceres/cost_function.h"
 #include "ceres/types.h"
+#include "glog/logging.h"
 
 namespace ifd {
 
@@ -45,32 +48,122 @@ double ResidualMaxNorm(const ceres::Problem& problem) {
 ResidualMaxNormMonitor::ResidualMaxNormMonitor(const ceres::Problem& problem,
                                                double tolerance,
                                                bool print_table)
-    : blocks_(ListResidualBlocks(problem)),
+    : problem_(problem),
+      blocks_(ListResidualBlocks(problem)),
       tolerance_(tolerance),
       print_table_(print_table) {}
 
+void ResidualMaxNormMonitor::EnableStepTest(
+    const std::vector<BlockScales>& scales, double step_tolerance) {
+  CHECK_GT(step_tolerance, 0.0);
+  step_tolerance_ = step_tolerance;
+  scaled_blocks_.clear();
+  std::vector<double*> parameter_blocks;
+  problem_.GetParameterBlocks(&parameter_blocks);
+  std::unordered_map<const double*, const BlockScales*> by_block;
+  for (const BlockScales& s : scales) {
+    CHECK(problem_.HasParameterBlock(s.block))
+        << "step scales for a block that is not in the problem";
+    CHECK(by_block.emplace(s.block, &s).second) << "block scaled twice";
+  }
+  for (double* values : parameter_blocks) {
+    if (problem_.IsParameterBlockConstant(values)) continue;
+    const auto it = by_block.find(values);
+    CHECK(it != by_block.end()) << "no step scales for a variable block";
+    const int tangent_size = problem_.ParameterBlockTangentSize(values);
+    CHECK_EQ(static_cast<int>(it->second->tangent.size()), tangent_size);
+    ScaledBlock block;
+    block.values = values;
+    block.manifold = problem_.GetManifold(values);
+    block.size = problem_.ParameterBlockSize(values);
+    for (double s : it->second->tangent) {
+      CHECK(s > 0.0 && std::isfinite(s)) << "scale " << s;
+      block.inverse_scale.push_back(1.0 / s);
+    }
+    block.previous.assign(values, values + block.size);
+    scaled_blocks_.push_back(std::move(block));
+  }
+  last_scaled_step_ = std::numeric_limits<double>::infinity();
+  error_estimate_ = std::numeric_limits<double>::infinity();
+}
+
+double ResidualMaxNormMonitor::TakeScaledStep() {
+  double max_norm = 0.0;
+  std::vector<double> delta;
+  for (ScaledBlock& block : scaled_blocks_) {
+    const int tangent_size = static_cast<int>(block.inverse_scale.size());
+    delta.resize(tangent_size);
+    if (block.manifold != nullptr) {
+      if (!block.manifold->Minus(block.values, block.previous.data(),
+                                 delta.data())) {
+        max_norm = std::numeric_limits<double>::infinity();
+      }
+    } else {
+      for (int k = 0; k < block.size; ++k) {
+        delta[k] = block.values[k] - block.previous[k];
+      }
+    }
+    for (int k = 0; k < tangent_size; ++k) {
+      const double scaled = std::abs(delta[k]) * block.inverse_scale[k];
+      max_norm = std::isfinite(scaled)
+                     ? std::max(max_norm, scaled)
+                     : std::numeric_limits<double>::infinity();
+    }
+    std::copy(block.values, block.values + block.size, block.previous.begin());
+  }
+  return max_norm;
+}
+
 ceres::CallbackReturnType ResidualMaxNormMonitor::operator()(
     const ceres::IterationSummary& summary) {
+  return Record(summary, ResidualMaxNorm(blocks_));
+}
+
+ceres::CallbackReturnType ResidualMaxNormMonitor::Record(
+    const ceres::IterationSummary& summary, double residual_max_norm) {
   IterationRecord record;
   record.iteration = summary.iteration;
   record.cost = summary.cost;
   record.step_norm = summary.step_norm;
   record.seconds = summary.cumulative_time_in_seconds;
   record.step_accepted = summary.step_is_successful;
-  record.residual_max_norm = ResidualMaxNorm(blocks_);
+  record.residual_max_norm = residual_max_norm;
   last_max_norm_ = record.residual_max_norm;
+  if (step_tolerance_ > 0.0) {
+    // A rejected step leaves the parameters unchanged (the difference is 0)
+    // and the last accepted step stands.
+    const double step = TakeScaledStep();
+    record.scaled_step_max_norm = summary.iteration > 0 ? step : 0.0;
+    if (summary.iteration > 0 && summary.step_is_successful) {
+      const double previous = last_scaled_step_;
+      last_scaled_step_ = step;
+      if (!std::isfinite(previous)) {
+        error_estimate_ = step;  // the first step: no rate yet
+      } else {
+        const double theta = step / previous;
+        error_estimate_ = theta < 1.0 ? theta / (1.0 - theta) * step
+                                      : std::numeric_limits<double>::infinity();
+      }
+    }
+    record.error_estimate = error_estimate_;
+  }
   history_.push_back(record);
   if (print_table_) {
     if (summary.iteration == 0) {
-      std::printf("%4s  %12s  %12s  %12s  %9s\n", "iter", "cost", "|r|_inf",
-                  "|step|", "time [s]");
+      std::printf("%4s  %12s  %12s  %12s  %9s  %9s  %9s\n", "iter", "cost",
+                  "|r|_inf", "|step|", "|step|_s", "error_s", "time [s]");
     }
-    std::printf("%4d  %12.4e  %12.4e  %12.4e  %9.4f%s\n", record.iteration,
-                record.cost, record.residual_max_norm, record.step_norm,
-                record.seconds, record.step_accepted ? "" : "  (rejected)");
+    std::printf("%4d  %12.4e  %12.4e  %12.4e  %9.2e  %9.2e  %9.4f%s\n",
+                record.iteration, record.cost, record.residual_max_norm,
+                record.step_norm, record.scaled_step_max_norm,
+                record.error_estimate, record.seconds,
+                record.step_accepted ? "" : "  (rejected)");
     std::fflush(stdout);
   }
-  if (record.residual_max_norm <= tolerance_) {
+  const bool residual_small = record.residual_max_norm <= tolerance_;
+  const bool step_small =
+      step_tolerance_ <= 0.0 || error_estimate_ <= step_tolerance_;
+  if (residual_small && step_small) {
     converged_ = true;
     return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
   }
@@ -102,6 +195,12 @@ void SetNewtonOptions(int max_iterations, ceres::Solver::Options* options) {
   // problem) and converges sublinearly. A floor far below every column norm
   // restores the Newton step; it changes nothing for LM with a 1e16 radius.
   options->min_lm_diagonal = 1e-20;
+  // Once the residual is at the floor of what the linear solver resolves,
+  // a Newton step cannot decrease the cost measurably and a monotone trust
+  // region rejects it, although the step test of the stop needs it (at
+  // n = 10001 ten steps in a row were rejected). A non-monotone acceptance
+  // measures the decrease from the cost of a few iterations back instead.
+  options->use_nonmonotonic_steps = true;
   options->minimizer_progress_to_stdout = false;
   options->logging_type = ceres::SILENT;
 }

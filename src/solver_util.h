@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ceres/iteration_callback.h"
+#include "ceres/manifold.h"
 #include "ceres/problem.h"
 #include "ceres/solver.h"
 
@@ -31,15 +32,52 @@ struct IterationRecord {
   int iteration = 0;
   double cost = 0;               // 1/2 |r|^2
   double residual_max_norm = 0;  // |r|_inf (scaled)
-  double step_norm = 0;          // |dx| in the tangent space
-  double seconds = 0;            // cumulative
+  double step_norm = 0;          // |dx| in the tangent space (unscaled)
+  // max_k |dx_k| / s_k over the unknowns, dx = Minus(x_new, x_old) in each
+  // block's tangent space, s_k the unknown's reference scale (see
+  // BlockScales); 0 for a rejected step or iteration 0, -1 when the monitor
+  // has no scales.
+  double scaled_step_max_norm = -1;
+  // The monitor's estimate e_k of the error of the scaled unknowns after
+  // the last accepted step (+inf when unknown, -1 without scales).
+  double error_estimate = -1;
+  double seconds = 0;  // cumulative
   bool step_accepted = true;
 };
 
-// Stops the solve once |r|_inf <= tolerance and records the history. Needs
-// Solver::Options::update_state_every_iteration = true (SetNewtonOptions sets
-// it). Residual blocks are listed once at construction: build the problem
-// first.
+// Reference scales of the unknowns of one parameter block, one per
+// coordinate of its tangent space (the coordinates of its manifold's Minus;
+// the ambient ones without a manifold). Each must be positive and finite.
+struct BlockScales {
+  const double* block = nullptr;
+  std::vector<double> tangent;
+};
+
+// Records the history and stops the solve once it has converged:
+//
+//   |r|_inf <= tolerance         (scaled residuals), and, when EnableStepTest
+//   e_k <= step_tolerance        (estimated error of the scaled unknowns)
+//
+// The residual test alone does not bound the error of the unknowns: with
+// cond(J) growing like n a point can have a residual below the tolerance
+// and still be far from the root (at n = 10001 one Newton step lands at
+// |r|_inf = 9e-11 with the controls 2.6e-4 rad away). The error is estimated
+// from the scaled max-norms s_k of the accepted Newton steps (the classical
+// estimate for a contracting Newton iteration, Hairer & Wanner, Solving
+// ODEs II, section IV.8):
+//
+//   theta_k = s_k / s_{k-1},  e_k = theta_k / (1 - theta_k) s_k  (theta_k < 1)
+//   e_k = +inf if theta_k >= 1 (not contracting);  e_1 = s_1 (no rate yet)
+//
+// In the quadratic regime theta_k ~ C s_{k-1} and the true error after step
+// k, ~ C s_k^2, is below e_k. The start (iteration 0) has no step, so with
+// the step test at least one Newton step is always taken.
+//
+// Works as a Ceres IterationCallback (needs
+// Solver::Options::update_state_every_iteration = true, which
+// SetNewtonOptions sets) and, through Record, for any other Newton loop that
+// updates the parameter blocks in place. Residual blocks are listed once at
+// construction: build the problem first.
 class ResidualMaxNormMonitor : public ceres::IterationCallback {
  public:
   ResidualMaxNormMonitor(const ceres::Problem& problem, double tolerance,
@@ -47,18 +85,49 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& summary) override;
 
+  // The same with |r|_inf already known (a solver that has just evaluated
+  // the residuals). The parameter blocks must hold the current iterate.
+  ceres::CallbackReturnType Record(const ceres::IterationSummary& summary,
+                                   double residual_max_norm);
+
+  // Adds the step test. `scales` must cover every non-constant parameter
+  // block of the problem (CHECKed); entries for constant blocks are
+  // ignored. Call before the solve: the current values are the reference
+  // for the first step. step_tolerance > 0.
+  void EnableStepTest(const std::vector<BlockScales>& scales,
+                      double step_tolerance);
+
   bool converged() const { return converged_; }
+  double tolerance() const { return tolerance_; }
   double last_max_norm() const { return last_max_norm_; }
+  // Estimated error of the scaled unknowns, e_k above (-1 without the step
+  // test, +inf before the first step).
+  double error_estimate() const { return error_estimate_; }
   const std::vector<IterationRecord>& history() const { return history_; }
   // Newton iterations taken (accepted steps up to convergence).
   int iterations() const;
 
  private:
+  struct ScaledBlock {
+    double* values;
+    const ceres::Manifold* manifold;  // nullptr: Euclidean
+    int size;
+    std::vector<double> inverse_scale;  // tangent size
+    std::vector<double> previous;       // values at the last record
+  };
+  // Scaled max-norm of x - previous, and previous := x.
+  double TakeScaledStep();
+
+  const ceres::Problem& problem_;
   const std::vector<ResidualBlockView> blocks_;  // listed once
   const double tolerance_;
   const bool print_table_;
+  double step_tolerance_ = 0;  // 0: no step test
+  std::vector<ScaledBlock> scaled_blocks_;
   bool converged_ = false;
   double last_max_norm_ = 0;
+  double last_scaled_step_ = -1;  // s_k of the last accepted step
+  double error_estimate_ = -1;
   std::vector<IterationRecord> history_;
 };
 
