@@ -6,6 +6,7 @@ add_library(ifd_core
   continuous_sim.cc
   direct.cc
   io.cc
+  newton_lu.cc
   periodic_scales.cc
   plots.cc
   validation.cc
@@ -15,6 +16,7 @@ add_library(ifd_core
 target_include_directories(ifd_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ifd_core PUBLIC ifd_residuals Ceres::ceres Eigen3::Eigen
   glog::glog yaml-cpp Boost::headers)
+target_link_libraries(ifd_core PRIVATE klu umfpack)  # SuiteSparse, newton_lu.cc
 
 # ifd_solver: the periodic inverse problem and Run(options) behind the CLI
 # (it needs the maneuvers, which build on ifd_core).

@@ -394,12 +394,23 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
     return false;
   }
   ceres::Solver::Summary summary;
-  // Issue 15 hook: the step test of the stop.
+  // Issue 15 hook: the step test of the stop, and the nonlinear solver.
   if (options.step_tolerance > 0.0) {
     monitor.EnableStepTest(PeriodicStepScales(traj, model),
                            options.step_tolerance);
   }
-  ceres::Solve(solver_options, &problem, &summary);
+  if (options.solver == NonlinearSolver::kNewtonLu) {
+    NewtonLuOptions lu_options;
+    lu_options.max_iterations = options.max_iterations;
+    lu_options.num_threads = solver_options.num_threads;
+    lu_options.library = options.sparse_lu;
+    if (!SolveNewtonLu(lu_options, &problem, &monitor, &summary)) {
+      *error = summary.message;
+      return false;
+    }
+  } else {
+    ceres::Solve(solver_options, &problem, &summary);
+  }
 
   periodic->FinishSolution();
 

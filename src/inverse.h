@@ -16,6 +16,7 @@
 #include "ceres/types.h"
 #include "maneuvers/maneuver.h"
 #include "src/aircraft_model.h"
+#include "src/newton_lu.h"
 #include "src/solver_util.h"
 #include "src/trajectory.h"
 #include "src/trim.h"
@@ -69,6 +70,11 @@ struct InverseOptions {
   // (PeriodicStepScales) estimated from the last Newton steps at most
   // step_tolerance (see ResidualMaxNormMonitor); 0 turns the step test off.
   double step_tolerance = 1e-6;
+  // The nonlinear solver: Ceres (the options above) or the square-system
+  // Newton with a sparse LU (src/newton_lu.h; uses max_iterations, threads
+  // and sparse_lu).
+  NonlinearSolver solver = NonlinearSolver::kCeres;
+  SparseLu sparse_lu = SparseLu::kKlu;
 };
 
 struct InverseSolution {

@@ -17,6 +17,12 @@
 //   peak_rss_mb           the process's peak resident set so far; run one
 //                         case per process (tools/benchmark_table.py does)
 //   converged             1 if the tolerance 1e-10 was reached
+//   final_residual        |r|_inf at the end
+//
+// The newton_lu_* configurations are the square-system Newton of
+// src/newton_lu.h (KLU or UMFPACK), one thread; there "Jacobian" is its own
+// evaluation into the fixed pattern and "linear solve" the numeric LU and
+// the solve.
 #include <sys/resource.h>
 
 #include <memory>
@@ -47,6 +53,8 @@ struct Config {
   int threads;           // 0: the InverseOptions default (automatic)
   int sequencing_above;  // -1: the InverseOptions default
   int max_n;             // skip larger grids (dense solvers)
+  NonlinearSolver solver = NonlinearSolver::kCeres;
+  SparseLu sparse_lu = SparseLu::kKlu;
 };
 
 const Config kConfigs[] = {
@@ -78,7 +86,21 @@ const Config kConfigs[] = {
      ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30},
     {"sequencing_above_100", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, 100, 1 << 30},
+    // The square-system Newton (src/newton_lu.h), one thread.
+    {"newton_lu_klu", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonLu,
+     SparseLu::kKlu},
+    {"newton_lu_umfpack", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonLu,
+     SparseLu::kUmfpack},
+    {"newton_lu_no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, NonlinearSolver::kNewtonLu,
+     SparseLu::kKlu},
 };
+
+// --ifd_print_iterations (read before Google Benchmark's flags): print the
+// Newton table of every solve.
+bool print_iterations = false;
 
 const AircraftModel& Model(AircraftData* aircraft_out = nullptr) {
   static AircraftData aircraft;
@@ -109,7 +131,9 @@ void BM_StraightRoll(benchmark::State& state, const Config& config) {
   std::unique_ptr<Maneuver> maneuver =
       FindManeuver("straight_roll")->make(aircraft, 6.0);
   InverseOptions options;
-  options.print_iterations = false;
+  options.print_iterations = print_iterations;
+  options.solver = config.solver;
+  options.sparse_lu = config.sparse_lu;
   options.linear_solver = config.linear_solver;
   options.sparse_library = config.library;
   options.trust_region = config.trust_region;
@@ -146,6 +170,7 @@ void BM_StraightRoll(benchmark::State& state, const Config& config) {
   state.counters["us_per_element_iter"] = 1e6 * (jac + lin) / n;
   state.counters["peak_rss_mb"] = PeakRssMb();
   state.counters["converged"] = solution.converged ? 1 : 0;
+  state.counters["final_residual"] = solution.final_residual_max_norm;
 }
 
 // The direct problem: an aileron doublet (+-2 deg on [1, 3) s) from the
@@ -210,6 +235,14 @@ void RegisterAll() {
 
 int main(int argc, char** argv) {
   google::InitGoogleLogging(argv[0]);
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--ifd_print_iterations") {
+      ifd::print_iterations = true;
+      for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];
+      --argc;
+      break;
+    }
+  }
   ifd::RegisterAll();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -1,0 +1,66 @@
+// Newton with consistent linearization on a square system (the algorithm of
+// Borri, Bottasso & Montelaghi 1997): the residuals and the Jacobian of a
+// ceres::Problem's own cost functions, in the tangent spaces of its
+// manifolds, factored by a sparse LU (SuiteSparse KLU or UMFPACK: symbolic
+// analysis once, a numeric factorization per iteration), full Newton steps
+// applied through each block's manifold Plus, with a backtracking safeguard
+// on the residual norm. No normal equations: the linear solve sees cond(J),
+// not cond(J)^2.
+#ifndef IFD_SRC_NEWTON_LU_H_
+#define IFD_SRC_NEWTON_LU_H_
+
+#include <string>
+
+#include "ceres/problem.h"
+#include "ceres/solver.h"
+#include "src/solver_util.h"
+
+namespace ifd {
+
+// The nonlinear solver of a square problem: Ceres's trust region (with
+// SetNewtonOptions, Newton-like) or SolveNewtonLu below.
+enum class NonlinearSolver { kCeres, kNewtonLu };
+
+enum class SparseLu { kKlu, kUmfpack };
+
+struct NewtonLuOptions {
+  int max_iterations = 20;
+  int num_threads = 1;  // residual and Jacobian evaluation
+  SparseLu library = SparseLu::kKlu;
+  // Backtracking: a step alpha dx (alpha = 1, 1/2, ...) is accepted if
+  //   |r(x + alpha dx)|_2 <= (1 - sufficient_decrease alpha) |r(x)|_2,
+  // or if the residual stays within the monitor's tolerance (at the floor
+  // of rounding a norm decrease cannot be measured, and the step is what
+  // the stop's step test needs). At most max_backtracks halvings.
+  double sufficient_decrease = 1e-4;
+  int max_backtracks = 10;
+};
+
+// Solves *problem from its current values until *monitor (built on
+// *problem, with the tolerance and, if wanted, the step test) reports
+// convergence, or max_iterations Newton steps. The problem must be square:
+// its residual count equal to the summed tangent sizes of its non-constant
+// parameter blocks (constant blocks are held). The parameter blocks hold
+// the last accepted iterate on return.
+//
+// Fills the fields of *summary that have a meaning here: termination_type
+// (CONVERGENCE, NO_CONVERGENCE or FAILURE), message, num_residuals_reduced,
+// num_effective_parameters_reduced, the evaluation counts and times
+// (residual evaluations include the line search's), preprocessor time
+// (sparsity pattern and symbolic analysis), linear solver time (numeric
+// factorization and solve), total time. Returns false only when the solve
+// cannot start (not square, symbolic analysis fails), with the message.
+bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
+                   ResidualMaxNormMonitor* monitor,
+                   ceres::Solver::Summary* summary);
+
+// Parses "ceres" / "newton_lu" (--solver) and "klu" / "umfpack"
+// (--sparse_lu); false with *error naming the flag otherwise.
+bool ParseNonlinearSolver(const std::string& name, NonlinearSolver* solver,
+                          std::string* error);
+bool ParseSparseLu(const std::string& name, SparseLu* library,
+                   std::string* error);
+
+}  // namespace ifd
+
+#endif  // IFD_SRC_NEWTON_LU_H_
