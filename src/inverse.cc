@@ -13,6 +13,7 @@
 #include "ceres/problem.h"
 #include "ceres/solver.h"
 #include "maneuvers/constraint.h"
+#include "src/periodic_scales.h"
 #include "src/rotation.h"
 #include "src/time_element.h"
 
@@ -208,7 +209,23 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
     return false;
   }
   ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &problem, &summary);
+  // Issue 15 hook: the step test of the stop, and the nonlinear solver.
+  if (options.step_tolerance > 0.0) {
+    monitor.EnableStepTest(PeriodicStepScales(traj, model),
+                           options.step_tolerance);
+  }
+  if (options.solver == NonlinearSolver::kNewtonLu) {
+    NewtonLuOptions lu_options;
+    lu_options.max_iterations = options.max_iterations;
+    lu_options.num_threads = solver_options.num_threads;
+    lu_options.library = options.sparse_lu;
+    if (!SolveNewtonLu(lu_options, &problem, &monitor, &summary)) {
+      *error = summary.message;
+      return false;
+    }
+  } else {
+    ceres::Solve(solver_options, &problem, &summary);
+  }
 
   periodic->FinishSolution();
 
