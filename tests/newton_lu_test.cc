@@ -16,6 +16,7 @@
 #include "gtest/gtest.h"
 #include "maneuvers/registry.h"
 #include "src/aircraft_model.h"
+#include "src/force_laws.h"
 #include "src/inverse.h"
 #include "tests/test_util.h"
 
@@ -129,7 +130,7 @@ TEST(SolveNewtonLuTest, StraightRollGivesTheControlsOfTheCeresPath) {
   const std::unique_ptr<AircraftModel> model =
       MakeLinearAircraftModel(test::A4DAircraftData());
   const std::unique_ptr<Maneuver> maneuver =
-      FindManeuver("straight_roll")->make(test::A4DAircraftData(), 6.0);
+      FindManeuver("straight_roll")->make(*model, 6.0);
   InverseOptions options;
   options.print_iterations = false;
   InverseSolution ceres_solution;

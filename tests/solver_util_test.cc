@@ -18,6 +18,7 @@
 #include "gtest/gtest.h"
 #include "maneuvers/registry.h"
 #include "src/aircraft_model.h"
+#include "src/force_laws.h"
 #include "src/inverse.h"
 #include "tests/test_util.h"
 
@@ -145,7 +146,7 @@ InverseSolution SolveStraightRoll(int n, double tolerance,
   static const std::unique_ptr<AircraftModel> model =
       MakeLinearAircraftModel(test::A4DAircraftData());
   const std::unique_ptr<Maneuver> maneuver =
-      FindManeuver("straight_roll")->make(test::A4DAircraftData(), 6.0);
+      FindManeuver("straight_roll")->make(*model, 6.0);
   InverseOptions options;
   options.print_iterations = false;
   options.tolerance = tolerance;
