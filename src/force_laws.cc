@@ -4,6 +4,8 @@
 
 #include "glog/logging.h"
 #include "src/aircraft_model_impl.h"
+#include "src/helicopter_data.h"
+#include "src/helicopter_law.h"
 #include "src/linear_aero_law.h"
 #include "src/notation.h"
 
@@ -20,6 +22,24 @@ std::unique_ptr<AircraftModel> ReadLinearModel(const AircraftBodyData& body,
   return MakeLinearAircraftModel(aircraft);
 }
 
+// law: helicopter_quasi_steady. Reference speed: the file's
+// flight_condition.airspeed_m_s; reference length: the rotor radius.
+std::unique_ptr<AircraftModel> ReadHelicopterModel(const AircraftBodyData& body,
+                                                   const YamlEntries& root,
+                                                   YamlReader* reader) {
+  HelicopterData data;
+  static_cast<AircraftBodyData&>(data) = body;
+  ReadHelicopterData(root, reader, &data);
+  if (!reader->ok()) return nullptr;
+  RigidBody rigid_body;
+  rigid_body.mass = data.mass;
+  rigid_body.inertia = data.inertia;
+  rigid_body.gravity = kStandardGravity;
+  return MakeAircraftModel(data.name, rigid_body,
+                           HelicopterLaw(data, data.density), data.airspeed,
+                           data.main_rotor.radius, HelicopterControls());
+}
+
 }  // namespace
 
 std::vector<ControlInfo> AirplaneControls() {
@@ -34,6 +54,10 @@ const std::vector<ForceLawInfo>& ForceLaws() {
       {"linear_derivatives",
        "fixed wing, linear stability derivatives, constant thrust",
        LinearDerivativesKeys(), &ReadLinearModel},
+      {"helicopter_quasi_steady",
+       "helicopter: quasi-steady flapping rotor, Glauert inflow, tail rotor, "
+       "fuselage and empennage",
+       HelicopterKeys(), &ReadHelicopterModel},
   };
   return table;
 }
