@@ -4,6 +4,7 @@ add_library(ifd_core
   aircraft.cc
   force_laws.cc
   helicopter_data.cc
+  helicopter_trim.cc
   yaml_reader.cc
   atmosphere.cc
   continuous_sim.cc
