@@ -29,6 +29,7 @@ add_library(ifd_solver
   baselines/differentiation.cc
   baselines/integration.cc
   baselines/marching.cc
+  baselines/run_baseline.cc
   inverse.cc
   report.cc
   run.cc

@@ -38,6 +38,10 @@ struct RunOptions {
   // nodes.csv-style file (first row), or "level_trim" (the trimmed level
   // flight at --speed); default: the nodes.csv next to the controls.
   std::string initial_state;
+
+  // Inverse: time_elements (the periodic solve) | differentiation |
+  // integration (the marching baselines of src/baselines/).
+  std::string method = "time_elements";
 };
 
 // Returns the process exit code: 0 on success; 1 on a solve that fails or

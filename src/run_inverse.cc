@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "maneuvers/registry.h"
+#include "src/baselines/run_baseline.h"
 #include "src/inverse.h"
 #include "src/report.h"
 #include "src/run_common.h"
@@ -79,6 +80,8 @@ std::string NotConverged(const InverseReport& r, double tolerance) {
 }  // namespace
 
 int RunInverse(const RunOptions& options) {
+  // --method: the marching baselines (src/baselines/, issue 12).
+  if (options.method != "time_elements") return RunBaselineInverse(options);
   const auto start = std::chrono::steady_clock::now();
   std::string error;
   // Parse.
@@ -120,7 +123,8 @@ int RunInverse(const RunOptions& options) {
   report.extremes = FindControlExtremes(solution.trajectory);
   WarnControlExtremes(report);
   PrintInverseSummary(report);
-  const Json summary = InverseSummaryJson(report, SecondsSince(start));
+  Json summary = InverseSummaryJson(report, SecondsSince(start));
+  summary["method"] = "time_elements";
   if (!WriteOutput(options.output_dir, InverseFiles(report, summary),
                    options.plots, &error)) {
     return Fail(kExitFailure, error);

@@ -11,6 +11,8 @@
 #endif
 
 DEFINE_string(problem, "inverse", "inverse | trim | direct");
+DEFINE_string(method, "time_elements",
+              "inverse: time_elements | differentiation | integration");
 DEFINE_string(maneuver, "",
               "inverse: straight_roll | helicoidal_roll; trim: level | turn | "
               "steady_roll | straight_roll | helicoidal_roll");
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   }
   ifd::RunOptions options;
   options.problem = FLAGS_problem;
+  options.method = FLAGS_method;
   options.maneuver = FLAGS_maneuver;
   options.aircraft = FLAGS_aircraft;
   options.output_dir = FLAGS_output_dir;
