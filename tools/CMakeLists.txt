@@ -9,6 +9,11 @@ target_link_libraries(ifd_refinement PRIVATE ifd_solver gflags)
 target_compile_definitions(ifd_refinement PRIVATE
   IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
 
+add_executable(ifd_method_comparison method_comparison.cc)
+target_link_libraries(ifd_method_comparison PRIVATE ifd_solver gflags)
+target_compile_definitions(ifd_method_comparison PRIVATE
+  IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
+
 if(IFD_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(ifd_benchmark benchmark_inverse.cc)

@@ -1,0 +1,315 @@
+// The three inverse methods on one maneuver (issue 12; the paper's Figs. 3-5
+// and its convergence statement): ifd's periodic time elements, the
+// differentiation method (Kato & Sugiura 1986) and the integration method
+// (Hess, Gao & Wang 1991), on the same aircraft model and grids.
+//
+//   build/bin/ifd_method_comparison --maneuver=straight_roll
+//       --grids=61,121,241,481 --overlay_n=61 --output_dir=out/methods
+//
+// Prints Markdown: per grid and method the max |control| of each surface,
+// the max deviation from the finest time-element solution (linear in time
+// between the reference's element mid-times, at the method's element
+// mid-times), the continuous 6-DOF flight of the method's controls from its
+// own initial state against its own trajectory (ValidateByFlying), and the
+// median time per solve over --repeats solves in this process. A march that
+// stops is reported with where and why. Writes the overlay data of
+// n = --overlay_n (one CSV per method, controls in deg against time; the
+// marches' nodal controls up to where they stopped) and overlay.gp, and runs
+// gnuplot on it (aileron.png, elevator.png, rudder.png).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "gflags/gflags.h"
+#include "glog/logging.h"
+#include "maneuvers/registry.h"
+#include "src/aircraft.h"
+#include "src/aircraft_model.h"
+#include "src/baselines/differentiation.h"
+#include "src/baselines/integration.h"
+#include "src/force_laws.h"
+#include "src/inverse.h"
+#include "src/io.h"
+#include "src/plots.h"
+#include "src/validation.h"
+
+#ifndef IFD_DEFAULT_AIRCRAFT
+#define IFD_DEFAULT_AIRCRAFT "data/aircraft/a4d.yaml"
+#endif
+
+DEFINE_string(maneuver, "straight_roll", "maneuver name");
+DEFINE_string(aircraft, IFD_DEFAULT_AIRCRAFT, "aircraft data file");
+DEFINE_double(period, 0, "maneuver period T [s]; 0: the maneuver's default");
+DEFINE_string(grids, "61,121,241,481", "numbers of steps/elements n");
+DEFINE_int32(overlay_n, 61, "grid of the overlay data (0: none)");
+DEFINE_string(output_dir, "", "where the overlay data go (empty: none)");
+DEFINE_int32(repeats, 5, "solves per method and grid for the median time");
+DEFINE_bool(zero_direct_control_forces, false,
+            "linear-derivatives aircraft only: set CLde = CYda = CYdr = 0 "
+            "(the surfaces then give moments only: no zero dynamics)");
+DEFINE_int32(difference_order, 2,
+             "differentiation method: order of the backward differences");
+
+namespace ifd {
+namespace {
+
+const char* const kMethods[] = {"time_elements", "differentiation",
+                                "integration"};
+
+std::vector<int> ParseList(const std::string& text) {
+  std::vector<int> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) values.push_back(std::stoi(item));
+  return values;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// One solve of one method: the trajectory (complete or not), the control
+// history to plot (t, controls), and a failure message.
+struct MethodRun {
+  bool ok = false;
+  std::string failure;
+  Trajectory trajectory;
+  std::vector<double> t;
+  std::vector<Eigen::Vector4d> controls;
+  double seconds = 0;
+};
+
+bool RunMethod(const std::string& method, const AircraftModel& model,
+               const Maneuver& maneuver, int n, MethodRun* run) {
+  *run = MethodRun();
+  std::string error;
+  const auto start = std::chrono::steady_clock::now();
+  if (method == "time_elements") {
+    InverseOptions options;
+    options.print_iterations = false;
+    InverseSolution solution;
+    if (!SolveInverse(model, maneuver, n, options, &solution, &error)) {
+      run->failure = error;
+    } else if (!solution.converged) {
+      run->failure = "not converged";
+    } else {
+      run->ok = true;
+    }
+    run->trajectory = solution.trajectory;
+    for (int i = 0; i < run->trajectory.num_elements(); ++i) {
+      run->t.push_back(0.5 * (run->trajectory.t[i] + run->trajectory.t[i + 1]));
+      run->controls.push_back(run->trajectory.controls(i));
+    }
+  } else {
+    MarchingOptions options;
+    options.difference_order = FLAGS_difference_order;
+    MarchingSolution solution;
+    const bool solved =
+        method == "differentiation"
+            ? SolveDifferentiation(model, maneuver, n, options, &solution,
+                                   &error)
+            : SolveIntegration(model, maneuver, n, options, &solution, &error);
+    if (!solved) {
+      run->failure = error;
+    } else if (!solution.completed) {
+      run->failure = FailureMessage(solution);
+    } else {
+      run->ok = true;
+    }
+    run->trajectory = solution.trajectory;
+    const double dt = maneuver.period() / n;
+    for (size_t k = 0; k < solution.nodal_controls.size(); ++k) {
+      // Nodal values at t_k (differentiation); held values at mid-step
+      // (integration, whose entry 0 is the trim at t_0).
+      const double t =
+          method == "differentiation" || k == 0 ? k * dt : (k - 0.5) * dt;
+      run->t.push_back(t);
+      run->controls.push_back(solution.nodal_controls[k]);
+    }
+  }
+  run->seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  return run->ok;
+}
+
+// Control k of a history at time t, linear between samples, clamped.
+double ControlAt(const MethodRun& run, int k, double t) {
+  const std::vector<double>& s = run.t;
+  if (t <= s.front()) return run.controls.front()[k];
+  if (t >= s.back()) return run.controls.back()[k];
+  const size_t i = std::upper_bound(s.begin(), s.end(), t) - s.begin() - 1;
+  const double w = (t - s[i]) / (s[i + 1] - s[i]);
+  return (1 - w) * run.controls[i][k] + w * run.controls[i + 1][k];
+}
+
+std::string OverlayCsv(const MethodRun& run) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "t,aileron_deg,elevator_deg,rudder_deg,throttle\n";
+  for (size_t i = 0; i < run.t.size(); ++i) {
+    const Eigen::Vector4d& u = run.controls[i];
+    s << run.t[i] << "," << u[0] / kDegree << "," << u[1] / kDegree << ","
+      << u[2] / kDegree << "," << u[3] << "\n";
+  }
+  return s.str();
+}
+
+std::string OverlayScript(const std::string& title, int n) {
+  std::ostringstream s;
+  s << "# Generated by ifd_method_comparison: the three methods' controls\n"
+    << "set datafile separator ','\n"
+    << "set datafile columnheaders\n"
+    << "set terminal pngcairo size 800,500 font 'Sans,11' noenhanced\n"
+    << "set grid\nset key top left\nset xlabel 'time [s]'\n";
+  const char* surfaces[] = {"aileron", "elevator", "rudder"};
+  for (int c = 0; c < 3; ++c) {
+    s << "set output '" << surfaces[c] << ".png'\n"
+      << "set title '" << title << ", n = " << n << ": " << surfaces[c]
+      << " [deg]'\nset ylabel '" << surfaces[c] << " [deg]'\n"
+      << "plot 'time_elements.csv' using 1:" << c + 2
+      << " with lines lw 3 lc rgb '#1f4e9c' title 'time elements', \\\n"
+      << "     'differentiation.csv' using 1:" << c + 2
+      << " with linespoints lw 1 pt 7 ps 0.4 lc rgb '#c0392b' title "
+         "'differentiation', \\\n"
+      << "     'integration.csv' using 1:" << c + 2
+      << " with steps lw 1 lc rgb '#27ae60' title 'integration'\n";
+  }
+  s << "unset output\n";
+  return s.str();
+}
+
+int Main() {
+  std::unique_ptr<AircraftModel> model;
+  std::string error;
+  if (FLAGS_zero_direct_control_forces) {
+    AircraftData data;
+    if (!LoadAircraft(FLAGS_aircraft, &data, &error)) {
+      std::fprintf(stderr, "ifd_method_comparison: %s\n", error.c_str());
+      return 2;
+    }
+    data.coefficients.CLde = data.coefficients.CYda = 0;
+    data.coefficients.CYdr = 0;
+    model = MakeLinearAircraftModel(data);
+  } else if (!LoadAircraftModel(FLAGS_aircraft, &model, &error)) {
+    std::fprintf(stderr, "ifd_method_comparison: %s\n", error.c_str());
+    return 2;
+  }
+  const ManeuverInfo* info = FindManeuver(FLAGS_maneuver);
+  if (info == nullptr) {
+    std::fprintf(stderr, "ifd_method_comparison: unknown maneuver %s\n",
+                 FLAGS_maneuver.c_str());
+    return 2;
+  }
+  const std::unique_ptr<Maneuver> maneuver = info->make(
+      *model, FLAGS_period > 0 ? FLAGS_period : info->default_period);
+  const std::vector<int> grids = ParseList(FLAGS_grids);
+  const int finest = *std::max_element(grids.begin(), grids.end());
+  MethodRun reference;
+  if (!RunMethod("time_elements", *model, *maneuver, finest, &reference)) {
+    std::fprintf(stderr, "ifd_method_comparison: reference n = %d: %s\n",
+                 finest, reference.failure.c_str());
+    return 1;
+  }
+
+  std::printf(
+      "%s, T = %g s; deviation from the time elements at n = %d; flown: "
+      "continuous 6-DOF (DOPRI5) flight of the method's controls from its "
+      "initial state against its own trajectory; time: median of %d "
+      "solves.\n\n",
+      maneuver->name().c_str(), maneuver->period(), finest, FLAGS_repeats);
+  std::printf(
+      "| method | n | dt [s] | max \\|da\\|, \\|de\\|, \\|dr\\| [deg] (*) | "
+      "dev. from finest TE da, de, dr [deg] (*) | flown dev. [m], [deg] | "
+      "time per solve [ms] (**) | result "
+      "|\n|---|---|---|---|---|---|---|---|\n");
+  std::vector<std::string> notes;
+  for (const char* method : kMethods) {
+    for (int n : grids) {
+      MethodRun run;
+      std::vector<double> times;
+      for (int r = 0; r < std::max(1, FLAGS_repeats); ++r) {
+        RunMethod(method, *model, *maneuver, n, &run);
+        times.push_back(run.seconds);
+      }
+      double amplitude[3] = {0, 0, 0}, deviation[3] = {0, 0, 0};
+      for (size_t i = 0; i < run.t.size(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+          amplitude[c] = std::max(amplitude[c], std::abs(run.controls[i][c]));
+          deviation[c] = std::max(
+              deviation[c],
+              std::abs(run.controls[i][c] - ControlAt(reference, c, run.t[i])));
+        }
+      }
+      char flown[96] = "-";
+      if (run.ok) {
+        ValidationReport validation;
+        if (ValidateByFlying(*model, run.trajectory, &validation, &error)) {
+          std::snprintf(flown, sizeof(flown), "%.3g, %.3g",
+                        validation.continuous.max_position,
+                        validation.continuous.max_attitude / kDegree);
+        } else {
+          std::snprintf(flown, sizeof(flown), "flight failed");
+        }
+      }
+      std::string result = "completed";
+      if (!run.ok) {
+        result = "stopped (note " + std::to_string(notes.size() + 1) + ")";
+        notes.push_back(std::string(method) + ", n = " + std::to_string(n) +
+                        ": " + run.failure);
+      }
+      std::printf(
+          "| %s | %d | %.4f | %.3g, %.3g, %.3g | %.3g, %.3g, %.3g | %s | "
+          "%.2f | %s |\n",
+          method, n, maneuver->period() / n, amplitude[0] / kDegree,
+          amplitude[1] / kDegree, amplitude[2] / kDegree,
+          deviation[0] / kDegree, deviation[1] / kDegree,
+          deviation[2] / kDegree, flown, 1e3 * Median(times), result.c_str());
+      std::fflush(stdout);
+    }
+  }
+  std::printf(
+      "\n(*) for a march that stopped: over its history up to the stop. "
+      "(**) for a march that stopped: the time to the stop.\n\n");
+  for (size_t i = 0; i < notes.size(); ++i) {
+    std::printf("%zu. %s\n", i + 1, notes[i].c_str());
+  }
+
+  if (FLAGS_overlay_n > 0 && !FLAGS_output_dir.empty()) {
+    std::map<std::string, std::string> files;
+    for (const char* method : kMethods) {
+      MethodRun run;
+      RunMethod(method, *model, *maneuver, FLAGS_overlay_n, &run);
+      files[std::string(method) + ".csv"] = OverlayCsv(run);
+    }
+    files["overlay.gp"] = OverlayScript(maneuver->name(), FLAGS_overlay_n);
+    if (!WriteFiles(FLAGS_output_dir, files, &error)) {
+      std::fprintf(stderr, "ifd_method_comparison: %s\n", error.c_str());
+      return 1;
+    }
+    if (!RunGnuplot(FLAGS_output_dir, "overlay.gp", &error)) {
+      std::fprintf(stderr, "ifd_method_comparison: warning: %s\n",
+                   error.c_str());
+    }
+    std::printf(
+        "\nwrote %s/{time_elements,differentiation,integration}.csv, "
+        "overlay.gp and the PNGs\n",
+        FLAGS_output_dir.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace ifd
+
+int main(int argc, char** argv) {
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+  return ifd::Main();
+}
