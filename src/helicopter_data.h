@@ -2,7 +2,7 @@
 // law: helicopter_quasi_steady), read from the aircraft file's sections
 // main_rotor, tail_rotor, fuselage, tailplane and fin. The keys, their units
 // and the provenance of the Bo105 numbers are documented at the head of
-// data/aircraft/bo105.yaml; the model is ../shared/aircraft/BO105.md.
+// data/aircraft/bo105.yaml; the model is docs/helicopter.md.
 // All values SI, angles in rad.
 #ifndef IFD_SRC_HELICOPTER_DATA_H_
 #define IFD_SRC_HELICOPTER_DATA_H_

@@ -1,5 +1,5 @@
 // Quasi-steady helicopter force law ("level 1" physics of
-// ../shared/aircraft/BO105.md, after Padfield, Helicopter Flight Dynamics,
+// docs/helicopter.md, after Padfield, Helicopter Flight Dynamics,
 // 2nd ed. 2007, ch. 3): main rotor with harmonic-balance flapping and
 // Glauert inflow, tail rotor, fuselage polynomials, tailplane and fin. The
 // interface of src/linear_aero_law.h, with delta = (th0, th1s, th1c, th0T)
@@ -66,7 +66,7 @@
 // Quadrature: azimuth_points uniform in psi, radial_points Gauss-Legendre on
 // [0, R]. The integrands are trigonometric polynomials of degree <= 6 in psi
 // and polynomials of degree <= 4 in r, so any rule with >= 8 azimuth and >= 3
-// radial points is exact (the Bo105 file keeps BO105.md's 24 x 12).
+// radial points is exact (the Bo105 file keeps docs/helicopter.md's 24 x 12).
 //
 // Hover smoothness: no division by the airspeed. The rotor needs only
 // V_ip^2 and sqrt(V_ip^2 + W^2) with W > 0. The fuselage and empennage

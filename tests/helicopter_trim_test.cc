@@ -1,6 +1,6 @@
 // Trims of the Bo105 (data/aircraft/bo105.yaml) through the common trim
 // driver (SolveTrim), from hover to 120 kn, against the flight test and
-// Helisim figures of ../shared/aircraft/BO105.md within the tolerances that
+// Helisim figures of docs/helicopter.md within the tolerances that
 // document states for this model; each trim is checked by an independent
 // route (the equilibrium recomputed here with Eigen's rotation and the
 // model's BodyForces); the Helisim derivatives; and the A-4D trim through
@@ -25,7 +25,7 @@
 namespace ifd {
 namespace {
 
-// BO105.md: flight test at 0, 20, ..., 100 kn; Helisim to 120 kn.
+// docs/helicopter.md: flight test at 0, 20, ..., 100 kn; Helisim to 120 kn.
 const std::vector<double> kSpeedsKn = {0, 20, 40, 60, 80, 100, 120};
 const double kTestCollective[] = {14.26, 13.06, 12.2, 12.14, 13.0, 14.5};
 const double kTestPitch[] = {2.7, 3.2, -0.2, -0.7, -2.4, -4.3};
@@ -105,7 +105,7 @@ TEST(HelicopterTrimTest, LevelFlightFromHoverTo120KnotsMatchesBo105Figures) {
     } else {
       EXPECT_NEAR(t.euler[2], 0.0, 1e-10);
     }
-    // BO105.md's expectations for this model. Attitudes within 1.5 deg of
+    // docs/helicopter.md's expectations for this model. Attitudes within 1.5 deg of
     // Helisim (pitch and roll) and of the flight test (pitch), 0..100 kn.
     if (k < 6) {
       EXPECT_NEAR(t.euler[1] / kDegree, kHelisimPitch[k], 1.5);
@@ -151,7 +151,7 @@ TEST(HelicopterTrimTest, HoverCreepSpeedDoesNotMatter) {
   EXPECT_LT((a.euler - b.euler).lpNorm<Eigen::Infinity>(), 1e-4 * kDegree);
 }
 
-// With the inflow gradient the lateral cyclic rises at 20-60 kn (BO105.md:
+// With the inflow gradient the lateral cyclic rises at 20-60 kn (docs/helicopter.md:
 // it is needed to approach the flight test there); the rest barely moves.
 TEST(HelicopterTrimTest, InflowGradientRaisesTheLateralCyclic) {
   const std::vector<TrimResult> uniform =
@@ -208,7 +208,7 @@ TEST(HelicopterTrimTest, DerivativesMatchHelisim) {
   }
 }
 
-// The A-4D through the same law table: its documented level trim (A4D.md),
+// The A-4D through the same law table: its documented level trim (docs/aircraft.md),
 // untouched by the helicopter law.
 TEST(HelicopterTrimTest, A4DLevelTrimIsUnchanged) {
   std::unique_ptr<AircraftModel> model;

@@ -22,7 +22,7 @@ if(IFD_BUILD_BENCHMARKS)
     IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
 endif()
 
-# The Bo105 comparison tables of shared/aircraft/BO105.md (README).
+# The Bo105 comparison tables of docs/helicopter.md (README).
 add_executable(ifd_helicopter_tables helicopter_tables.cc)
 target_link_libraries(ifd_helicopter_tables PRIVATE ifd_core)
 target_compile_definitions(ifd_helicopter_tables PRIVATE

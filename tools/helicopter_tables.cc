@@ -1,5 +1,5 @@
 // Prints the Bo105 trim and derivative comparisons of
-// ../shared/aircraft/BO105.md as Markdown tables (for the README):
+// docs/helicopter.md as Markdown tables (for the README):
 //   ifd_helicopter_tables [aircraft.yaml] [--gradient]
 // --gradient switches the inflow to the linear (k_x) gradient.
 #include <cstdio>
@@ -18,7 +18,7 @@ namespace {
 
 using namespace ifd;
 
-// BO105.md, flight test (0..100 kn) and Helisim (0..120 kn).
+// docs/helicopter.md, flight test (0..100 kn) and Helisim (0..120 kn).
 const double kSpeeds[] = {0, 20, 40, 60, 80, 100, 120};
 const double kTestCollective[] = {14.26, 13.06, 12.2, 12.14, 13.0, 14.5};
 const double kTestLongitudinal[] = {2.0, -0.05, -0.7, -1.25, -1.8, -3.0};

@@ -1,5 +1,5 @@
 # Aircraft data file: MBB Bo105 helicopter, sea level, quasi-steady rotor
-# ("level 1" physics of ../shared/aircraft/BO105.md).
+# ("level 1" physics of docs/helicopter.md).
 #
 # ---------------------------------------------------------------------------
 # FORMAT (law: helicopter_quasi_steady; src/helicopter_data.h reads it)
@@ -59,13 +59,13 @@
 # and derivatives), as transcribed in the open HEROES MATLAB toolbox of UPM
 # (heroes/heroesData/rigidHe/rigidBo105.m and PadfieldBo105.m, fuselage
 # PadBo105Fus.m, empennage HTPBo105Padf.m and vfBo105Padf.m), collected in
-# ../shared/aircraft/BO105.md. Values marked (choice) resolve an ambiguity
-# of the sources (BO105.md); they are kept as given, no number here is tuned
+# docs/helicopter.md. Values marked (choice) resolve an ambiguity
+# of the sources (docs/helicopter.md); they are kept as given, no number here is tuned
 # to a published trim or derivative.
 #   derived (not keys): Lock number gamma = rho a0 c R^4 / I_beta = 5.07,
 #   lambda_beta^2 = 1 + K_beta / (I_beta Omega^2) = 1.248, solidity
 #   Nb c / (pi R) = 0.0700, tip speed Omega R = 218.0 m/s.
-# Model simplifications (BO105.md): rigid blades, linear lift, no stall, no
+# Model simplifications (docs/helicopter.md): rigid blades, linear lift, no stall, no
 # lag, no rotor downwash on fuselage or empennage, no vortex-ring model.
 # Formulation note (src/helicopter_law.h): to stay smooth at hover the
 # fuselage polynomials are evaluated in sin(alpha_f) = w/V and
@@ -102,7 +102,7 @@ main_rotor:
   hub_height_m: 1.48
   cg_ahead_of_hub_m: 0.08  # (choice) 0.0163 R
   inflow: uniform  # linear_gradient for the lateral cyclic at 20-60 kn
-  azimuth_points: 24  # BO105.md's quadrature (exact from 8 x 3)
+  azimuth_points: 24  # docs/helicopter.md's quadrature (exact from 8 x 3)
   radial_points: 12
 
 tail_rotor:
@@ -132,7 +132,7 @@ tailplane:  # HTPBo105Padf.m
 
 fin:  # vfBo105Padf.m
   area_m2: 0.805
-  incidence_rad: -0.08116  # (choice) sign as in the fin equation of BO105.md
+  incidence_rad: -0.08116  # (choice) sign as in the fin equation of docs/helicopter.md
   lift_slope_per_rad: 2.704
   arm_m: 5.416
   height_m: 0.86
