@@ -148,72 +148,121 @@ Trajectory InterpolatePeriodic(const Trajectory& coarse,
   return fine;
 }
 
+namespace {
+
+// Step "start from a coarser grid" (mesh sequencing, see SolveInverse): the
+// coarse grid's solution interpolated onto `t`.
+bool StartFromCoarserGrid(const AircraftModel& model, const Maneuver& maneuver,
+                          const std::vector<double>& t,
+                          const InverseOptions& options,
+                          InverseSolution* solution, std::string* error) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(t.size()) - 1;
+  int nc = n / std::max(options.coarsening, 2);
+  if (nc % 2 == 0) ++nc;
+  nc = std::max(nc, 3);
+  InverseOptions coarse_options = options;
+  coarse_options.print_iterations = false;
+  InverseSolution coarse;
+  if (!SolveInverse(model, maneuver, nc, coarse_options, &coarse, error)) {
+    return false;
+  }
+  if (!coarse.converged) {
+    *error = "mesh sequencing: the coarse grid of " + std::to_string(nc) +
+             " elements did not converge (" + coarse.ceres_message + ")";
+    return false;
+  }
+  solution->sequence = coarse.sequence;
+  solution->sequence.push_back(nc);
+  solution->trajectory =
+      InterpolatePeriodic(coarse.trajectory, t, model.body().inertia);
+  solution->sequencing_seconds = SecondsSince(start);
+  return true;
+}
+
+// The Ceres options of the periodic solve (Newton-like trust region,
+// SPARSE_SCHUR with the element blocks eliminated first).
+bool MakeSolverOptions(const InverseOptions& options,
+                       const PeriodicProblem& periodic,
+                       ceres::Solver::Options* solver_options,
+                       std::string* error) {
+  SetNewtonOptions(options.max_iterations, solver_options);
+  solver_options->trust_region_strategy_type = options.trust_region;
+  solver_options->linear_solver_type = options.linear_solver;
+  solver_options->sparse_linear_algebra_library_type = options.sparse_library;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  solver_options->num_threads =
+      options.threads > 0 ? options.threads : std::max(1, std::min(2, cores));
+  solver_options->linear_solver_ordering = periodic.MakeOrdering();
+  std::string options_error;
+  if (!solver_options->IsValid(&options_error)) {
+    *error = "solver options: " + options_error;
+    return false;
+  }
+  return true;
+}
+
+// The solve's record from the monitor and the solver summary.
+void RecordSolve(const ResidualMaxNormMonitor& monitor,
+                 const ceres::Solver::Summary& summary,
+                 InverseSolution* solution) {
+  solution->history = monitor.history();
+  solution->converged = monitor.converged();
+  solution->iterations = monitor.iterations();
+  solution->final_residual_max_norm = monitor.last_max_norm();
+  solution->jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
+  solution->linear_solver_seconds = summary.linear_solver_time_in_seconds;
+  solution->residual_seconds = summary.residual_evaluation_time_in_seconds;
+  solution->jacobian_evaluations = summary.num_jacobian_evaluations;
+  solution->linear_solves = summary.num_linear_solves;
+  solution->preprocessor_seconds = summary.preprocessor_time_in_seconds;
+  solution->num_residuals = summary.num_residuals_reduced;
+  solution->num_parameters = summary.num_effective_parameters_reduced;
+  solution->ceres_message = summary.message;
+}
+
+}  // namespace
+
 bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
                   const InverseOptions& options, InverseSolution* solution,
                   std::string* error) {
   if (!CheckPeriodicGrid(n, maneuver.period(), error)) return false;
   *solution = InverseSolution();
   const std::vector<double> t = UniformGrid(maneuver.period(), n);
+  // 1. The tentative solution: the trims.
   const auto tentative_start = std::chrono::steady_clock::now();
   if (!BuildTentativeSolution(model, maneuver, t, options.trim,
                               &solution->tentative, error)) {
     return false;
   }
   solution->tentative_seconds = SecondsSince(tentative_start);
-
-  Trajectory& traj = solution->trajectory;
+  // 2. The Newton start: the trims, or a coarser grid's solution.
   if (options.sequencing_above > 0 && n > options.sequencing_above) {
-    const auto sequencing_start = std::chrono::steady_clock::now();
-    int nc = n / std::max(options.coarsening, 2);
-    if (nc % 2 == 0) ++nc;
-    nc = std::max(nc, 3);
-    InverseOptions coarse_options = options;
-    coarse_options.print_iterations = false;
-    InverseSolution coarse;
-    if (!SolveInverse(model, maneuver, nc, coarse_options, &coarse, error)) {
+    if (!StartFromCoarserGrid(model, maneuver, t, options, solution, error)) {
       return false;
     }
-    if (!coarse.converged) {
-      *error = "mesh sequencing: the coarse grid of " + std::to_string(nc) +
-               " elements did not converge (" + coarse.ceres_message + ")";
-      return false;
-    }
-    solution->sequence = coarse.sequence;
-    solution->sequence.push_back(nc);
-    traj = InterpolatePeriodic(coarse.trajectory, t, model.body().inertia);
-    solution->sequencing_seconds = SecondsSince(sequencing_start);
   } else {
-    traj = solution->tentative.trajectory;
+    solution->trajectory = solution->tentative.trajectory;
   }
+  // 3. The periodic problem and its Newton solve.
   const auto solve_start = std::chrono::steady_clock::now();
+  Trajectory& traj = solution->trajectory;
   std::unique_ptr<PeriodicProblem> periodic =
       PeriodicProblem::Create(model, maneuver, &traj, error);
   if (periodic == nullptr) return false;
-  ceres::Problem& problem = periodic->problem();
-
   ceres::Solver::Options solver_options;
-  SetNewtonOptions(options.max_iterations, &solver_options);
-  solver_options.trust_region_strategy_type = options.trust_region;
-  solver_options.linear_solver_type = options.linear_solver;
-  solver_options.sparse_linear_algebra_library_type = options.sparse_library;
-  const int cores = static_cast<int>(std::thread::hardware_concurrency());
-  solver_options.num_threads =
-      options.threads > 0 ? options.threads : std::max(1, std::min(2, cores));
-  solver_options.linear_solver_ordering = periodic->MakeOrdering();
-  ResidualMaxNormMonitor monitor(problem, options.tolerance,
-                                 options.print_iterations);
-  solver_options.callbacks.push_back(&monitor);
-  std::string options_error;
-  if (!solver_options.IsValid(&options_error)) {
-    *error = "solver options: " + options_error;
+  if (!MakeSolverOptions(options, *periodic, &solver_options, error)) {
     return false;
   }
-  ceres::Solver::Summary summary;
-  // Issue 15 hook: the step test of the stop, and the nonlinear solver.
+  ceres::Problem& problem = periodic->problem();
+  ResidualMaxNormMonitor monitor(problem, options.tolerance,
+                                 options.print_iterations);
   if (options.step_tolerance > 0.0) {
     monitor.EnableStepTest(PeriodicStepScales(traj, model),
                            options.step_tolerance);
   }
+  solver_options.callbacks.push_back(&monitor);
+  ceres::Solver::Summary summary;
   if (options.solver == NonlinearSolver::kNewtonLu) {
     NewtonLuOptions lu_options;
     lu_options.max_iterations = options.max_iterations;
@@ -226,23 +275,9 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   } else {
     ceres::Solve(solver_options, &problem, &summary);
   }
-
   periodic->FinishSolution();
-
-  solution->history = monitor.history();
-  solution->converged = monitor.converged();
-  solution->iterations = monitor.iterations();
-  solution->final_residual_max_norm = monitor.last_max_norm();
+  RecordSolve(monitor, summary, solution);
   solution->solve_seconds = SecondsSince(solve_start);
-  solution->jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
-  solution->linear_solver_seconds = summary.linear_solver_time_in_seconds;
-  solution->residual_seconds = summary.residual_evaluation_time_in_seconds;
-  solution->jacobian_evaluations = summary.num_jacobian_evaluations;
-  solution->linear_solves = summary.num_linear_solves;
-  solution->preprocessor_seconds = summary.preprocessor_time_in_seconds;
-  solution->num_residuals = summary.num_residuals_reduced;
-  solution->num_parameters = summary.num_effective_parameters_reduced;
-  solution->ceres_message = summary.message;
   return true;
 }
 
