@@ -1,8 +1,18 @@
 #include "src/plots.h"
 
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
+#include <vector>
+
+extern char** environ;  // the environment gnuplot inherits
 
 namespace ifd {
 
@@ -57,19 +67,73 @@ std::string PlotScript(const std::string& title,
   return s.str();
 }
 
+namespace {
+
+// The first executable `name` on $PATH (as execvp would find it), or "".
+// No shell is involved: the directories are searched here.
+std::string FindOnPath(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  const std::string dirs =
+      path != nullptr ? path : "/usr/local/bin:/usr/bin:/bin";
+  size_t begin = 0;
+  while (begin <= dirs.size()) {
+    size_t end = dirs.find(':', begin);
+    if (end == std::string::npos) end = dirs.size();
+    const std::string dir = dirs.substr(begin, end - begin);
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + name;
+    struct stat status;
+    if (::stat(candidate.c_str(), &status) == 0 && S_ISREG(status.st_mode) &&
+        ::access(candidate.c_str(), X_OK) == 0) {
+      return candidate;
+    }
+    begin = end + 1;
+  }
+  return "";
+}
+
+}  // namespace
+
 bool RunGnuplot(const std::string& dir, const std::string& script_name,
                 std::string* error) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    *error = "gnuplot not found: plots skipped (install gnuplot-nox)";
+  const std::string gnuplot = FindOnPath("gnuplot");
+  if (gnuplot.empty()) {
+    *error = "gnuplot not found on PATH: plots skipped (install gnuplot-nox)";
     return false;
   }
-  const std::string command =
-      "cd '" + dir + "' && gnuplot '" + script_name + "' 2>&1";
-  if (std::system(command.c_str()) != 0) {
-    *error = "gnuplot failed on " + dir + "/" + script_name;
+  // gnuplot runs in `dir` (posix_spawn's chdir action, no shell: any
+  // character of the folder name is just a character), its output on our
+  // stderr so that stdout keeps the results only.
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
+  std::vector<char*> argv = {const_cast<char*>(gnuplot.c_str()),
+                             const_cast<char*>(script_name.c_str()), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, gnuplot.c_str(), &actions, nullptr,
+                                  argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) {
+    *error = "cannot start " + gnuplot + " in " + dir + ": " +
+             std::strerror(spawned);
     return false;
   }
-  return true;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      *error = "gnuplot on " + dir + "/" + script_name +
+               ": cannot wait for it: " + std::strerror(errno);
+      return false;
+    }
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+  // posix_spawn reports a failed chdir as exit status 127 of the child.
+  *error = "gnuplot failed on " + dir + "/" + script_name + " (" +
+           (WIFSIGNALED(status)
+                ? "signal " + std::to_string(WTERMSIG(status))
+                : "exit status " + std::to_string(WEXITSTATUS(status))) +
+           ")";
+  return false;
 }
 
 }  // namespace ifd

@@ -17,8 +17,10 @@ namespace ifd {
 std::string PlotScript(const std::string& title,
                        const std::vector<ControlInfo>& controls);
 
-// Runs gnuplot on `script_name` inside `dir`. Returns false with *error if
-// gnuplot is missing or fails (the CSV outputs are unaffected).
+// Runs gnuplot on `script_name` inside `dir`: the gnuplot found on $PATH,
+// started with posix_spawn in `dir` (no shell, so `dir` may hold any
+// character), its output on stderr. Returns false with *error if gnuplot is
+// missing, cannot start in `dir` or fails (the CSV outputs are unaffected).
 bool RunGnuplot(const std::string& dir, const std::string& script_name,
                 std::string* error);
 
