@@ -19,7 +19,8 @@ struct RunOptions {
   std::string trust_region = "levenberg_marquardt";
   std::string linear_solver = "sparse_schur";
   std::string sparse_library = "suite_sparse";
-  int threads = 0;              // 0: automatic (InverseOptions::threads)
+  bool overwrite = false;  // replace an earlier run's --output_dir as a whole
+  int threads = 0;         // 0: automatic (InverseOptions::threads)
   int sequencing_above = 1001;  // mesh sequencing above this n; 0: off
   bool validate = true;
   bool plots = true;

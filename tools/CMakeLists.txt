@@ -2,6 +2,7 @@
 add_executable(ifd ifd_main.cc)
 target_link_libraries(ifd PRIVATE ifd_solver gflags)
 target_compile_definitions(ifd PRIVATE
+  IFD_VERSION="${PROJECT_VERSION}"
   IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
 
 add_executable(ifd_refinement refinement_study.cc)

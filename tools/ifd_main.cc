@@ -1,10 +1,27 @@
 // ifd: inverse flight dynamics from the command line. A thin gflags layer
-// over ifd::Run (src/run.h); `ifd --help` lists the flags.
+// over ifd::Run (src/run.h); `ifd --help` lists the flags, `ifd --version`
+// prints the version.
+//
+// The command line is parsed here rather than by gflags::ParseCommandLineFlags,
+// which exits with status 1 on a flag it cannot parse and accepts the flags of
+// every linked library: here only ifd's own flags (those defined in this file)
+// are accepted, each value goes through gflags::SetCommandLineOption (which
+// reports instead of exiting), and every bad flag exits with 2 (bad input)
+// and a message naming it.
 #include <cstdio>
+#include <cstring>
+#include <exception>
+#include <new>
+#include <string>
+#include <vector>
 
 #include "gflags/gflags.h"
 #include "glog/logging.h"
 #include "src/run.h"
+
+#ifndef IFD_VERSION
+#define IFD_VERSION "unknown"
+#endif
 
 #ifndef IFD_DEFAULT_AIRCRAFT
 #define IFD_DEFAULT_AIRCRAFT "data/aircraft/a4d.yaml"
@@ -39,8 +56,13 @@ DEFINE_bool(validate, true,
             "fly the computed controls (direct problem and continuous 6-DOF)");
 DEFINE_bool(plots, true, "write PNG plots with gnuplot");
 DEFINE_bool(quiet, false, "no iteration table");
+DEFINE_bool(overwrite, false,
+            "replace an --output_dir that holds an earlier run's files (as a "
+            "whole; a folder with other files is never replaced)");
 DEFINE_double(time, 0, "trim: time in the paper maneuver [s]");
-DEFINE_double(speed, 0, "trim: airspeed [m/s]; 0: the aircraft's");
+DEFINE_double(speed, 0,
+              "trim, and direct with --initial_state=level_trim: airspeed "
+              "[m/s]; 0: the aircraft's");
 DEFINE_double(gamma_deg, 0, "trim level: flight-path angle [deg]");
 DEFINE_double(bank_deg, 0, "trim turn: bank angle [deg]");
 DEFINE_double(turn_rate_deg_s, 0, "trim turn: turn rate [deg/s]");
@@ -53,19 +75,147 @@ DEFINE_string(initial_state, "",
               "state, or level_trim (trimmed level flight at --speed); "
               "default: nodes.csv next to --controls");
 
-int main(int argc, char** argv) {
-  gflags::SetUsageMessage(
-      "inverse flight dynamics (Borri, Bottasso & Montelaghi 1997)\n"
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+// --help: ifd's flags by problem. Every flag of this file is in one group
+// (checked when the help is printed).
+struct FlagGroup {
+  const char* title;
+  std::vector<const char*> flags;
+};
+
+const std::vector<FlagGroup>& FlagGroups() {
+  static const std::vector<FlagGroup> groups = {
+      {"common",
+       {"problem", "maneuver", "aircraft", "output_dir", "overwrite",
+        "tolerance", "max_iterations", "speed", "quiet"}},
+      {"inverse (--problem=inverse, the default)",
+       {"elements", "period", "trust_region", "linear_solver", "sparse_library",
+        "threads", "sequencing_above", "validate", "plots"}},
+      {"trim (--problem=trim)",
+       {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
+        "roll_rate_deg_s", "roll_deg"}},
+      {"direct (--problem=direct)", {"controls", "initial_state"}},
+  };
+  return groups;
+}
+
+bool IsOwnFlag(const std::string& name, gflags::CommandLineFlagInfo* info) {
+  return gflags::GetCommandLineFlagInfo(name.c_str(), info) &&
+         info->filename == __FILE__;
+}
+
+void PrintHelp() {
+  std::printf(
+      "ifd %s: inverse flight dynamics (Borri, Bottasso & Montelaghi 1997)\n"
       "  ifd --maneuver=straight_roll --output_dir=out/straight_roll\n"
       "  ifd --problem=trim --maneuver=turn --bank_deg=60\n"
       "  ifd --problem=direct --controls=out/straight_roll/elements.csv "
-      "--output_dir=out/flown");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
-  if (argc > 1) {
-    std::fprintf(stderr, "ifd: error: unexpected argument '%s'\n", argv[1]);
-    return 2;
+      "--output_dir=out/flown\n"
+      "Exit status: 0 success, 1 a solve that fails or does not converge, "
+      "2 bad input.\n",
+      IFD_VERSION);
+  std::vector<gflags::CommandLineFlagInfo> all;
+  gflags::GetAllFlags(&all);
+  std::vector<std::string> grouped;
+  for (const FlagGroup& group : FlagGroups()) {
+    std::printf("\n%s:\n", group.title);
+    for (const char* name : group.flags) {
+      gflags::CommandLineFlagInfo info;
+      CHECK(IsOwnFlag(name, &info)) << "help lists an unknown flag " << name;
+      std::printf("  --%s (%s; default: %s)\n      %s\n", name,
+                  info.type.c_str(),
+                  info.type == "string" && info.default_value.empty()
+                      ? "none"
+                      : info.default_value.c_str(),
+                  info.description.c_str());
+      grouped.push_back(name);
+    }
   }
+  std::printf("\nother:\n  --help  this text\n  --version  the version\n");
+  for (const gflags::CommandLineFlagInfo& info : all) {
+    if (info.filename != __FILE__) continue;
+    bool listed = false;
+    for (const std::string& name : grouped)
+      listed = listed || name == info.name;
+    CHECK(listed) << "flag --" << info.name << " is in no help group";
+  }
+}
+
+int BadFlag(const std::string& message) {
+  std::fprintf(stderr, "ifd: error: %s (see ifd --help)\n", message.c_str());
+  return kExitBadInput;
+}
+
+// Parses argv into ifd's flags. Returns -1 to go on, otherwise the exit code
+// (0 after --help or --version).
+int ParseFlags(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.size() < 2 || arg[0] != '-') {
+      return BadFlag("unexpected argument '" + arg + "'");
+    }
+    if (arg == "--") {
+      if (i + 1 < argc) {
+        return BadFlag("unexpected argument '" + std::string(argv[i + 1]) +
+                       "'");
+      }
+      break;
+    }
+    const size_t dashes = arg[1] == '-' ? 2 : 1;
+    const size_t equals = arg.find('=');
+    std::string name =
+        arg.substr(dashes, equals == std::string::npos ? std::string::npos
+                                                       : equals - dashes);
+    const bool has_value = equals != std::string::npos;
+    std::string value = has_value ? arg.substr(equals + 1) : "";
+    if (name == "help" || name == "helpfull" || name == "helpshort" ||
+        name == "h" || name == "?") {
+      PrintHelp();
+      return 0;
+    }
+    if (name == "version") {
+      std::printf("ifd %s\n", IFD_VERSION);
+      return 0;
+    }
+    gflags::CommandLineFlagInfo info;
+    if (!IsOwnFlag(name, &info)) {
+      // --noNAME for a boolean flag.
+      if (!has_value && name.size() > 2 && name.compare(0, 2, "no") == 0 &&
+          IsOwnFlag(name.substr(2), &info) && info.type == "bool") {
+        name = name.substr(2);
+        value = "false";
+      } else {
+        return BadFlag("unknown flag '" + arg + "'");
+      }
+    } else if (!has_value) {
+      if (info.type == "bool") {
+        value = "true";
+      } else if (i + 1 < argc) {
+        value = argv[++i];  // --name value
+      } else {
+        return BadFlag("--" + name + " needs a value (" + info.type + ")");
+      }
+    }
+    if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
+      return BadFlag("--" + name + "=" + value + ": not a valid " + info.type +
+                     (info.type == "int32" ? " (a 32-bit integer)" : ""));
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Messages of glog (and of a CHECK that should never fire) go to stderr,
+  // never to log files in /tmp.
+  FLAGS_logtostderr = true;
+  google::InitGoogleLogging(argv[0]);
+  if (const int code = ParseFlags(argc, argv); code >= 0) return code;
   ifd::RunOptions options;
   options.problem = FLAGS_problem;
   options.method = FLAGS_method;
@@ -84,6 +234,7 @@ int main(int argc, char** argv) {
   options.validate = FLAGS_validate;
   options.plots = FLAGS_plots;
   options.quiet = FLAGS_quiet;
+  options.overwrite = FLAGS_overwrite;
   options.time = FLAGS_time;
   options.speed = FLAGS_speed;
   options.gamma_deg = FLAGS_gamma_deg;
@@ -94,5 +245,17 @@ int main(int argc, char** argv) {
   options.roll_deg = FLAGS_roll_deg;
   options.controls = FLAGS_controls;
   options.initial_state = FLAGS_initial_state;
-  return ifd::Run(options);
+  // The last resort: every failure ends with a message and an exit code,
+  // never std::terminate. Run() checks its inputs, so reaching these is a
+  // bug or the machine running out of memory.
+  try {
+    return ifd::Run(options);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "ifd: error: out of memory\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ifd: error: internal error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "ifd: error: internal error (unknown exception)\n");
+  }
+  return kExitFailure;
 }
