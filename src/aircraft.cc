@@ -24,6 +24,7 @@
 
 #include "Eigen/Eigenvalues"
 #include "glog/logging.h"
+#include "src/input_limits.h"
 
 namespace ifd {
 namespace {
@@ -32,12 +33,16 @@ constexpr double kMinAltitude = 0.0;      // ISA troposphere [m]
 constexpr double kMaxAltitude = 11000.0;  // [m]
 // Ranges of meaningful values (beyond them the scales of the residuals
 // under- or overflow): mass, lengths, speeds, density.
-constexpr double kMinMass = 1e-3, kMaxMass = 1e9;        // [kg]
-constexpr double kMinLength = 1e-3, kMaxLength = 1e4;    // [m]
-constexpr double kMinArea = 1e-6, kMaxArea = 1e8;        // [m^2]
-constexpr double kMinSpeed = 1e-2, kMaxSpeed = 1e4;      // [m/s]
+constexpr double kMinMass = 1e-3, kMaxMass = 1e9;      // [kg]
+constexpr double kMinLength = 1e-3, kMaxLength = 1e4;  // [m]
+constexpr double kMinArea = 1e-6, kMaxArea = 1e8;      // [m^2]
+using limits::kMaxSpeed;  // [m/s], the range of --speed too
+using limits::kMinSpeed;
 constexpr double kMinDensity = 1e-6, kMaxDensity = 1e3;  // [kg/m^3]
 constexpr double kMaxForce = 1e12;                       // [N]
+// Non-dimensional coefficients: beyond this the forces of any state in the
+// speed range overflow the residual scales' meaning.
+constexpr double kMaxCoefficient = 1e6;  // |C| [-, per rad]
 
 std::string FormatNumber(double value) {
   std::ostringstream out;
@@ -241,9 +246,10 @@ void ReadLinearDerivatives(const YamlEntries& root, YamlReader* reader,
     if (reader->ReadSection(root, root_mark, "", "coefficients", names,
                             &entries, &mark)) {
       for (const CoefficientKey& key : kCoefficientKeys) {
-        YAML::Mark value_mark;
-        reader->ReadNumber(entries, mark, "coefficients", key.name,
-                           &(aircraft->coefficients.*key.member), &value_mark);
+        reader->ReadBounded(entries, mark, "coefficients", key.name,
+                            -kMaxCoefficient, /*strict=*/false,
+                            &(aircraft->coefficients.*key.member),
+                            kMaxCoefficient);
       }
     }
   }

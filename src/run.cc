@@ -22,6 +22,10 @@ constexpr ProblemInfo kProblems[] = {
 }  // namespace
 
 int Run(const RunOptions& options) {
+  std::string error;
+  if (!CheckNumericOptions(options, &error)) {
+    return Fail(kExitBadInput, error);
+  }
   std::string names;
   for (const ProblemInfo& problem : kProblems) {
     if (options.problem == problem.name) return problem.run(options);

@@ -1,9 +1,14 @@
 #include "src/run_common.h"
 
+#include <unistd.h>
+
+#include <climits>
+#include <cmath>
 #include <cstdio>
 
 #include "ceres/types.h"
 #include "src/force_laws.h"
+#include "src/input_limits.h"
 
 namespace ifd {
 
@@ -25,6 +30,101 @@ std::string FormatNumber(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%g", value);
   return buffer;
+}
+
+namespace {
+
+// "--flag=value: must be ..." checks. A range check is written so that NaN
+// fails it.
+struct RangeCheck {
+  std::string* error;
+  bool ok = true;
+
+  void Real(const char* flag, double value, double lower, double upper,
+            const char* unit, bool zero_is_default = false,
+            const char* zero_meaning = "") {
+    if (!ok) return;
+    if (zero_is_default && value == 0) return;
+    if (std::isfinite(value) && value >= lower && value <= upper) return;
+    *error =
+        std::string("--") + flag + "=" + FormatNumber(value) + ": must be " +
+        (zero_is_default ? std::string("0 (") + zero_meaning + ") or " : "") +
+        "a number in [" + FormatNumber(lower) + ", " + FormatNumber(upper) +
+        "]" + (unit[0] != '\0' ? std::string(" ") + unit : "");
+    ok = false;
+  }
+  void Integer(const char* flag, int value, int lower, int upper,
+               bool zero_is_default = false, const char* zero_meaning = "") {
+    if (!ok) return;
+    if (zero_is_default && value == 0) return;
+    if (value >= lower && value <= upper) return;
+    *error =
+        std::string("--") + flag + "=" + std::to_string(value) + ": must be " +
+        (zero_is_default ? std::string("0 (") + zero_meaning + ") or " : "") +
+        "an integer in [" + std::to_string(lower) + ", " +
+        std::to_string(upper) + "]";
+    ok = false;
+  }
+};
+
+}  // namespace
+
+bool CheckNumericOptions(const RunOptions& o, std::string* error) {
+  namespace l = limits;
+  RangeCheck check{error};
+  check.Integer("elements", o.elements, 3, l::kMaxElements, true,
+                "the maneuver's default");
+  check.Real("period", o.period, l::kMinPeriod, l::kMaxPeriod, "s", true,
+             "the maneuver's default");
+  check.Real("tolerance", o.tolerance, l::kMinTolerance, l::kMaxTolerance, "");
+  check.Integer("max_iterations", o.max_iterations, 1, l::kMaxIterations);
+  check.Integer("threads", o.threads, 1, l::kMaxThreads, true, "automatic");
+  check.Integer("sequencing_above", o.sequencing_above, 1, INT_MAX, true,
+                "no mesh sequencing");
+  check.Real("time", o.time, -l::kMaxAbsTime, l::kMaxAbsTime, "s");
+  check.Real("speed", o.speed, l::kMinSpeed, l::kMaxSpeed, "m/s", true,
+             "the aircraft's");
+  check.Real("gamma_deg", o.gamma_deg, -90, 90, "deg");
+  check.Real("bank_deg", o.bank_deg, -90, 90, "deg");
+  check.Real("turn_rate_deg_s", o.turn_rate_deg_s, -l::kMaxRateDegS,
+             l::kMaxRateDegS, "deg/s");
+  check.Real("load_factor", o.load_factor, 1, 100, "", true, "not given");
+  check.Real("roll_rate_deg_s", o.roll_rate_deg_s, -l::kMaxRateDegS,
+             l::kMaxRateDegS, "deg/s");
+  check.Real("roll_deg", o.roll_deg, -l::kMaxAngleDeg, l::kMaxAngleDeg, "deg");
+  return check.ok;
+}
+
+bool CheckProblemSize(int n, std::string* error) {
+  const double needed = limits::kBytesPerElement * n;
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page_size = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page_size <= 0) return true;  // unknown: no estimate
+  const double physical = static_cast<double>(pages) * page_size;
+  if (needed <= 0.8 * physical) return true;
+  *error = "--elements=" + std::to_string(n) + ": the problem needs about " +
+           FormatNumber(needed / 1e9) + " GB of memory (" +
+           FormatNumber(limits::kBytesPerElement / 1e3) +
+           " kB per element), more than 80% of this machine's " +
+           FormatNumber(physical / 1e9) + " GB";
+  return false;
+}
+
+bool CheckManeuverSpeeds(const Maneuver& maneuver, std::string* error) {
+  constexpr int kSamples = 16;
+  for (int k = 0; k <= kSamples; ++k) {
+    const double t = maneuver.period() * k / kSamples;
+    const double speed = maneuver.reference().Velocity(t).norm();
+    if (!(speed >= limits::kMinSpeed && speed <= limits::kMaxSpeed)) {
+      *error = "--period=" + FormatNumber(maneuver.period()) + ": the " +
+               maneuver.name() + " reference speed at t = " + FormatNumber(t) +
+               " s is " + FormatNumber(speed) + " m/s, outside [" +
+               FormatNumber(limits::kMinSpeed) + ", " +
+               FormatNumber(limits::kMaxSpeed) + "] m/s";
+      return false;
+    }
+  }
+  return true;
 }
 
 bool LoadModel(const RunOptions& options, std::unique_ptr<AircraftModel>* model,

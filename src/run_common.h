@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ceres/types.h"
+#include "maneuvers/maneuver.h"
 #include "src/aircraft_model.h"
 #include "src/run.h"
 
@@ -26,6 +27,21 @@ double SecondsSince(std::chrono::steady_clock::time_point start);
 
 // "%g" of a value, for messages.
 std::string FormatNumber(double value);
+
+// Step "check" of every problem, before any work: every number of
+// `options` is finite and inside its range of src/input_limits.h (also the
+// flags the problem does not use, so that a typo never passes silently);
+// false with *error naming the flag, its value and the range.
+bool CheckNumericOptions(const RunOptions& options, std::string* error);
+
+// The memory a periodic problem of n elements needs, against the machine's
+// physical memory; false with *error naming --elements.
+bool CheckProblemSize(int n, std::string* error);
+
+// The speeds of a maneuver's reference motion over its period lie in
+// [kMinSpeed, kMaxSpeed] (a long period can make a prescribed path's speed
+// underflow); false with *error naming --period.
+bool CheckManeuverSpeeds(const Maneuver& maneuver, std::string* error);
 
 // Step "load": the aircraft file of --aircraft with its force law.
 bool LoadModel(const RunOptions& options, std::unique_ptr<AircraftModel>* model,

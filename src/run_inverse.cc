@@ -5,6 +5,7 @@
 
 #include "maneuvers/registry.h"
 #include "src/baselines/run_baseline.h"
+#include "src/input_limits.h"
 #include "src/inverse.h"
 #include "src/report.h"
 #include "src/run_common.h"
@@ -47,6 +48,16 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
              ", --period=" + FormatNumber(setup->period) + ": " + *error;
     return false;
   }
+  const double dt = setup->period / setup->elements;
+  if (!(dt >= limits::kMinStep && dt <= limits::kMaxStep)) {
+    *error = "--elements=" + std::to_string(setup->elements) +
+             ", --period=" + FormatNumber(setup->period) +
+             ": the element length " + FormatNumber(dt) + " s is outside [" +
+             FormatNumber(limits::kMinStep) + ", " +
+             FormatNumber(limits::kMaxStep) + "] s";
+    return false;
+  }
+  if (!CheckProblemSize(setup->elements, error)) return false;
   if (!(options.tolerance > 0)) {
     *error = "--tolerance must be positive";
     return false;
@@ -94,6 +105,9 @@ int RunInverse(const RunOptions& options) {
   if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
   const std::unique_ptr<Maneuver> maneuver =
       setup.maneuver->make(*model, setup.period);
+  if (!CheckManeuverSpeeds(*maneuver, &error)) {
+    return Fail(kExitBadInput, error);
+  }
   InverseReport report;
   report.options = &options;
   report.model = model.get();

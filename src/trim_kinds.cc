@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "maneuvers/registry.h"
+#include "src/input_limits.h"
 #include "src/notation.h"
+#include "src/run_common.h"
 #include "src/tentative.h"
 
 namespace ifd {
@@ -11,7 +13,8 @@ namespace {
 
 bool Finite(double value, const std::string& flag, std::string* error) {
   if (std::isfinite(value)) return true;
-  *error = "--" + flag + " must be a finite number";
+  *error =
+      "--" + flag + "=" + FormatNumber(value) + ": must be a finite number";
   return false;
 }
 
@@ -20,7 +23,8 @@ bool MakeLevel(const TrimRequest& r, SteadyCondition* condition,
   const double gamma_deg = r.options->gamma_deg;
   if (!Finite(gamma_deg, "gamma_deg", error)) return false;
   if (!(std::abs(gamma_deg) < 90)) {
-    *error = "--gamma_deg must lie in (-90, 90)";
+    *error = "--gamma_deg=" + FormatNumber(gamma_deg) +
+             ": must lie in (-90, 90) deg";
     return false;
   }
   *condition = LevelFlight(r.speed, gamma_deg * kDegree);
@@ -45,7 +49,8 @@ bool MakeTurn(const TrimRequest& r, SteadyCondition* condition,
   }
   if (o.bank_deg != 0) {
     if (std::abs(o.bank_deg) >= 90) {
-      *error = "--bank_deg must lie in (-90, 90)";
+      *error = "--bank_deg=" + FormatNumber(o.bank_deg) +
+               ": must lie in (-90, 90) deg";
       return false;
     }
     *condition = CoordinatedTurnFromBank(r.speed, o.bank_deg * kDegree);
@@ -54,14 +59,15 @@ bool MakeTurn(const TrimRequest& r, SteadyCondition* condition,
     const double tan_bank =
         std::abs(o.turn_rate_deg_s * kDegree) * r.speed / kStandardGravity;
     if (!(tan_bank < std::tan(89.9 * kDegree))) {
-      *error = "--turn_rate_deg_s=" + std::to_string(o.turn_rate_deg_s) +
+      *error = "--turn_rate_deg_s=" + FormatNumber(o.turn_rate_deg_s) +
                ": needs a bank of 90 deg or more at this speed";
       return false;
     }
     *condition = CoordinatedTurnFromRate(r.speed, o.turn_rate_deg_s * kDegree);
   } else {
     if (!(o.load_factor >= 1.0) || !(o.load_factor < 100.0)) {
-      *error = "--load_factor must lie in [1, 100) for a level turn";
+      *error = "--load_factor=" + FormatNumber(o.load_factor) +
+               ": must lie in [1, 100) for a level turn";
       return false;
     }
     *condition = CoordinatedTurnFromLoadFactor(r.speed, o.load_factor);
@@ -90,16 +96,22 @@ bool MakeManeuverTrim(const TrimRequest& r, SteadyCondition* condition,
     *error = "--maneuver=" + o.maneuver + ": unknown trim";
     return false;
   }
-  if (o.period < 0 || !std::isfinite(o.period)) {
-    *error = "--period must be a positive number of s";
+  if (!(o.period == 0 ||
+        (o.period >= limits::kMinPeriod && o.period <= limits::kMaxPeriod))) {
+    *error = "--period=" + FormatNumber(o.period) + ": must be 0 (the " +
+             "maneuver's default) or a number in [" +
+             FormatNumber(limits::kMinPeriod) + ", " +
+             FormatNumber(limits::kMaxPeriod) + "] s";
     return false;
   }
   const double period = o.period > 0 ? o.period : info->default_period;
   if (!(o.time >= 0 && o.time <= period)) {
-    *error = "--time must lie in [0, period]";
+    *error = "--time=" + FormatNumber(o.time) + ": must lie in [0, " +
+             FormatNumber(period) + "] s (the maneuver's period)";
     return false;
   }
   *maneuver = info->make(*r.model, period);
+  if (!CheckManeuverSpeeds(**maneuver, error)) return false;
   *condition = SteadyConditionOf(**maneuver, o.time);
   return true;
 }
