@@ -1,12 +1,16 @@
 #include "src/io.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "glog/logging.h"
+#include "src/input_limits.h"
 #include "src/rotation.h"
 #include "src/time_element.h"
 
@@ -87,60 +91,129 @@ int CsvTable::Column(const std::string& name) const {
   return -1;
 }
 
-bool ReadCsv(const std::string& path, CsvTable* table, std::string* error) {
-  std::ifstream in(path);
+namespace {
+
+// A CSV number, locale-independently (std::from_chars), with an optional
+// sign: the whole field or nothing.
+bool ParseCsvNumber(const std::string& field, double* value) {
+  std::string text = field;
+  if (!text.empty() && text[0] == '+') text.erase(0, 1);
+  if (text.empty() || text[0] == '+') return false;
+  const char* const end = text.data() + text.size();
+  const std::from_chars_result result =
+      std::from_chars(text.data(), end, *value, std::chars_format::general);
+  return result.ec == std::errc() && result.ptr == end && std::isfinite(*value);
+}
+
+// The whole file as text; false with *error naming it.
+bool ReadWholeFile(const std::string& path, std::string* text,
+                   std::string* error) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) {
+    *error = path + ": cannot open the file (" +
+             (ec ? ec.message() : std::string("no such file")) + ")";
+    return false;
+  }
+  if (!fs::is_regular_file(status)) {
+    *error = path + ": cannot open the file (not a regular file)";
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
   if (!in) {
     *error = path + ": cannot open the file";
     return false;
   }
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) {
+    *error = path + ": cannot read the file";
+    return false;
+  }
+  *text = contents.str();
+  return true;
+}
+
+std::string Exact(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+}  // namespace
+
+bool ParseCsv(const std::string& text, const std::string& source,
+              CsvTable* table, std::string* error) {
   *table = CsvTable();
-  std::string line;
+  // A UTF-8 byte-order mark before the header (spreadsheet exports).
+  const size_t begin = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   int line_number = 0;
-  while (std::getline(in, line)) {
+  size_t at = begin;
+  while (at < text.size()) {
+    size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(at, end - at);
+    at = end + 1;
     ++line_number;
     if (Trim(line).empty()) continue;
     std::vector<std::string> fields = SplitCsvLine(line);
     for (std::string& f : fields) f = Trim(f);
     if (table->columns.empty()) {
+      for (size_t c = 0; c < fields.size(); ++c) {
+        for (size_t d = 0; d < c; ++d) {
+          if (fields[c] == fields[d]) {
+            *error = source + ":" + std::to_string(line_number) +
+                     ": duplicate column '" + fields[c] + "' in the header";
+            return false;
+          }
+        }
+      }
       table->columns = fields;
       continue;
     }
     if (fields.size() != table->columns.size()) {
-      *error = path + ":" + std::to_string(line_number) + ": " +
+      *error = source + ":" + std::to_string(line_number) + ": " +
                std::to_string(fields.size()) + " fields, the header has " +
                std::to_string(table->columns.size());
       return false;
     }
-    std::vector<double> row;
+    std::vector<double> row(fields.size());
     for (size_t c = 0; c < fields.size(); ++c) {
-      char* end = nullptr;
-      const double value = std::strtod(fields[c].c_str(), &end);
-      if (fields[c].empty() || *end != '\0' || !std::isfinite(value)) {
-        *error = path + ":" + std::to_string(line_number) + ": column " +
-                 table->columns[c] + ": '" + fields[c] +
-                 "' is not a finite number";
+      if (!ParseCsvNumber(fields[c], &row[c])) {
+        // Bounded: a field is quoted up to 40 characters.
+        const std::string shown =
+            fields[c].size() > 40 ? fields[c].substr(0, 40) + "..." : fields[c];
+        *error = source + ":" + std::to_string(line_number) + ": column " +
+                 table->columns[c] + ": '" + shown + "' is not a finite number";
         return false;
       }
-      row.push_back(value);
     }
-    table->rows.push_back(row);
+    table->rows.push_back(std::move(row));
   }
   if (table->columns.empty()) {
-    *error = path + ": the file is empty (no header row)";
+    *error = source + ": the file is empty (no header row)";
     return false;
   }
   if (table->rows.empty()) {
-    *error = path + ": the file has a header but no data rows";
+    *error = source + ": the file has a header but no data rows";
     return false;
   }
   return true;
 }
 
-bool ReadControls(const std::string& path, std::vector<double>* t,
-                  std::vector<Eigen::Vector4d>* controls, std::string* error,
-                  const std::vector<ControlInfo>& names) {
+bool ReadCsv(const std::string& path, CsvTable* table, std::string* error) {
+  std::string text;
+  return ReadWholeFile(path, &text, error) &&
+         ParseCsv(text, path, table, error);
+}
+
+bool ParseControls(const std::string& text, const std::string& source,
+                   std::vector<double>* t,
+                   std::vector<Eigen::Vector4d>* controls, std::string* error,
+                   const std::vector<ControlInfo>& names) {
   CsvTable table;
-  if (!ReadCsv(path, &table, error)) return false;
+  if (!ParseCsv(text, source, &table, error)) return false;
   CHECK_EQ(static_cast<int>(names.size()), kNumControls);
   std::vector<std::string> required = {"t0", "t1"};
   for (const ControlInfo& c : names) required.push_back(c.name);
@@ -148,7 +221,7 @@ bool ReadControls(const std::string& path, std::vector<double>* t,
   for (int k = 0; k < 6; ++k) {
     col[k] = table.Column(required[k]);
     if (col[k] < 0) {
-      *error = path + ": missing column '" + required[k] +
+      *error = source + ": missing column '" + required[k] +
                "' (a control file has the columns of elements.csv: " +
                ElementsHeader(names) + ")";
       return false;
@@ -158,57 +231,126 @@ bool ReadControls(const std::string& path, std::vector<double>* t,
   controls->clear();
   for (size_t r = 0; r < table.rows.size(); ++r) {
     const std::vector<double>& row = table.rows[r];
+    const std::string where = source + ": data row " + std::to_string(r + 1);
     const double t0 = row[col[0]], t1 = row[col[1]];
     if (!(t1 > t0)) {
-      *error = path + ": data row " + std::to_string(r + 1) +
-               ": t1 = " + std::to_string(t1) +
+      *error = where + ": t1 = " + std::to_string(t1) +
                " is not after t0 = " + std::to_string(t0) +
                " (times must increase)";
       return false;
     }
-    if (!t->empty() && std::abs(t->back() - t0) > 1e-9 * (1 + std::abs(t0))) {
-      *error = path + ": data row " + std::to_string(r + 1) +
-               ": t0 = " + std::to_string(t0) +
-               " does not continue the previous row's t1 = " +
-               std::to_string(t->back()) + " (elements must be contiguous)";
+    if (!(std::abs(t0) <= limits::kMaxAbsTime &&
+          std::abs(t1) <= limits::kMaxAbsTime)) {
+      *error = where + ": t0 = " + Exact(t0) + ", t1 = " + Exact(t1) +
+               ": times must lie within +-" + Exact(limits::kMaxAbsTime) + " s";
+      return false;
+    }
+    const double dt = t1 - t0;
+    if (!(dt >= limits::kMinStep && dt <= limits::kMaxStep)) {
+      *error = where + ": the element length t1 - t0 = " + Exact(dt) +
+               " s is outside [" + Exact(limits::kMinStep) + ", " +
+               Exact(limits::kMaxStep) + "] s";
+      return false;
+    }
+    // Contiguity relative to the element lengths (not to |t|: at large
+    // times a relative-to-t test lets gaps and overlaps of whole elements
+    // pass).
+    if (!t->empty()) {
+      const double previous_dt = t->back() - (*t)[t->size() - 2];
+      const double gap = t0 - t->back();
+      if (!(std::abs(gap) <= 1e-6 * std::min(dt, previous_dt))) {
+        *error = where + ": t0 = " + std::to_string(t0) +
+                 " does not continue the previous row's t1 = " +
+                 std::to_string(t->back()) +
+                 " (elements must be contiguous); gap " + Exact(gap) +
+                 " s, more than 1e-6 of the element length";
+        return false;
+      }
+    }
+    const Eigen::Vector4d delta(row[col[2]], row[col[3]], row[col[4]],
+                                row[col[5]]);
+    if (!(delta.cwiseAbs().maxCoeff() <= limits::kMaxControl)) {
+      *error = where + ": a control is beyond +-" + Exact(limits::kMaxControl) +
+               " (rad or fraction)";
       return false;
     }
     if (t->empty()) t->push_back(t0);
     t->push_back(t1);
-    controls->emplace_back(row[col[2]], row[col[3]], row[col[4]], row[col[5]]);
+    controls->push_back(delta);
   }
   return true;
 }
 
-bool ReadInitialNode(const std::string& path, const RigidBody& body,
-                     NodeState* node, double* t0, std::string* error) {
+bool ReadControls(const std::string& path, std::vector<double>* t,
+                  std::vector<Eigen::Vector4d>* controls, std::string* error,
+                  const std::vector<ControlInfo>& names) {
+  std::string text;
+  return ReadWholeFile(path, &text, error) &&
+         ParseControls(text, path, t, controls, error, names);
+}
+
+bool ParseInitialNode(const std::string& text, const std::string& source,
+                      const RigidBody& body, NodeState* node, double* t0,
+                      std::string* error) {
   CsvTable table;
-  if (!ReadCsv(path, &table, error)) return false;
+  if (!ParseCsv(text, source, &table, error)) return false;
   const char* required[] = {"t",  "x", "y", "z", "qw", "qx", "qy",
                             "qz", "u", "v", "w", "p",  "q",  "r"};
   double value[14];
   for (int k = 0; k < 14; ++k) {
     const int c = table.Column(required[k]);
     if (c < 0) {
-      *error = path + ": missing column '" + required[k] +
+      *error = source + ": missing column '" + required[k] +
                "' (an initial state file has the columns of nodes.csv: " +
                kNodesHeader + ")";
       return false;
     }
     value[k] = table.rows[0][c];
   }
+  const std::string where = source + ": first data row: ";
   const Eigen::Vector4d q(value[4], value[5], value[6], value[7]);
-  if (!(q.norm() > 0.5 && q.norm() < 1.5)) {
-    *error = path +
-             ": the quaternion (qw,qx,qy,qz) of the first row is not a "
-             "unit quaternion";
+  if (!(std::abs(q.norm() - 1.0) <= limits::kMaxQuaternionNormError)) {
+    *error = where +
+             "the quaternion (qw,qx,qy,qz) is not a unit quaternion "
+             "(|q| = " +
+             Exact(q.norm()) + ", must be 1 within " +
+             Exact(limits::kMaxQuaternionNormError) + ")";
+    return false;
+  }
+  const Eigen::Vector3d x(value[1], value[2], value[3]);
+  const Eigen::Vector3d v_b(value[8], value[9], value[10]);
+  const Eigen::Vector3d omega_b(value[11], value[12], value[13]);
+  if (!(std::abs(value[0]) <= limits::kMaxAbsTime)) {
+    *error = where + "t = " + Exact(value[0]) + " s is beyond +-" +
+             Exact(limits::kMaxAbsTime) + " s";
+    return false;
+  }
+  if (!(x.cwiseAbs().maxCoeff() <= limits::kMaxPosition)) {
+    *error = where + "the position (x,y,z) is beyond +-" +
+             Exact(limits::kMaxPosition) + " m";
+    return false;
+  }
+  if (!(v_b.norm() >= limits::kMinSpeed && v_b.norm() <= limits::kMaxSpeed)) {
+    *error = where + "the airspeed |(u,v,w)| = " + Exact(v_b.norm()) +
+             " m/s is outside [" + Exact(limits::kMinSpeed) + ", " +
+             Exact(limits::kMaxSpeed) + "] m/s";
+    return false;
+  }
+  if (!(omega_b.cwiseAbs().maxCoeff() <= limits::kMaxBodyRate)) {
+    *error = where + "a body rate (p,q,r) is beyond +-" +
+             Exact(limits::kMaxBodyRate) + " rad/s";
     return false;
   }
   *t0 = value[0];
-  *node = MakeNodeState(body, q, Eigen::Vector3d(value[1], value[2], value[3]),
-                        Eigen::Vector3d(value[8], value[9], value[10]),
-                        Eigen::Vector3d(value[11], value[12], value[13]));
+  *node = MakeNodeState(body, q.normalized(), x, v_b, omega_b);
   return true;
+}
+
+bool ReadInitialNode(const std::string& path, const RigidBody& body,
+                     NodeState* node, double* t0, std::string* error) {
+  std::string text;
+  return ReadWholeFile(path, &text, error) &&
+         ParseInitialNode(text, path, body, node, t0, error);
 }
 
 bool WriteFiles(const std::string& dir,

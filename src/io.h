@@ -40,22 +40,38 @@ struct CsvTable {
   int Column(const std::string& name) const;  // -1 if absent
 };
 // Reads a CSV file; false with *error naming the file, line and problem
-// (unreadable, empty, ragged row, non-numeric or non-finite value).
+// (unreadable, empty, duplicate column, ragged row, non-numeric or
+// non-finite value). A UTF-8 byte-order mark before the header is skipped;
+// numbers are read locale-independently. ParseCsv does the same on text,
+// `source` naming it in messages (also the entry point of fuzz/).
 bool ReadCsv(const std::string& path, CsvTable* table, std::string* error);
+bool ParseCsv(const std::string& text, const std::string& source,
+              CsvTable* table, std::string* error);
 
 // Reads an elements.csv-style control file: grid t (from t0 of each row and
 // t1 of the last) and controls per element. Checks the columns
 // (t0,t1,aileron,elevator,rudder,throttle at least; others are ignored),
-// contiguity
-// (t1 of a row equals t0 of the next) and strictly increasing times.
-// The control columns are those named by `names` (the aircraft's).
+// strictly increasing times, contiguity (t1 of a row equals t0 of the next
+// within 1e-6 of the element length), the ranges of src/input_limits.h
+// (|t|, element length, |control|). The control columns are those named by
+// `names` (the aircraft's). ParseControls: the same on text.
 bool ReadControls(const std::string& path, std::vector<double>* t,
                   std::vector<Eigen::Vector4d>* controls, std::string* error,
                   const std::vector<ControlInfo>& names = AirplaneControls());
+bool ParseControls(const std::string& text, const std::string& source,
+                   std::vector<double>* t,
+                   std::vector<Eigen::Vector4d>* controls, std::string* error,
+                   const std::vector<ControlInfo>& names = AirplaneControls());
 
-// Reads the first row of a nodes.csv file as a node state.
+// Reads the first row of a nodes.csv file as a node state. The quaternion
+// must have unit norm within 1e-6 (it is then normalized); time, position,
+// airspeed and rates must lie in the ranges of src/input_limits.h.
+// ParseInitialNode: the same on text.
 bool ReadInitialNode(const std::string& path, const RigidBody& body,
                      NodeState* node, double* t0, std::string* error);
+bool ParseInitialNode(const std::string& text, const std::string& source,
+                      const RigidBody& body, NodeState* node, double* t0,
+                      std::string* error);
 
 // Writes files into `dir` (created if needed) only when all can be written:
 // each goes to a temporary name first and is renamed into place.

@@ -17,7 +17,7 @@ namespace {
 // the first row of a nodes.csv file (--initial_state=FILE), or the
 // nodes.csv next to the controls. Returns an exit code (kExitOk on success).
 int InitialState(const RunOptions& options, const AircraftModel& model,
-                 double t0, NodeState* initial) {
+                 double t0, double dt0, NodeState* initial) {
   std::string error;
   if (options.initial_state == "level_trim") {
     const double speed =
@@ -49,10 +49,11 @@ int InitialState(const RunOptions& options, const AircraftModel& model,
   if (!ReadInitialNode(path, model.body(), initial, &t_initial, &error)) {
     return Fail(kExitBadInput, "initial state: " + error);
   }
-  if (std::abs(t_initial - t0) > 1e-9 * (1 + std::abs(t_initial))) {
+  // Within 1e-6 of the first element's length (not relative to |t|).
+  if (!(std::abs(t_initial - t0) <= 1e-6 * dt0)) {
     return Fail(kExitBadInput,
-                "initial state at t = " + std::to_string(t_initial) +
-                    " s but the controls start at t0 = " + std::to_string(t0) +
+                "initial state " + path + " at t = " + FormatNumber(t_initial) +
+                    " s but the controls start at t0 = " + FormatNumber(t0) +
                     " s");
   }
   return kExitOk;
@@ -82,7 +83,8 @@ int RunDirect(const RunOptions& options) {
     return Fail(kExitBadInput, "--controls: " + error);
   }
   NodeState initial;
-  if (const int code = InitialState(options, *model, t[0], &initial)) {
+  if (const int code =
+          InitialState(options, *model, t[0], t[1] - t[0], &initial)) {
     return code;
   }
   // Solve.
