@@ -233,15 +233,17 @@ OutputFiles DirectFiles(const DirectRunReport& r, const Json& summary) {
   return files;
 }
 
-bool WriteOutput(const std::string& dir, const OutputFiles& files, bool plots,
+bool WriteOutput(OutputFolder* folder, const OutputFiles& files, bool plots,
                  std::string* error) {
-  if (!WriteFiles(dir, files, error)) return false;
+  if (!folder->Write(files, error)) return false;
   std::string plot_error;
   if (plots && files.count("plots.gp") > 0 &&
-      !RunGnuplot(dir, "plots.gp", &plot_error)) {
-    std::fprintf(stderr, "ifd: warning: %s\n", plot_error.c_str());
+      !RunGnuplot(folder->staging(), "plots.gp", &plot_error)) {
+    folder->RemoveStaged(".png");
+    std::fprintf(stderr, "ifd: warning: %s; no plots written\n",
+                 plot_error.c_str());
   }
-  return true;
+  return folder->Commit(error);
 }
 
 }  // namespace ifd

@@ -14,6 +14,7 @@
 #include "src/aircraft_model.h"
 #include "src/direct.h"
 #include "src/inverse.h"
+#include "src/io.h"
 #include "src/run.h"
 #include "src/trim.h"
 #include "src/validation.h"
@@ -67,9 +68,11 @@ void PrintDirectSummary(const DirectRunReport& report);
 Json DirectSummaryJson(const DirectRunReport& report, double total_seconds);
 OutputFiles DirectFiles(const DirectRunReport& report, const Json& summary);
 
-// Writes the files all-or-nothing (WriteFiles), then, if `plots`, runs
-// gnuplot on plots.gp (a failure there is a warning: the files stand).
-bool WriteOutput(const std::string& dir, const OutputFiles& files, bool plots,
+// Writes the files into the opened output folder's staging folder, then,
+// if `plots`, runs gnuplot on plots.gp there (a failure there is a warning:
+// the files stand, half-drawn plots are removed), and commits the folder as
+// a whole (OutputFolder, src/io.h).
+bool WriteOutput(OutputFolder* folder, const OutputFiles& files, bool plots,
                  std::string* error);
 
 }  // namespace ifd

@@ -72,9 +72,25 @@ int RunDirect(const RunOptions& options) {
                 "--problem=direct needs --controls=FILE (elements.csv "
                 "columns)");
   }
+  // Output folder: checked and staged before any work; never one that
+  // holds the run's inputs (the controls, the initial state, the nodes.csv
+  // next to the controls, the aircraft).
+  std::string error;
+  OutputFolder output;
+  const std::string nodes_next_to_controls =
+      (std::filesystem::path(options.controls).parent_path() / "nodes.csv")
+          .string();
+  if (!output.Open(options.output_dir, options.overwrite,
+                   {options.controls,
+                    options.initial_state == "level_trim" ? std::string()
+                    : options.initial_state.empty() ? nodes_next_to_controls
+                                                    : options.initial_state,
+                    options.aircraft},
+                   &error)) {
+    return Fail(kExitBadInput, error);
+  }
   // Load.
   std::unique_ptr<AircraftModel> model;
-  std::string error;
   if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
   std::vector<double> t;
   std::vector<Eigen::Vector4d> controls;
@@ -101,8 +117,8 @@ int RunDirect(const RunOptions& options) {
   report.trajectory = &trajectory;
   report.direct = &direct;
   const Json summary = DirectSummaryJson(report, SecondsSince(start));
-  if (!WriteOutput(options.output_dir, DirectFiles(report, summary),
-                   /*plots=*/false, &error)) {
+  if (!WriteOutput(&output, DirectFiles(report, summary), /*plots=*/false,
+                   &error)) {
     return Fail(kExitFailure, error);
   }
   PrintDirectSummary(report);

@@ -100,6 +100,12 @@ int RunInverse(const RunOptions& options) {
   if (!ParseInverse(options, &setup, &error)) {
     return Fail(kExitBadInput, error);
   }
+  // Output folder: checked and staged before any work.
+  OutputFolder output;
+  if (!output.Open(options.output_dir, options.overwrite, {options.aircraft},
+                   &error)) {
+    return Fail(kExitBadInput, error);
+  }
   // Load.
   std::unique_ptr<AircraftModel> model;
   if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
@@ -139,8 +145,8 @@ int RunInverse(const RunOptions& options) {
   PrintInverseSummary(report);
   Json summary = InverseSummaryJson(report, SecondsSince(start));
   summary["method"] = "time_elements";
-  if (!WriteOutput(options.output_dir, InverseFiles(report, summary),
-                   options.plots, &error)) {
+  if (!WriteOutput(&output, InverseFiles(report, summary), options.plots,
+                   &error)) {
     return Fail(kExitFailure, error);
   }
   if (!options.quiet) {
