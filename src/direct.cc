@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -15,6 +16,16 @@
 #include "src/time_element.h"
 
 namespace ifd {
+
+double RoundoffFloor(const Scales& scales, double dt, const NodeState& node) {
+  const double terms =
+      std::max({1.0, node.x.cwiseAbs().maxCoeff() / (scales.speed * dt),
+                node.pb.segment<3>(MomentumLayout::kLinear).norm() /
+                    scales.linear_momentum,
+                node.pb.segment<3>(MomentumLayout::kAngular).norm() /
+                    scales.angular_momentum});
+  return kRoundoffUlps * std::numeric_limits<double>::epsilon() * terms;
+}
 
 namespace {
 
@@ -58,6 +69,12 @@ bool SolveAssembled(const AircraftModel& model, const DirectOptions& options,
     Predict(model, trajectory->dt(i), nodes[i], &trajectory->elements[i],
             &nodes[i + 1]);
   }
+  // One stop for the assembled system: the largest element floor.
+  double tolerance = options.tolerance;
+  for (int i = 0; i < n; ++i) {
+    tolerance = std::max(
+        tolerance, RoundoffFloor(model.scales(), trajectory->dt(i), nodes[i]));
+  }
   ceres::Problem problem;
   AddTrajectoryBlocks(
       trajectory, /*periodic=*/false,
@@ -72,16 +89,14 @@ bool SolveAssembled(const AircraftModel& model, const DirectOptions& options,
   solver_options.linear_solver_type = ceres::SPARSE_SCHUR;
   solver_options.linear_solver_ordering =
       MakeSchurOrdering(*trajectory, problem);
-  ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
+  ResidualMaxNormMonitor monitor(problem, tolerance, false);
   solver_options.callbacks.push_back(&monitor);
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
   if (!monitor.converged()) {
     std::ostringstream message;
     message << "direct problem (assembled, " << n
-            << " elements) did not converge: scaled residual max-norm "
-            << monitor.last_max_norm() << " > tolerance " << options.tolerance
-            << " after " << monitor.iterations() << " iterations ("
+            << " elements) did not converge: " << monitor.DescribeStop() << " ("
             << summary.message << ")";
     *error = message.str();
     return false;
@@ -90,6 +105,7 @@ bool SolveAssembled(const AircraftModel& model, const DirectOptions& options,
   report->total_iterations = monitor.iterations();
   report->max_iterations = monitor.iterations();
   report->max_residual_norm = monitor.last_max_norm();
+  report->max_tolerance = tolerance;
   report->seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
@@ -174,16 +190,16 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
     problem.SetParameterBlockConstant(node.x.data());
     problem.SetParameterBlockConstant(node.pb.data());
 
-    ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
+    const double tolerance =
+        std::max(options.tolerance, RoundoffFloor(model.scales(), dt, node));
+    ResidualMaxNormMonitor monitor(problem, tolerance, false);
     const std::string ceres_message =
         SolveSmallProblem(options.max_iterations, &problem, &monitor);
     if (!monitor.converged()) {
       std::ostringstream message;
       message << "direct problem: element " << (i + 1) << " of " << n
               << " (t = " << t[i] << " .. " << t[i + 1]
-              << " s) did not converge: scaled residual max-norm "
-              << monitor.last_max_norm() << " > tolerance " << options.tolerance
-              << " after " << monitor.iterations() << " iterations ("
+              << " s) did not converge: " << monitor.DescribeStop() << " ("
               << ceres_message << ")";
       *error = message.str();
       return false;
@@ -194,6 +210,7 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
         std::max(report->max_iterations, monitor.iterations());
     report->max_residual_norm =
         std::max(report->max_residual_norm, monitor.last_max_norm());
+    report->max_tolerance = std::max(report->max_tolerance, tolerance);
   }
   report->seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)

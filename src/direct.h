@@ -18,8 +18,12 @@
 namespace ifd {
 
 struct DirectOptions {
-  double tolerance = 1e-12;  // scaled residual max-norm per element
-  int max_iterations = 20;   // Newton iterations per element (or in all)
+  // Scaled residual max-norm per element. The stop is scale-aware: element
+  // i stops at max(tolerance, RoundoffFloor(...)) so that round-off in terms
+  // that grow over a long run (the position, in equation (c) divided by
+  // V dt) cannot make an element unreachable.
+  double tolerance = 1e-12;
+  int max_iterations = 20;  // Newton iterations per element (or in all)
   // false: march element by element (a 21 x 21 Newton problem each, dense
   // QR). true: one assembled problem over all elements (node 1 held,
   // SPARSE_SCHUR with the element blocks eliminated) from the explicit
@@ -28,10 +32,17 @@ struct DirectOptions {
   bool assembled = false;
 };
 
+// The round-off floor of the scaled residuals of an element of length dt
+// from `node`: kRoundoffUlps * eps * (size of the element's terms in scaled
+// units: 1, |x|_inf / (V dt), |lb| / (m V), |hb| / (J_ref V / c)).
+inline constexpr double kRoundoffUlps = 64;
+double RoundoffFloor(const Scales& scales, double dt, const NodeState& node);
+
 struct DirectReport {
   int total_iterations = 0;
   int max_iterations = 0;        // on one element
   double max_residual_norm = 0;  // worst element, at convergence
+  double max_tolerance = 0;      // largest per-element stop used
   double seconds = 0;
 };
 

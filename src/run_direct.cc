@@ -106,7 +106,10 @@ int RunDirect(const RunOptions& options) {
   // Solve.
   Trajectory trajectory;
   DirectReport direct;
-  if (!SolveDirect(*model, t, controls, initial, DirectOptions(), &trajectory,
+  DirectOptions direct_options;  // --tolerance, --max_iterations per element
+  direct_options.tolerance = options.tolerance;
+  direct_options.max_iterations = options.max_iterations;
+  if (!SolveDirect(*model, t, controls, initial, direct_options, &trajectory,
                    &direct, &error)) {
     return Fail(kExitFailure, error);
   }

@@ -80,11 +80,17 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
 std::string NotConverged(const InverseReport& r, double tolerance) {
   std::ostringstream message;
   message << "the periodic solve of " << r.maneuver->name()
-          << " (n = " << r.elements
-          << ") did not converge: scaled residual max-norm "
-          << r.solution->final_residual_max_norm << " > tolerance " << tolerance
-          << " after " << r.solution->iterations << " iterations ("
-          << r.solution->ceres_message << "); no output written";
+          << " (n = " << r.elements << ") did not converge: ";
+  if (r.solution->history.empty() &&
+      !std::isfinite(r.solution->final_residual_max_norm)) {
+    message << "the starting point cannot be evaluated";
+  } else {
+    message << "scaled residual max-norm "
+            << r.solution->final_residual_max_norm << " > tolerance "
+            << tolerance << " after " << r.solution->iterations
+            << " iterations";
+  }
+  message << " (" << r.solution->ceres_message << "); no output written";
   return message.str();
 }
 

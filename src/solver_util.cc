@@ -51,7 +51,22 @@ ResidualMaxNormMonitor::ResidualMaxNormMonitor(const ceres::Problem& problem,
     : problem_(problem),
       blocks_(ListResidualBlocks(problem)),
       tolerance_(tolerance),
-      print_table_(print_table) {}
+      print_table_(print_table),
+      last_max_norm_(ResidualMaxNorm(blocks_)) {}
+
+std::string ResidualMaxNormMonitor::DescribeStop() const {
+  char buffer[160];
+  if (history_.empty() && !std::isfinite(last_max_norm_)) {
+    return "the starting point cannot be evaluated (a residual is not finite "
+           "there, or the force law cannot be evaluated, e.g. at zero "
+           "airspeed)";
+  }
+  std::snprintf(buffer, sizeof(buffer),
+                "scaled residual max-norm %g > tolerance %g after %d "
+                "iterations",
+                last_max_norm_, tolerance_, iterations());
+  return buffer;
+}
 
 void ResidualMaxNormMonitor::EnableStepTest(
     const std::vector<BlockScales>& scales, double step_tolerance) {

@@ -99,6 +99,13 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
 
   bool converged() const { return converged_; }
   double tolerance() const { return tolerance_; }
+  // Why the solve stopped short, for messages: "the starting point cannot
+  // be evaluated (...)" when no residual could be computed there (Ceres then
+  // stops before its first iteration), else "scaled residual max-norm X >
+  // tolerance Y after N iterations".
+  std::string DescribeStop() const;
+  // At the last iteration; at construction (the start) before any, +inf
+  // if the start cannot be evaluated.
   double last_max_norm() const { return last_max_norm_; }
   // Estimated error of the scaled unknowns, e_k above (-1 without the step
   // test, +inf before the first step).
@@ -125,7 +132,7 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
   double step_tolerance_ = 0;  // 0: no step test
   std::vector<ScaledBlock> scaled_blocks_;
   bool converged_ = false;
-  double last_max_norm_ = 0;
+  double last_max_norm_;
   double last_scaled_step_ = -1;  // s_k of the last accepted step
   double error_estimate_ = -1;
   std::vector<IterationRecord> history_;

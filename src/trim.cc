@@ -60,10 +60,8 @@ bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
   }
   if (!result->converged) {
     std::ostringstream message;
-    message << "trim not found for " << condition.description
-            << ": scaled residual max-norm " << result->residual_max_norm
-            << " > tolerance " << options.tolerance << " after "
-            << result->iterations << " iterations (" << ceres_message << ")";
+    message << "trim not found for " << condition.description << ": "
+            << monitor.DescribeStop() << " (" << ceres_message << ")";
     *error = message.str();
     return false;
   }
