@@ -13,3 +13,10 @@ foreach(test_source ${IFD_TEST_SOURCES})
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The command-line robustness table runs the built ifd binary.
+if(TARGET cli_robustness_test)
+  target_compile_definitions(cli_robustness_test PRIVATE
+    IFD_BINARY="$<TARGET_FILE:ifd>")
+  add_dependencies(cli_robustness_test ifd)
+endif()
