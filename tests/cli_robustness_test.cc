@@ -34,6 +34,7 @@ struct Outcome {
   int code = -1;
   int signal = 0;
   std::string out, err;
+  bool log_files = false;  // glog wrote files (it must log to stderr only)
 };
 
 std::string ReadAll(const fs::path& path) {
@@ -64,10 +65,20 @@ Outcome RunIfd(const std::vector<std::string>& args, const fs::path& logs) {
   std::vector<char*> argv;
   for (std::string& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // glog would put its files in $TMPDIR: give it an empty one to check.
+  const fs::path tmp = logs / "tmp";
+  fs::create_directories(tmp);
+  std::vector<std::string> env = {"TMPDIR=" + tmp.string()};
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::string(*e).rfind("TMPDIR=", 0) != 0) env.push_back(*e);
+  }
+  std::vector<char*> envp;
+  for (std::string& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
   pid_t pid = 0;
   Outcome outcome;
-  const int spawned =
-      posix_spawn(&pid, IFD_BINARY, &actions, nullptr, argv.data(), environ);
+  const int spawned = posix_spawn(&pid, IFD_BINARY, &actions, nullptr,
+                                  argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) {
     outcome.err = "posix_spawn failed";
@@ -81,6 +92,7 @@ Outcome RunIfd(const std::vector<std::string>& args, const fs::path& logs) {
   outcome.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   outcome.out = ReadAll(out_path);
   outcome.err = ReadAll(err_path);
+  outcome.log_files = !fs::is_empty(tmp);
   return outcome;
 }
 
@@ -191,6 +203,7 @@ TEST_P(CliRobustnessTest, ExitCodeMessageNoSignalFolderUntouched) {
     EXPECT_EQ(outcome.err.find(bad), std::string::npos) << outcome.err;
   }
   EXPECT_LT(outcome.err.size(), 16384u) << "unbounded error output";
+  EXPECT_FALSE(outcome.log_files) << "log files written";
   if (c.code != 0) {
     EXPECT_NE(outcome.err.find("ifd: error: "), std::string::npos)
         << outcome.err;
