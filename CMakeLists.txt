@@ -14,6 +14,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(IFD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(IFD_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
+option(IFD_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 
@@ -29,6 +30,10 @@ add_subdirectory(residuals)
 add_subdirectory(src)
 add_subdirectory(maneuvers)
 add_subdirectory(tools)
+
+if(IFD_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(IFD_BUILD_TESTS)
   enable_testing()

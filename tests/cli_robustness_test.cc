@@ -374,6 +374,12 @@ std::vector<Case> Cases() {
                {"CLa"}),
       Aircraft("aircraft_law_unknown",
                "@a4d.yaml|\nlaw: linear_derivatives|\nlaw: neural", {"neural"}),
+      Aircraft("aircraft_deep_nesting", "a: " + std::string(100000, '['),
+               {"aircraft.yaml", "YAML syntax error"}),
+      Inverse("aircraft_path_too_long",
+              "--aircraft={dir}/" + std::string(5000, 'a'), {"too long"}),
+      Inverse("output_dir_name_too_long",
+              "--output_dir={dir}/" + std::string(300, 'a'), {"--output_dir"}),
       Aircraft("aircraft_100000_unknown_keys", ManyUnknownKeys(),
                {"unknown key", "more problems"}),
       // Trim.

@@ -1,0 +1,8 @@
+# libFuzzer targets (clang only; tools/fuzz.sh configures build-fuzz/ with
+# -fsanitize=fuzzer-no-link,address,undefined for all code). Seed corpora in
+# fuzz/corpus/<target>/.
+foreach(target aircraft_yaml csv)
+  add_executable(fuzz_${target} ${target}_fuzzer.cc)
+  target_link_libraries(fuzz_${target} PRIVATE ifd_core)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
