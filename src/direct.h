@@ -34,7 +34,7 @@ struct DirectOptions {
 
 // The round-off floor of the scaled residuals of an element of length dt
 // from `node`: kRoundoffUlps * eps * (size of the element's terms in scaled
-// units: 1, |x|_inf / (V dt), |lb| / (m V), |hb| / (J_ref V / c)).
+// units: the largest of |x|_inf / (V dt), |lb| / (m V), |hb| / (J_ref V / c)).
 inline constexpr double kRoundoffUlps = 64;
 double RoundoffFloor(const Scales& scales, double dt, const NodeState& node);
 
