@@ -94,7 +94,7 @@ const std::vector<FlagGroup>& FlagGroups() {
         "tolerance", "max_iterations", "speed", "quiet"}},
       {"inverse (--problem=inverse, the default)",
        {"elements", "period", "trust_region", "linear_solver", "sparse_library",
-        "threads", "sequencing_above", "validate", "plots"}},
+        "threads", "sequencing_above", "validate", "plots", "method"}},
       {"trim (--problem=trim)",
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},

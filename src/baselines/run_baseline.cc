@@ -133,6 +133,12 @@ int RunBaselineInverse(const RunOptions& options) {
                 maneuver->name().c_str(), method->name, model->name().c_str(),
                 period, n);
   }
+  // Output folder: checked and staged before the march.
+  OutputFolder output;
+  if (!output.Open(options.output_dir, options.overwrite, {options.aircraft},
+                   &error)) {
+    return Fail(kExitBadInput, error);
+  }
   // March.
   MarchingSolution solution;
   if (!method->solve(*model, *maneuver, n, marching, &solution, &error)) {
@@ -155,7 +161,7 @@ int RunBaselineInverse(const RunOptions& options) {
   files["nodes.csv"] = NodesCsv(model->body(), solution.trajectory);
   files["elements.csv"] = ElementsCsv(solution.trajectory, model->controls());
   files["summary.json"] = summary.dump(1) + "\n";
-  if (!WriteOutput(options.output_dir, files, false, &error)) {
+  if (!WriteOutput(&output, files, false, &error)) {
     return Fail(kExitFailure, error);
   }
   if (!options.quiet) {
