@@ -26,6 +26,7 @@ target_link_libraries(ifd_core PRIVATE klu umfpack)  # SuiteSparse, newton_lu.cc
 # ifd_solver: the periodic inverse problem and Run(options) behind the CLI
 # (it needs the maneuvers, which build on ifd_core).
 add_library(ifd_solver
+  baselines/compare.cc
   baselines/differentiation.cc
   baselines/integration.cc
   baselines/marching.cc

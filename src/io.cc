@@ -405,6 +405,11 @@ bool IsRunOutputName(const std::string& name) {
   for (const char* known : kNames) {
     if (name == known) return true;
   }
+  // --compare's control histories.
+  if (name.rfind("compare_", 0) == 0 && name.size() > 12 &&
+      name.compare(name.size() - 4, 4, ".csv") == 0) {
+    return true;
+  }
   return name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0 &&
          name[0] != '.';
 }

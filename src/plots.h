@@ -14,8 +14,11 @@ namespace ifd {
 // The gnuplot script that reads elements.csv and trim_elements.csv in the
 // current directory and writes the PNGs there: alpha.png, beta.png and one
 // <control>.png per control (the airplane's throttle as thrust.png).
+// Without `with_trims` only elements.csv is drawn (a marching method has no
+// trimmed tentative solution).
 std::string PlotScript(const std::string& title,
-                       const std::vector<ControlInfo>& controls);
+                       const std::vector<ControlInfo>& controls,
+                       bool with_trims = true);
 
 // Runs gnuplot on `script_name` inside `dir`: the gnuplot found on $PATH,
 // started with posix_spawn in `dir` (no shell, so `dir` may hold any

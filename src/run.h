@@ -43,6 +43,7 @@ struct RunOptions {
   // Inverse: time_elements (the periodic solve) | differentiation |
   // integration (the marching baselines of src/baselines/).
   std::string method = "time_elements";
+  bool compare = false;  // inverse: the three methods side by side
 };
 
 // Returns the process exit code: 0 on success; 1 on a solve that fails or

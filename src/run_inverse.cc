@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "maneuvers/registry.h"
+#include "src/baselines/compare.h"
 #include "src/baselines/run_baseline.h"
 #include "src/input_limits.h"
 #include "src/inverse.h"
@@ -97,7 +98,8 @@ std::string NotConverged(const InverseReport& r, double tolerance) {
 }  // namespace
 
 int RunInverse(const RunOptions& options) {
-  // --method: the marching baselines (src/baselines/, issue 12).
+  // --compare, --method: the marching baselines (src/baselines/).
+  if (options.compare) return RunCompare(options);
   if (options.method != "time_elements") return RunBaselineInverse(options);
   const auto start = std::chrono::steady_clock::now();
   std::string error;

@@ -92,6 +92,60 @@ TEST_F(RunMethodTest, DivergingMarchExitsWithOneAndWritesNothing) {
   }
 }
 
+// A marching run draws the same plots (the dynamic solution only).
+TEST_F(RunMethodTest, IntegrationRunDrawsItsPlots) {
+  RunOptions o = Options("integration");
+  o.period = 60;
+  o.elements = 30;
+  o.validate = false;
+  o.plots = true;
+  ASSERT_EQ(RunCapturingStderr(o), 0) << stderr_;
+  std::ifstream in(out_ / "plots.gp");
+  std::stringstream script;
+  script << in.rdbuf();
+  EXPECT_THAT(script.str(), HasSubstr("'elements.csv'"));
+  EXPECT_THAT(script.str(), ::testing::Not(HasSubstr("trim_elements.csv")));
+  EXPECT_THAT(script.str(), HasSubstr("rudder.png"));
+}
+
+// --compare on the paper's straight roll: the time elements converge, both
+// marches stop where they diverge (a result, reported in summary.json), and
+// the three control histories are written; the time elements' history is
+// the element controls at the element mid-times.
+TEST_F(RunMethodTest, CompareRunsTheThreeMethods) {
+  RunOptions o = Options("time_elements");
+  o.compare = true;
+  o.elements = 31;
+  ASSERT_EQ(RunCapturingStderr(o), 0) << stderr_;
+  const nlohmann::json summary = Summary();
+  ASSERT_EQ(summary["methods"].size(), 3u);
+  EXPECT_EQ(summary["methods"][0]["method"], "time_elements");
+  EXPECT_EQ(summary["methods"][0]["completed"], true);
+  EXPECT_EQ(summary["methods"][0]["samples"], 31);
+  for (int k : {1, 2}) {
+    EXPECT_EQ(summary["methods"][k]["completed"], false);
+    EXPECT_THAT(summary["methods"][k]["failure"].get<std::string>(),
+                HasSubstr("stopped at step"));
+  }
+  for (const char* method :
+       {"time_elements", "differentiation", "integration"}) {
+    EXPECT_TRUE(fs::exists(out_ / ("compare_" + std::string(method) + ".csv")))
+        << method;
+  }
+  std::ifstream in(out_ / "compare_time_elements.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,aileron_deg,elevator_deg,rudder_deg,throttle");
+}
+
+TEST_F(RunMethodTest, CompareWithAMethodIsBadInput) {
+  RunOptions o = Options("integration");
+  o.compare = true;
+  EXPECT_EQ(RunCapturingStderr(o), 2);
+  EXPECT_THAT(stderr_, HasSubstr("--compare runs every method"));
+  EXPECT_FALSE(fs::exists(out_));
+}
+
 TEST_F(RunMethodTest, UnknownMethodIsBadInput) {
   EXPECT_EQ(RunCapturingStderr(Options("shooting")), 2);
   EXPECT_THAT(stderr_, HasSubstr("--method=shooting: unknown method"));

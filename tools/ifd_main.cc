@@ -30,6 +30,9 @@
 DEFINE_string(problem, "inverse", "inverse | trim | direct");
 DEFINE_string(method, "time_elements",
               "inverse: time_elements | differentiation | integration");
+DEFINE_bool(compare, false,
+            "inverse: the time elements, differentiation and integration "
+            "methods side by side, their controls overlaid (compare_*.png)");
 DEFINE_string(maneuver, "",
               "inverse: straight_roll | helicoidal_roll; trim: level | turn | "
               "steady_roll | straight_roll | helicoidal_roll");
@@ -94,7 +97,8 @@ const std::vector<FlagGroup>& FlagGroups() {
         "tolerance", "max_iterations", "speed", "quiet"}},
       {"inverse (--problem=inverse, the default)",
        {"elements", "period", "trust_region", "linear_solver", "sparse_library",
-        "threads", "sequencing_above", "validate", "plots", "method"}},
+        "threads", "sequencing_above", "validate", "plots", "method",
+        "compare"}},
       {"trim (--problem=trim)",
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},
@@ -219,6 +223,7 @@ int main(int argc, char** argv) {
   ifd::RunOptions options;
   options.problem = FLAGS_problem;
   options.method = FLAGS_method;
+  options.compare = FLAGS_compare;
   options.maneuver = FLAGS_maneuver;
   options.aircraft = FLAGS_aircraft;
   options.output_dir = FLAGS_output_dir;

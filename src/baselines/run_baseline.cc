@@ -11,6 +11,7 @@
 #include "src/baselines/differentiation.h"
 #include "src/baselines/integration.h"
 #include "src/io.h"
+#include "src/plots.h"
 #include "src/report.h"
 #include "src/run_common.h"
 #include "src/validation.h"
@@ -161,7 +162,12 @@ int RunBaselineInverse(const RunOptions& options) {
   files["nodes.csv"] = NodesCsv(model->body(), solution.trajectory);
   files["elements.csv"] = ElementsCsv(solution.trajectory, model->controls());
   files["summary.json"] = summary.dump(1) + "\n";
-  if (!WriteOutput(&output, files, false, &error)) {
+  if (options.plots) {
+    files["plots.gp"] =
+        PlotScript(maneuver->name() + " (" + options.method + " method)",
+                   model->controls(), /*with_trims=*/false);
+  }
+  if (!WriteOutput(&output, files, options.plots, &error)) {
     return Fail(kExitFailure, error);
   }
   if (!options.quiet) {
@@ -175,10 +181,8 @@ int RunBaselineInverse(const RunOptions& options) {
           validation.continuous.max_position,
           validation.continuous.max_attitude / kDegree);
     }
-    std::printf(
-        "wrote %s/{nodes,elements}.csv, summary.json (no plots for "
-        "the marching methods)\n",
-        options.output_dir.c_str());
+    std::printf("wrote %s/{nodes,elements}.csv, summary.json%s\n",
+                options.output_dir.c_str(), options.plots ? ", plots" : "");
   }
   return kExitOk;
 }
