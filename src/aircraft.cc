@@ -117,15 +117,12 @@ const std::vector<std::string>& AircraftBodyKeys() {
   return keys;
 }
 
-void ReadAircraftBody(const YamlEntries& root, YamlReader* reader,
-                      AircraftBodyData* body) {
-  const YAML::Mark root_mark = YAML::Mark::null_mark();
-  reader->ReadString(root, root_mark, "", "name", &body->name);
-  reader->ReadString(root, root_mark, "", "law", &body->law);
-  reader->ReadBounded(root, root_mark, "", "mass_kg", kMinMass,
-                      /*strict=*/false, &body->mass, kMaxMass);
+namespace {
 
-  // inertia_kg_m2
+// inertia_kg_m2: J_bar from Ixx, Iyy, Izz, Ixz, positive definite.
+void ReadInertia(const YamlEntries& root, YamlReader* reader,
+                 AircraftBodyData* body) {
+  const YAML::Mark root_mark = YAML::Mark::null_mark();
   {
     YamlEntries entries;
     YAML::Mark mark;
@@ -169,8 +166,12 @@ void ReadAircraftBody(const YamlEntries& root, YamlReader* reader,
       }
     }
   }
+}
 
-  // flight_condition
+// flight_condition: altitude, reference airspeed, density.
+void ReadFlightCondition(const YamlEntries& root, YamlReader* reader,
+                         AircraftBodyData* body) {
+  const YAML::Mark root_mark = YAML::Mark::null_mark();
   {
     YamlEntries entries;
     YAML::Mark mark;
@@ -197,6 +198,20 @@ void ReadAircraftBody(const YamlEntries& root, YamlReader* reader,
                           kMinDensity, false, &body->density, kMaxDensity);
     }
   }
+}
+
+}  // namespace
+
+void ReadAircraftBody(const YamlEntries& root, YamlReader* reader,
+                      AircraftBodyData* body) {
+  const YAML::Mark root_mark = YAML::Mark::null_mark();
+  reader->ReadString(root, root_mark, "", "name", &body->name);
+  reader->ReadString(root, root_mark, "", "law", &body->law);
+  reader->ReadBounded(root, root_mark, "", "mass_kg", kMinMass,
+                      /*strict=*/false, &body->mass, kMaxMass);
+
+  ReadInertia(root, reader, body);
+  ReadFlightCondition(root, reader, body);
 }
 
 const std::vector<std::string>& LinearDerivativesKeys() {

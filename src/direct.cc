@@ -114,12 +114,13 @@ bool SolveAssembled(const AircraftModel& model, const DirectOptions& options,
 
 }  // namespace
 
-bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
-                 const std::vector<Eigen::Vector4d>& controls,
-                 const NodeState& initial, const DirectOptions& options,
-                 Trajectory* trajectory, DirectReport* report,
-                 std::string* error) {
-  const auto start = std::chrono::steady_clock::now();
+namespace {
+
+// The grid and the controls of a direct problem: n >= 1 elements, finite,
+// strictly increasing times, finite controls.
+bool CheckDirectInputs(const std::vector<double>& t,
+                       const std::vector<Eigen::Vector4d>& controls,
+                       std::string* error) {
   const int n = static_cast<int>(t.size()) - 1;
   if (n < 1 || static_cast<int>(controls.size()) != n) {
     *error = "direct problem: " + std::to_string(t.size()) +
@@ -147,6 +148,69 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
       return false;
     }
   }
+  return true;
+}
+
+// Element i of the march: from node i (held) to node i+1, (a)-(e) solved by
+// Newton (dense QR) with the controls held by the subset manifold.
+bool MarchElement(const AircraftModel& model, const DirectOptions& options,
+                  const std::vector<int>& control_indices, int i,
+                  Trajectory* trajectory, DirectReport* report,
+                  std::string* error) {
+  const int n = trajectory->num_elements();
+  const double dt = trajectory->dt(i);
+  NodeState& node = trajectory->nodes[i];
+  NodeState& next = trajectory->nodes[i + 1];
+  ElementVector& element = trajectory->elements[i];
+  Predict(model, dt, node, &element, &next);
+
+  ceres::Problem::Options problem_options;
+  ceres::Problem problem(problem_options);
+  problem.AddParameterBlock(
+      element.data(), ElementLayout::kSize,
+      new ceres::SubsetManifold(ElementLayout::kSize, control_indices));
+  problem.AddParameterBlock(node.q.data(), 4, new ceres::QuaternionManifold);
+  problem.AddParameterBlock(next.q.data(), 4, new ceres::QuaternionManifold);
+  AddElementEquations(
+      model, dt, BlocksOfElement(trajectory, i, /*periodic=*/false), &problem);
+  problem.SetParameterBlockConstant(node.q.data());
+  problem.SetParameterBlockConstant(node.x.data());
+  problem.SetParameterBlockConstant(node.pb.data());
+
+  const double tolerance =
+      std::max(options.tolerance, RoundoffFloor(model.scales(), dt, node));
+  ResidualMaxNormMonitor monitor(problem, tolerance, false);
+  const std::string ceres_message =
+      SolveSmallProblem(options.max_iterations, &problem, &monitor);
+  if (!monitor.converged()) {
+    std::ostringstream message;
+    message << "direct problem: element " << (i + 1) << " of " << n
+            << " (t = " << trajectory->t[i] << " .. " << trajectory->t[i + 1]
+            << " s) did not converge: " << monitor.DescribeStop() << " ("
+            << ceres_message << ")";
+    *error = message.str();
+    return false;
+  }
+  next.q.normalize();
+  report->total_iterations += monitor.iterations();
+  report->max_iterations =
+      std::max(report->max_iterations, monitor.iterations());
+  report->max_residual_norm =
+      std::max(report->max_residual_norm, monitor.last_max_norm());
+  report->max_tolerance = std::max(report->max_tolerance, tolerance);
+  return true;
+}
+
+}  // namespace
+
+bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
+                 const std::vector<Eigen::Vector4d>& controls,
+                 const NodeState& initial, const DirectOptions& options,
+                 Trajectory* trajectory, DirectReport* report,
+                 std::string* error) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!CheckDirectInputs(t, controls, error)) return false;
+  const int n = static_cast<int>(t.size()) - 1;
   *trajectory = Trajectory();
   *report = DirectReport();
   trajectory->t = t;
@@ -168,49 +232,11 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
     return SolveAssembled(model, options, control_indices, trajectory, report,
                           start, error);
   }
-
   for (int i = 0; i < n; ++i) {
-    const double dt = t[i + 1] - t[i];
-    NodeState& node = trajectory->nodes[i];
-    NodeState& next = trajectory->nodes[i + 1];
-    ElementVector& element = trajectory->elements[i];
-    Predict(model, dt, node, &element, &next);
-
-    ceres::Problem::Options problem_options;
-    ceres::Problem problem(problem_options);
-    problem.AddParameterBlock(
-        element.data(), ElementLayout::kSize,
-        new ceres::SubsetManifold(ElementLayout::kSize, control_indices));
-    problem.AddParameterBlock(node.q.data(), 4, new ceres::QuaternionManifold);
-    problem.AddParameterBlock(next.q.data(), 4, new ceres::QuaternionManifold);
-    AddElementEquations(model, dt,
-                        BlocksOfElement(trajectory, i, /*periodic=*/false),
-                        &problem);
-    problem.SetParameterBlockConstant(node.q.data());
-    problem.SetParameterBlockConstant(node.x.data());
-    problem.SetParameterBlockConstant(node.pb.data());
-
-    const double tolerance =
-        std::max(options.tolerance, RoundoffFloor(model.scales(), dt, node));
-    ResidualMaxNormMonitor monitor(problem, tolerance, false);
-    const std::string ceres_message =
-        SolveSmallProblem(options.max_iterations, &problem, &monitor);
-    if (!monitor.converged()) {
-      std::ostringstream message;
-      message << "direct problem: element " << (i + 1) << " of " << n
-              << " (t = " << t[i] << " .. " << t[i + 1]
-              << " s) did not converge: " << monitor.DescribeStop() << " ("
-              << ceres_message << ")";
-      *error = message.str();
+    if (!MarchElement(model, options, control_indices, i, trajectory, report,
+                      error)) {
       return false;
     }
-    next.q.normalize();
-    report->total_iterations += monitor.iterations();
-    report->max_iterations =
-        std::max(report->max_iterations, monitor.iterations());
-    report->max_residual_norm =
-        std::max(report->max_residual_norm, monitor.last_max_norm());
-    report->max_tolerance = std::max(report->max_tolerance, tolerance);
   }
   report->seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
