@@ -11,6 +11,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The install's relative layout, repeated in the build tree (build/share/ifd).
+include(cmake/ifdLayout.cmake)
 
 option(IFD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(IFD_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)

@@ -8,6 +8,7 @@ add_library(ifd_core
   yaml_reader.cc
   atmosphere.cc
   continuous_sim.cc
+  data_paths.cc
   direct.cc
   io.cc
   newton_lu.cc
@@ -22,6 +23,9 @@ target_include_directories(ifd_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ifd_core PUBLIC ifd_residuals Ceres::ceres Eigen3::Eigen
   glog::glog yaml-cpp Boost::headers nlohmann_json::nlohmann_json)
 target_link_libraries(ifd_core PRIVATE klu umfpack)  # SuiteSparse, newton_lu.cc
+# The data directory relative to the executable (cmake/ifdLayout.cmake).
+set_property(SOURCE data_paths.cc APPEND PROPERTY
+  COMPILE_DEFINITIONS IFD_DATA_FROM_BIN="${IFD_DATA_FROM_BIN}")
 
 # ifd_solver: the periodic inverse problem and Run(options) behind the CLI
 # (it needs the maneuvers, which build on ifd_core).

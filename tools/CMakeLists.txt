@@ -1,29 +1,21 @@
-# Thin mains over library functions, and the benchmark harness.
+# Thin mains over library functions, and the benchmark harness. They find
+# the data (the default aircraft) relative to their own location
+# (src/data_paths.h), as installed and in the build tree.
 add_executable(ifd ifd_main.cc)
 target_link_libraries(ifd PRIVATE ifd_solver gflags)
-target_compile_definitions(ifd PRIVATE
-  IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
 
 add_executable(ifd_refinement refinement_study.cc)
 target_link_libraries(ifd_refinement PRIVATE ifd_solver gflags)
-target_compile_definitions(ifd_refinement PRIVATE
-  IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
 
 add_executable(ifd_method_comparison method_comparison.cc)
 target_link_libraries(ifd_method_comparison PRIVATE ifd_solver gflags)
-target_compile_definitions(ifd_method_comparison PRIVATE
-  IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
 
 if(IFD_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(ifd_benchmark benchmark_inverse.cc)
   target_link_libraries(ifd_benchmark PRIVATE ifd_solver benchmark::benchmark)
-  target_compile_definitions(ifd_benchmark PRIVATE
-    IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
 endif()
 
 # The Bo105 comparison tables of docs/helicopter.md (README).
 add_executable(ifd_helicopter_tables helicopter_tables.cc)
 target_link_libraries(ifd_helicopter_tables PRIVATE ifd_core)
-target_compile_definitions(ifd_helicopter_tables PRIVATE
-  IFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -34,14 +34,11 @@
 #include "maneuvers/registry.h"
 #include "src/aircraft.h"
 #include "src/aircraft_model.h"
+#include "src/data_paths.h"
 #include "src/direct.h"
 #include "src/force_laws.h"
 #include "src/inverse.h"
 #include "src/trim.h"
-
-#ifndef IFD_DEFAULT_AIRCRAFT
-#define IFD_DEFAULT_AIRCRAFT "data/aircraft/a4d.yaml"
-#endif
 
 namespace ifd {
 namespace {
@@ -108,7 +105,7 @@ const AircraftModel& Model(AircraftData* aircraft_out = nullptr) {
   static std::unique_ptr<AircraftModel> model;
   if (!model) {
     std::string error;
-    CHECK(LoadAircraft(IFD_DEFAULT_AIRCRAFT, &aircraft, &error)) << error;
+    CHECK(LoadAircraft(DefaultAircraftPath(), &aircraft, &error)) << error;
     model = MakeLinearAircraftModel(aircraft);
   }
   if (aircraft_out) *aircraft_out = aircraft;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "src/aircraft_model_impl.h"
+#include "src/data_paths.h"
 #include "src/helicopter_data.h"
 #include "src/helicopter_law.h"
 #include "src/helicopter_trim.h"
@@ -134,7 +135,7 @@ int Run(const std::string& path, bool gradient) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string path = std::string(IFD_SOURCE_DIR) + "/data/aircraft/bo105.yaml";
+  std::string path = ifd::DataPath("aircraft/bo105.yaml");
   bool gradient = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--gradient") == 0) {

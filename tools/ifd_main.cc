@@ -4,11 +4,8 @@
 
 #include "gflags/gflags.h"
 #include "glog/logging.h"
+#include "src/data_paths.h"
 #include "src/run.h"
-
-#ifndef IFD_DEFAULT_AIRCRAFT
-#define IFD_DEFAULT_AIRCRAFT "data/aircraft/a4d.yaml"
-#endif
 
 DEFINE_string(problem, "inverse", "inverse | trim | direct");
 DEFINE_string(method, "time_elements",
@@ -16,7 +13,8 @@ DEFINE_string(method, "time_elements",
 DEFINE_string(maneuver, "",
               "inverse: straight_roll | helicoidal_roll; trim: level | turn | "
               "steady_roll | straight_roll | helicoidal_roll");
-DEFINE_string(aircraft, IFD_DEFAULT_AIRCRAFT, "aircraft data file (YAML)");
+DEFINE_string(aircraft, ifd::DefaultAircraftPath().c_str(),
+              "aircraft data file (YAML)");
 DEFINE_string(output_dir, "", "directory for the output files");
 DEFINE_int32(elements, 0, "number of time elements (odd); 0: default");
 DEFINE_double(period, 0, "maneuver period T [s]; 0: the maneuver's default");

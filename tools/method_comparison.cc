@@ -32,18 +32,16 @@
 #include "src/aircraft_model.h"
 #include "src/baselines/differentiation.h"
 #include "src/baselines/integration.h"
+#include "src/data_paths.h"
 #include "src/force_laws.h"
 #include "src/inverse.h"
 #include "src/io.h"
 #include "src/plots.h"
 #include "src/validation.h"
 
-#ifndef IFD_DEFAULT_AIRCRAFT
-#define IFD_DEFAULT_AIRCRAFT "data/aircraft/a4d.yaml"
-#endif
-
 DEFINE_string(maneuver, "straight_roll", "maneuver name");
-DEFINE_string(aircraft, IFD_DEFAULT_AIRCRAFT, "aircraft data file");
+DEFINE_string(aircraft, ifd::DefaultAircraftPath().c_str(),
+              "aircraft data file");
 DEFINE_double(period, 0, "maneuver period T [s]; 0: the maneuver's default");
 DEFINE_string(grids, "61,121,241,481", "numbers of steps/elements n");
 DEFINE_int32(overlay_n, 61, "grid of the overlay data (0: none)");

@@ -18,16 +18,14 @@
 #include "maneuvers/registry.h"
 #include "src/aircraft.h"
 #include "src/aircraft_model.h"
+#include "src/data_paths.h"
 #include "src/force_laws.h"
 #include "src/inverse.h"
 #include "src/validation.h"
 
-#ifndef IFD_DEFAULT_AIRCRAFT
-#define IFD_DEFAULT_AIRCRAFT "data/aircraft/a4d.yaml"
-#endif
-
 DEFINE_string(maneuver, "straight_roll", "maneuver name");
-DEFINE_string(aircraft, IFD_DEFAULT_AIRCRAFT, "aircraft data file");
+DEFINE_string(aircraft, ifd::DefaultAircraftPath().c_str(),
+              "aircraft data file");
 DEFINE_string(grids, "61,121,241,481", "element counts for the deviation");
 DEFINE_string(chain, "31,63,127,255,511",
               "element counts n, 2n+1, ... for the control convergence");
