@@ -26,11 +26,17 @@ find_package(glog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+include(cmake/ifdSuiteSparse.cmake)  # SuiteSparse::KLU, SuiteSparse::UMFPACK
+if(NOT IFD_SUITESPARSE_FOUND)
+  message(FATAL_ERROR "${IFD_SUITESPARSE_MESSAGE}")
+endif()
 
 add_subdirectory(residuals)
 add_subdirectory(src)
 add_subdirectory(maneuvers)
 add_subdirectory(tools)
+# cmake --install: tools, headers, data, and the package for find_package(ifd).
+include(cmake/ifdInstall.cmake)
 
 if(IFD_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,6 @@
 # Header-only templated residual functors.
 add_library(ifd_residuals INTERFACE)
-target_include_directories(ifd_residuals INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(ifd_residuals INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ifd>)
 target_link_libraries(ifd_residuals INTERFACE Ceres::ceres Eigen3::Eigen)

@@ -19,10 +19,15 @@ add_library(ifd_core
   time_element.cc
   trim.cc
 )
-target_include_directories(ifd_core PUBLIC ${PROJECT_SOURCE_DIR})
+# Headers by their repository paths ("src/inverse.h"); installed under
+# include/ifd (cmake/ifdInstall.cmake).
+target_include_directories(ifd_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ifd>)
 target_link_libraries(ifd_core PUBLIC ifd_residuals Ceres::ceres Eigen3::Eigen
   glog::glog yaml-cpp Boost::headers nlohmann_json::nlohmann_json)
-target_link_libraries(ifd_core PRIVATE klu umfpack)  # SuiteSparse, newton_lu.cc
+# SuiteSparse, newton_lu.cc (cmake/ifdSuiteSparse.cmake).
+target_link_libraries(ifd_core PRIVATE SuiteSparse::KLU SuiteSparse::UMFPACK)
 # The data directory relative to the executable (cmake/ifdLayout.cmake).
 set_property(SOURCE data_paths.cc APPEND PROPERTY
   COMPILE_DEFINITIONS IFD_DATA_FROM_BIN="${IFD_DATA_FROM_BIN}")

@@ -1,0 +1,54 @@
+# cmake --install (issue 9): the tools in bin/; the libraries in lib/; the
+# headers of src/, residuals/ and maneuvers/ under include/ifd/ with their
+# repository paths; the data in share/ifd/ (where the tools look for them,
+# src/data_paths.h); and the CMake package in lib/cmake/ifd/, so that another
+# project's find_package(ifd) gives the imported target ifd::ifd (see
+# cmake/ifdConfig.cmake.in, and examples/ for a project that uses it).
+include(CMakePackageConfigHelpers)
+
+# The one target a consumer links: ifd_solver brings the maneuvers, ifd_core
+# and the residuals, each with its public dependencies.
+add_library(ifd_library INTERFACE)
+add_library(ifd::ifd ALIAS ifd_library)
+target_link_libraries(ifd_library INTERFACE ifd_solver)
+target_compile_features(ifd_library INTERFACE cxx_std_17)
+set_target_properties(ifd_library PROPERTIES EXPORT_NAME ifd)
+set_target_properties(ifd_solver PROPERTIES EXPORT_NAME solver)
+set_target_properties(ifd_maneuvers PROPERTIES EXPORT_NAME maneuvers)
+set_target_properties(ifd_core PROPERTIES EXPORT_NAME core)
+set_target_properties(ifd_residuals PROPERTIES EXPORT_NAME residuals)
+
+set(IFD_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ifd)
+
+set(ifd_tools ifd ifd_refinement ifd_method_comparison ifd_helicopter_tables)
+if(TARGET ifd_benchmark)
+  list(APPEND ifd_tools ifd_benchmark)
+endif()
+install(TARGETS ${ifd_tools} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+install(TARGETS ifd_library ifd_solver ifd_maneuvers ifd_core ifd_residuals
+  EXPORT ifdTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir IN ITEMS src residuals maneuvers)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ifd/${dir}
+    FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/
+  DESTINATION ${IFD_INSTALL_DATADIR})
+
+install(EXPORT ifdTargets NAMESPACE ifd:: DESTINATION ${IFD_INSTALL_CMAKEDIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ifdConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/ifdConfig.cmake
+  INSTALL_DESTINATION ${IFD_INSTALL_CMAKEDIR}
+  PATH_VARS IFD_INSTALL_DATADIR)
+# 0.x: a minor version may break the interface.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ifdConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${PROJECT_BINARY_DIR}/ifdConfig.cmake
+  ${PROJECT_BINARY_DIR}/ifdConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/ifdSuiteSparse.cmake
+  DESTINATION ${IFD_INSTALL_CMAKEDIR})
