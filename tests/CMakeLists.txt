@@ -13,3 +13,22 @@ foreach(test_source ${IFD_TEST_SOURCES})
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The installed package end to end (issue 9, tests/install_test.sh): install
+# into a temporary prefix, build examples/ against it with the same
+# generator, compiler and launcher, run it and the installed ifd.
+set(ifd_example_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+if(CMAKE_BUILD_TYPE)
+  list(APPEND ifd_example_args -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE})
+endif()
+if(CMAKE_MAKE_PROGRAM)
+  list(APPEND ifd_example_args -DCMAKE_MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM})
+endif()
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  list(APPEND ifd_example_args
+    -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+endif()
+add_test(NAME install_example
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_GENERATOR} $<CONFIG> ${ifd_example_args})
+set_tests_properties(install_example PROPERTIES TIMEOUT 900 LABELS install)
