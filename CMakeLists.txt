@@ -11,6 +11,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The install's relative layout, repeated in the build tree (build/share/ifd).
+include(cmake/ifdLayout.cmake)
 
 option(IFD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(IFD_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
@@ -25,11 +27,17 @@ find_package(glog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+include(cmake/ifdSuiteSparse.cmake)  # SuiteSparse::KLU, SuiteSparse::UMFPACK
+if(NOT IFD_SUITESPARSE_FOUND)
+  message(FATAL_ERROR "${IFD_SUITESPARSE_MESSAGE}")
+endif()
 
 add_subdirectory(residuals)
 add_subdirectory(src)
 add_subdirectory(maneuvers)
 add_subdirectory(tools)
+# cmake --install: tools, headers, data, and the package for find_package(ifd).
+include(cmake/ifdInstall.cmake)
 
 if(IFD_BUILD_FUZZERS)
   add_subdirectory(fuzz)
