@@ -137,34 +137,78 @@ std::string OverlayScript(const std::string& title, int n,
   return s.str();
 }
 
-int RunCompare(const RunOptions& options) {
-  // Parse.
+namespace {
+
+// What --compare is asked for, checked before any work.
+struct CompareSetup {
+  const ManeuverInfo* maneuver = nullptr;
+  double period = 0;
+  int elements = 0;
+};
+
+bool ParseCompare(const RunOptions& options, CompareSetup* setup,
+                  std::string* error) {
   if (options.output_dir.empty()) {
-    return Fail(kExitBadInput, "--output_dir is required");
+    *error = "--output_dir is required";
+    return false;
   }
   if (options.method != "time_elements") {
-    return Fail(kExitBadInput,
-                "--compare runs every method: leave --method at its default");
+    *error = "--compare runs every method: leave --method at its default";
+    return false;
   }
-  const ManeuverInfo* info = FindManeuver(options.maneuver);
-  if (info == nullptr) {
-    return Fail(kExitBadInput,
-                "--maneuver=" + options.maneuver +
-                    ": unknown maneuver (known: " + ManeuverNames() + ")");
+  setup->maneuver = FindManeuver(options.maneuver);
+  if (setup->maneuver == nullptr) {
+    *error = "--maneuver=" + options.maneuver +
+             ": unknown maneuver (known: " + ManeuverNames() + ")";
+    return false;
   }
-  const double period =
-      options.period > 0 ? options.period : info->default_period;
-  const int n =
-      options.elements != 0 ? options.elements : info->default_elements;
+  setup->period =
+      options.period > 0 ? options.period : setup->maneuver->default_period;
+  setup->elements = options.elements != 0 ? options.elements
+                                          : setup->maneuver->default_elements;
+  if (!CheckPeriodicGrid(setup->elements, setup->period, error)) {
+    *error = "--elements=" + std::to_string(setup->elements) + ": " + *error;
+    return false;
+  }
+  return true;
+}
+
+// A method's entry of summary.json: completed or where it stopped, the
+// peak of every control.
+Json MethodSummary(const std::string& method, const MethodRun& run,
+                   const AircraftModel& model) {
+  Json maxima = Json::object();
+  for (int k = 0; k < kNumControls; ++k) {
+    double peak = 0;
+    for (const Eigen::Vector4d& u : run.controls) {
+      peak = std::max(peak, std::abs(u[k]));
+    }
+    maxima[Column(model.controls()[k]) + "_max_abs"] =
+        peak / model.controls()[k].display_scale;
+  }
+  return {{"method", method},
+          {"completed", run.ok},
+          {"failure", run.ok ? "" : run.failure},
+          {"samples", run.t.size()},
+          {"seconds", run.seconds},
+          {"control_max_abs", maxima}};
+}
+
+}  // namespace
+
+int RunCompare(const RunOptions& options) {
+  // Parse.
+  CompareSetup setup;
   std::string error;
-  if (!CheckPeriodicGrid(n, period, &error)) {
-    return Fail(kExitBadInput,
-                "--elements=" + std::to_string(n) + ": " + error);
+  if (!ParseCompare(options, &setup, &error)) {
+    return Fail(kExitBadInput, error);
   }
+  const int n = setup.elements;
   // Load.
   std::unique_ptr<AircraftModel> model;
   if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
-  const std::unique_ptr<Maneuver> maneuver = info->make(*model, period);
+  const std::unique_ptr<Maneuver> maneuver =
+      setup.maneuver->make(*model, setup.period);
   OutputFolder output;
   if (!output.Open(options.output_dir, options.overwrite, {options.aircraft},
                    &error)) {
@@ -180,21 +224,7 @@ int RunCompare(const RunOptions& options) {
     MethodRun run;
     const bool ok = RunMethod(method, *model, *maneuver, n, marching, &run);
     if (method == "time_elements") time_elements_ok = ok;
-    Json maxima = Json::object();
-    for (int k = 0; k < kNumControls; ++k) {
-      double peak = 0;
-      for (const Eigen::Vector4d& u : run.controls) {
-        peak = std::max(peak, std::abs(u[k]));
-      }
-      maxima[Column(model->controls()[k]) + "_max_abs"] =
-          peak / model->controls()[k].display_scale;
-    }
-    methods.push_back({{"method", method},
-                       {"completed", ok},
-                       {"failure", ok ? "" : run.failure},
-                       {"samples", run.t.size()},
-                       {"seconds", run.seconds},
-                       {"control_max_abs", maxima}});
+    methods.push_back(MethodSummary(method, run, *model));
     if (!options.quiet) {
       std::printf(
           "%-16s %s%s\n", method.c_str(),
@@ -213,7 +243,7 @@ int RunCompare(const RunOptions& options) {
                         {"maneuver", maneuver->name()},
                         {"aircraft", model->name()},
                         {"elements", n},
-                        {"period_s", period},
+                        {"period_s", setup.period},
                         {"methods", methods}};
   files["summary.json"] = summary.dump(1) + "\n";
   if (options.plots) {

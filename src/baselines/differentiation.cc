@@ -96,6 +96,45 @@ class StepEquilibrium {
   int order_;
 };
 
+// One step's Newton solve for (q, delta) at time t: the six Newton-Euler
+// equations with the prescribed velocity and acceleration and the attitude
+// history's backward differences, plus the piloting condition; from the
+// start in *q, *delta (updated), q made continuous with past[0].
+struct StepResult {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0;
+  std::string message;
+};
+
+StepResult SolveStep(const AircraftModel& model, const Maneuver& maneuver,
+                     const MarchingOptions& options, double t, double dt,
+                     const Eigen::Vector3d& v_i,
+                     const std::array<Eigen::Vector4d, 3>& past,
+                     Eigen::Vector4d* q, Eigen::Vector4d* delta) {
+  const Eigen::Vector3d a_i = ReferenceAcceleration(maneuver.reference(), t);
+  ceres::Problem problem;
+  problem.AddParameterBlock(q->data(), 4, new ceres::QuaternionManifold);
+  problem.AddParameterBlock(delta->data(), 4);
+  problem.AddResidualBlock(
+      new ceres::NumericDiffCostFunction<StepEquilibrium, ceres::CENTRAL, 6, 4,
+                                         4>(new StepEquilibrium(
+          model, v_i, a_i, past, dt, options.difference_order)),
+      nullptr, q->data(), delta->data());
+  problem.AddResidualBlock(maneuver.CreatePilotingResidual(t, model.scales()),
+                           nullptr, q->data());
+  ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
+  StepResult result;
+  result.message =
+      SolveSmallProblem(options.max_iterations, &problem, &monitor);
+  q->normalize();
+  if (q->dot(past[0]) < 0) *q = -*q;
+  result.converged = monitor.converged();
+  result.iterations = monitor.iterations();
+  result.residual = monitor.last_max_norm();
+  return result;
+}
+
 }  // namespace
 
 bool SolveDifferentiation(const AircraftModel& model, const Maneuver& maneuver,
@@ -149,26 +188,12 @@ bool SolveDifferentiation(const AircraftModel& model, const Maneuver& maneuver,
     q = q_start;
 
     const Eigen::Vector3d v_i = reference.Velocity(t);
-    const Eigen::Vector3d a_i = ReferenceAcceleration(reference, t);
-    ceres::Problem problem;
-    problem.AddParameterBlock(q.data(), 4, new ceres::QuaternionManifold);
-    problem.AddParameterBlock(delta.data(), 4);
-    problem.AddResidualBlock(
-        new ceres::NumericDiffCostFunction<StepEquilibrium, ceres::CENTRAL, 6,
-                                           4, 4>(new StepEquilibrium(
-            model, v_i, a_i, past, dt, options.difference_order)),
-        nullptr, q.data(), delta.data());
-    problem.AddResidualBlock(maneuver.CreatePilotingResidual(t, model.scales()),
-                             nullptr, q.data());
-    ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
-    const std::string message =
-        SolveSmallProblem(options.max_iterations, &problem, &monitor);
-    q.normalize();
-    if (q.dot(past[0]) < 0) q = -q;
-    solution->iterations.push_back(monitor.iterations());
-    solution->total_iterations += monitor.iterations();
+    const StepResult step =
+        SolveStep(model, maneuver, options, t, dt, v_i, past, &q, &delta);
+    solution->iterations.push_back(step.iterations);
+    solution->total_iterations += step.iterations;
     solution->max_iterations =
-        std::max(solution->max_iterations, monitor.iterations());
+        std::max(solution->max_iterations, step.iterations);
 
     const Eigen::Matrix3d alpha = QuaternionToMatrix(q.data());
     const Eigen::Vector3d v_b = alpha.transpose() * v_i;
@@ -178,13 +203,13 @@ bool SolveDifferentiation(const AircraftModel& model, const Maneuver& maneuver,
       solution->seconds = SecondsSince(start);
       return true;
     }
-    if (!monitor.converged()) {
+    if (!step.converged) {
       char what[256];
       std::snprintf(what, sizeof(what),
                     "Newton stalled: scaled residual %.3g > tolerance %.1g "
                     "after %d iterations (%s)",
-                    monitor.last_max_norm(), options.tolerance,
-                    monitor.iterations(), message.c_str());
+                    step.residual, options.tolerance, step.iterations,
+                    step.message.c_str());
       failure.step = k;
       failure.time = t;
       failure.what = what;
@@ -192,8 +217,7 @@ bool SolveDifferentiation(const AircraftModel& model, const Maneuver& maneuver,
       solution->seconds = SecondsSince(start);
       return true;
     }
-    solution->max_residual =
-        std::max(solution->max_residual, monitor.last_max_norm());
+    solution->max_residual = std::max(solution->max_residual, step.residual);
 
     Eigen::Vector3d omega_b, omegadot_b;
     DifferenceRates(q, past, dt, options.difference_order, &omega_b,

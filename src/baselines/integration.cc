@@ -70,6 +70,45 @@ class StepOutputs {
   std::optional<Eigen::Vector3d> path_;
 };
 
+// Newton-Raphson on the step's output error: the controls held on the step
+// (*u, updated) such that the outputs at its end vanish; the Jacobian by
+// central differences through the one-step integration, minimum-norm
+// updates. False with *why when the integration fails; a stall returns
+// true with *norm above the tolerance.
+bool NewtonOnStep(const StepOutputs& outputs, const MarchingOptions& options,
+                  Eigen::Vector4d* u, ContinuousState* end, int* iterations,
+                  double* norm, std::string* why) {
+  Eigen::Vector4d y;
+  for (*iterations = 0;; ++*iterations) {
+    if (!outputs.Evaluate(*u, &y, end, why)) {
+      *why = "the one-step integration failed at Newton iteration " +
+             std::to_string(*iterations) + " (times within the step): " + *why;
+      return false;
+    }
+    *norm = y.cwiseAbs().maxCoeff();
+    if (*norm <= options.tolerance || *iterations == options.max_iterations) {
+      return true;
+    }
+    Eigen::Matrix4d J;
+    for (int c = 0; c < 4; ++c) {
+      Eigen::Vector4d up = *u, down = *u, y_up, y_down;
+      up[c] += kControlStep;
+      down[c] -= kControlStep;
+      ContinuousState ignored;
+      if (!outputs.Evaluate(up, &y_up, &ignored, why) ||
+          !outputs.Evaluate(down, &y_down, &ignored, why)) {
+        *why =
+            "the one-step integration failed in the Jacobian at Newton "
+            "iteration " +
+            std::to_string(*iterations) + ": " + *why;
+        return false;
+      }
+      J.col(c) = (y_up - y_down) / (2.0 * kControlStep);
+    }
+    *u -= J.completeOrthogonalDecomposition().solve(y);
+  }
+}
+
 }  // namespace
 
 bool SolveIntegration(const AircraftModel& model, const Maneuver& maneuver,
@@ -118,38 +157,12 @@ bool SolveIntegration(const AircraftModel& model, const Maneuver& maneuver,
   for (int k = 1; k <= n; ++k) {
     const double t = traj.t[k];
     const StepOutputs outputs(model, maneuver, state, t, dt, substeps);
-    Eigen::Vector4d y;
     ContinuousState end;
     std::string why;
     int iterations = 0;
     double norm = 0;
-    for (;; ++iterations) {
-      if (!outputs.Evaluate(u, &y, &end, &why)) {
-        return stop(k, t,
-                    "the one-step integration failed at Newton iteration " +
-                        std::to_string(iterations) +
-                        " (times within the step): " + why);
-      }
-      norm = y.cwiseAbs().maxCoeff();
-      if (norm <= options.tolerance || iterations == options.max_iterations) {
-        break;
-      }
-      Eigen::Matrix4d J;
-      for (int c = 0; c < 4; ++c) {
-        Eigen::Vector4d up = u, down = u, y_up, y_down;
-        up[c] += kControlStep;
-        down[c] -= kControlStep;
-        ContinuousState ignored;
-        if (!outputs.Evaluate(up, &y_up, &ignored, &why) ||
-            !outputs.Evaluate(down, &y_down, &ignored, &why)) {
-          return stop(k, t,
-                      "the one-step integration failed in the Jacobian at "
-                      "Newton iteration " +
-                          std::to_string(iterations) + ": " + why);
-        }
-        J.col(c) = (y_up - y_down) / (2.0 * kControlStep);
-      }
-      u -= J.completeOrthogonalDecomposition().solve(y);
+    if (!NewtonOnStep(outputs, options, &u, &end, &iterations, &norm, &why)) {
+      return stop(k, t, why);
     }
     solution->iterations.push_back(iterations);
     solution->total_iterations += iterations;

@@ -82,50 +82,77 @@ std::string InverseMethodNames() {
   return names;
 }
 
+namespace {
+
+// What a marching run is asked for, checked before any work.
+struct MarchingSetup {
+  const MarchingMethod* method = nullptr;
+  const ManeuverInfo* maneuver = nullptr;
+  double period = 0;
+  int steps = 0;
+};
+
+bool ParseMarching(const RunOptions& options, MarchingSetup* setup,
+                   std::string* error) {
+  for (const MarchingMethod& m : kMarchingMethods) {
+    if (options.method == m.name) setup->method = &m;
+  }
+  if (setup->method == nullptr) {
+    *error = "--method=" + options.method + ": unknown method (use " +
+             InverseMethodNames() + ")";
+    return false;
+  }
+  if (options.output_dir.empty()) {
+    *error = "--output_dir is required";
+    return false;
+  }
+  setup->maneuver = FindManeuver(options.maneuver);
+  if (setup->maneuver == nullptr) {
+    *error = "--maneuver=" + options.maneuver +
+             ": unknown maneuver (known: " + ManeuverNames() + ")";
+    return false;
+  }
+  if (options.period < 0 || !std::isfinite(options.period)) {
+    *error = "--period=" + FormatNumber(options.period) +
+             ": the period must be a positive number of seconds";
+    return false;
+  }
+  setup->period =
+      options.period > 0 ? options.period : setup->maneuver->default_period;
+  setup->steps = options.elements != 0 ? options.elements
+                                       : setup->maneuver->default_elements;
+  if (setup->steps < 1) {
+    *error = "--elements=" + std::to_string(setup->steps) +
+             ": a march needs at least one step";
+    return false;
+  }
+  if (!(options.tolerance > 0)) {
+    *error = "--tolerance must be positive";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 int RunBaselineInverse(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // Parse.
-  const MarchingMethod* method = nullptr;
-  for (const MarchingMethod& m : kMarchingMethods) {
-    if (options.method == m.name) method = &m;
+  MarchingSetup setup;
+  std::string error;
+  if (!ParseMarching(options, &setup, &error)) {
+    return Fail(kExitBadInput, error);
   }
-  if (method == nullptr) {
-    return Fail(kExitBadInput, "--method=" + options.method +
-                                   ": unknown method (use " +
-                                   InverseMethodNames() + ")");
-  }
-  if (options.output_dir.empty()) {
-    return Fail(kExitBadInput, "--output_dir is required");
-  }
-  const ManeuverInfo* info = FindManeuver(options.maneuver);
-  if (info == nullptr) {
-    return Fail(kExitBadInput,
-                "--maneuver=" + options.maneuver +
-                    ": unknown maneuver (known: " + ManeuverNames() + ")");
-  }
-  if (options.period < 0 || !std::isfinite(options.period)) {
-    return Fail(kExitBadInput,
-                "--period=" + FormatNumber(options.period) +
-                    ": the period must be a positive number of seconds");
-  }
-  const double period =
-      options.period > 0 ? options.period : info->default_period;
-  const int n =
-      options.elements != 0 ? options.elements : info->default_elements;
-  if (n < 1) {
-    return Fail(kExitBadInput, "--elements=" + std::to_string(n) +
-                                   ": a march needs at least one step");
-  }
-  if (!(options.tolerance > 0)) {
-    return Fail(kExitBadInput, "--tolerance must be positive");
-  }
+  const MarchingMethod* method = setup.method;
+  const double period = setup.period;
+  const int n = setup.steps;
   MarchingOptions marching;
   marching.tolerance = options.tolerance;
   // Load.
   std::unique_ptr<AircraftModel> model;
-  std::string error;
   if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
-  const std::unique_ptr<Maneuver> maneuver = info->make(*model, period);
+  const std::unique_ptr<Maneuver> maneuver =
+      setup.maneuver->make(*model, period);
   if (!CheckMarchable(*maneuver, n, model->scales(), &error)) {
     return Fail(kExitBadInput, "--method=" + options.method + ": " + error);
   }
