@@ -1,9 +1,13 @@
 #include "maneuvers/constraints.h"
 
 #include "glog/logging.h"
+#include "residuals/altitude_residual.h"
 #include "residuals/element_velocity_residual.h"
+#include "residuals/fixed_control_residual.h"
+#include "residuals/heading_angle_residual.h"
 #include "residuals/node_position_residual.h"
 #include "residuals/roll_angle_residual.h"
+#include "residuals/symmetric_flight_residual.h"
 #include "residuals/wing_axis_residual.h"
 
 namespace ifd {
@@ -73,6 +77,48 @@ std::unique_ptr<Constraint> MakePath(const ConstraintLaws& laws) {
       });
 }
 
+std::unique_ptr<Constraint> MakeHeading(const ConstraintLaws& laws) {
+  CHECK(laws.scalar);
+  const std::function<double(double)> psi = laws.scalar;
+  return std::make_unique<NodeAttitudeConstraint>(
+      "heading",
+      [psi](double t, const Scales& s) {
+        return HeadingAngleResidual::Create(psi(t), s);
+      },
+      /*piloting=*/true);
+}
+
+std::unique_ptr<Constraint> MakeSymmetricFlight(const ConstraintLaws& laws) {
+  CHECK(laws.vector);
+  const std::function<Eigen::Vector3d(double)> v = laws.vector;
+  return std::make_unique<NodeAttitudeConstraint>(
+      "symmetric_flight",
+      [v](double t, const Scales& s) {
+        return SymmetricFlightResidual::Create(v(t), s);
+      },
+      /*piloting=*/true);
+}
+
+std::unique_ptr<Constraint> MakeAltitude(const ConstraintLaws& laws) {
+  CHECK(laws.scalar);
+  const std::function<double(double)> h = laws.scalar;
+  return std::make_unique<NodePositionConstraint>(
+      "altitude", [h](double t, double dt, const Scales& s) {
+        return AltitudeResidual::Create(h(t), s.speed * dt);
+      });
+}
+
+std::unique_ptr<Constraint> MakeFixedControl(const ConstraintLaws& laws) {
+  CHECK(laws.scalar);
+  CHECK(laws.index >= 0 && laws.index < kNumControls) << laws.index;
+  const int index = laws.index;
+  const double value = laws.scalar(0.0);
+  return std::make_unique<ElementBlockConstraint>(
+      "fixed_control", [index, value](double, double, const Scales&) {
+        return FixedControlResidual::Create(index, value);
+      });
+}
+
 }  // namespace
 
 const std::vector<ConstraintKind>& ConstraintKinds() {
@@ -85,6 +131,17 @@ const std::vector<ConstraintKind>& ConstraintKinds() {
       {"element_velocity", "v_i = v(t_mid) on every element (3 per element)",
        &MakeElementVelocity},
       {"path", "x_j = x(t_j) at nodes 2..n+1 (3 per node)", &MakePath},
+      {"heading",
+       "3-2-1 yaw angle of every node = psi(t_j), wrap-safe (1 per node)",
+       &MakeHeading},
+      {"symmetric_flight",
+       "zero sideslip v(t_j) . e_2 = 0 at every node (1 per node)",
+       &MakeSymmetricFlight},
+      {"altitude", "-x_j,3 = h(t_j) at nodes 2..n+1 (1 per node)",
+       &MakeAltitude},
+      {"fixed_control",
+       "one control delta_i[k] = a constant on every element (1 per element)",
+       &MakeFixedControl},
   };
   return table;
 }

@@ -74,6 +74,7 @@ class NodePositionConstraint final : public Constraint {
 struct ConstraintLaws {
   std::function<double(double)> scalar;           // e.g. phi(t) [rad]
   std::function<Eigen::Vector3d(double)> vector;  // e.g. x(t), v(t), e_0(t)
+  int index = -1;  // fixed_control: the control (0..kNumControls-1)
 };
 
 struct ConstraintKind {
@@ -83,7 +84,9 @@ struct ConstraintKind {
 };
 
 // roll_angle (scalar phi(t)), wing_axis (vector e_0(t)), element_velocity
-// (vector v(t), at mid-element), path (vector x(t)).
+// (vector v(t), at mid-element), path (vector x(t)), heading (scalar psi(t)),
+// symmetric_flight (vector v(t) at the node), altitude (scalar h(t)),
+// fixed_control (index, scalar value: a constant).
 const std::vector<ConstraintKind>& ConstraintKinds();
 const ConstraintKind* FindConstraintKind(const std::string& name);
 
