@@ -1,11 +1,13 @@
 # The maneuver interface, the constraint seam and library, one .h/.cc pair
-# per maneuver, the explicit table.
+# per maneuver, the explicit table, and the time laws of maneuver files
+# (expressions by muParser, Debian libmuparser-dev).
 add_library(ifd_maneuvers
   constraint.cc
   constraints.cc
   maneuver.cc
+  motion_terms.cc
   straight_roll.cc
   helicoidal_roll.cc
   registry.cc
 )
-target_link_libraries(ifd_maneuvers PUBLIC ifd_core)
+target_link_libraries(ifd_maneuvers PUBLIC ifd_core PRIVATE muparser)

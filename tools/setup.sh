@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config
   libceres-dev libeigen3-dev libgoogle-glog-dev libgflags-dev
   libgtest-dev libgmock-dev libyaml-cpp-dev libboost-dev
-  libbenchmark-dev nlohmann-json3-dev gnuplot-nox python3)
+  libbenchmark-dev nlohmann-json3-dev libmuparser-dev gnuplot-nox python3)
 
 missing=()
 for p in "${packages[@]}"; do
