@@ -1,13 +1,17 @@
 # The maneuver interface, the constraint seam and library, one .h/.cc pair
-# per maneuver, the explicit table, and the time laws of maneuver files
-# (expressions by muParser, Debian libmuparser-dev).
+# per maneuver, the explicit table, and maneuvers read from files (the time
+# laws' expressions by muParser, Debian libmuparser-dev).
 add_library(ifd_maneuvers
   constraint.cc
   constraints.cc
   maneuver.cc
+  maneuver_file.cc
   motion_terms.cc
   straight_roll.cc
   helicoidal_roll.cc
   registry.cc
 )
 target_link_libraries(ifd_maneuvers PUBLIC ifd_core PRIVATE muparser)
+# --maneuver=NAME finds data/maneuvers/NAME.yaml of the source tree.
+target_compile_definitions(ifd_maneuvers PRIVATE
+  IFD_MANEUVER_DIR="${PROJECT_SOURCE_DIR}/data/maneuvers")

@@ -3,6 +3,7 @@
 #include <memory>
 #include <sstream>
 
+#include "maneuvers/maneuver_file.h"
 #include "maneuvers/registry.h"
 #include "src/baselines/compare.h"
 #include "src/baselines/run_baseline.h"
@@ -17,7 +18,8 @@ namespace {
 
 // What the flags ask for, checked before any work.
 struct InverseSetup {
-  const ManeuverInfo* maneuver = nullptr;
+  const ManeuverInfo* maneuver = nullptr;  // a C++ maneuver, or
+  std::unique_ptr<ManeuverFile> file;      // one read from a file
   double period = 0;
   int elements = 0;
   InverseOptions solver;
@@ -29,10 +31,19 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
     *error = "--output_dir is required";
     return false;
   }
-  setup->maneuver = FindManeuver(options.maneuver);
-  if (setup->maneuver == nullptr) {
+  // --maneuver_file, else a C++ maneuver, else data/maneuvers/NAME.yaml.
+  std::string file = options.maneuver_file;
+  if (file.empty()) setup->maneuver = FindManeuver(options.maneuver);
+  if (file.empty() && setup->maneuver == nullptr) {
+    file = ShippedManeuverFile(options.maneuver);
+  }
+  if (!file.empty()) {
+    setup->file = ManeuverFile::Load(file, error);
+    if (setup->file == nullptr) return false;
+  } else if (setup->maneuver == nullptr) {
     *error = "--maneuver=" + options.maneuver +
-             ": unknown maneuver (known: " + ManeuverNames() + ")";
+             ": unknown maneuver (known: " + ManeuverNames() +
+             ", or a file of data/maneuvers; or --maneuver_file)";
     return false;
   }
   if (options.period < 0 || !std::isfinite(options.period)) {
@@ -40,9 +51,11 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
              ": the period must be a positive number of seconds";
     return false;
   }
-  setup->period =
-      options.period > 0 ? options.period : setup->maneuver->default_period;
+  setup->period = options.period > 0 ? options.period
+                  : setup->file      ? setup->file->period()
+                                     : setup->maneuver->default_period;
   setup->elements = options.elements != 0 ? options.elements
+                    : setup->file         ? setup->file->elements()
                                           : setup->maneuver->default_elements;
   if (!CheckPeriodicGrid(setup->elements, setup->period, error)) {
     *error = "--elements=" + std::to_string(setup->elements) +
@@ -98,7 +111,15 @@ std::string NotConverged(const InverseReport& r, double tolerance) {
 }  // namespace
 
 int RunInverse(const RunOptions& options) {
-  // --compare, --method: the marching baselines (src/baselines/).
+  // --compare, --method: the marching baselines (src/baselines/), which
+  // take the C++ maneuvers only.
+  if ((options.compare || options.method != "time_elements") &&
+      !options.maneuver_file.empty()) {
+    return Fail(kExitBadInput,
+                "--maneuver_file: the marching baselines (--compare, "
+                "--method) take only the C++ maneuvers (" +
+                    ManeuverNames() + ")");
+  }
   if (options.compare) return RunCompare(options);
   if (options.method != "time_elements") return RunBaselineInverse(options);
   const auto start = std::chrono::steady_clock::now();
@@ -110,16 +131,17 @@ int RunInverse(const RunOptions& options) {
   }
   // Output folder: checked and staged before any work.
   OutputFolder output;
-  if (!output.Open(options.output_dir, options.overwrite, {options.aircraft},
-                   &error)) {
+  if (!output.Open(options.output_dir, options.overwrite,
+                   {options.aircraft, options.maneuver_file}, &error)) {
     return Fail(kExitBadInput, error);
   }
   // Load.
   std::unique_ptr<AircraftModel> model;
   if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
   const std::unique_ptr<Maneuver> maneuver =
-      setup.maneuver->make(*model, setup.period);
-  if (!CheckManeuverSpeeds(*maneuver, &error)) {
+      setup.file ? setup.file->Make(*model, setup.period, &error)
+                 : setup.maneuver->make(*model, setup.period);
+  if (maneuver == nullptr || !CheckManeuverSpeeds(*maneuver, &error)) {
     return Fail(kExitBadInput, error);
   }
   InverseReport report;

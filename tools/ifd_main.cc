@@ -36,6 +36,10 @@ DEFINE_bool(compare, false,
 DEFINE_string(maneuver, "",
               "inverse: straight_roll | helicoidal_roll; trim: level | turn | "
               "steady_roll | straight_roll | helicoidal_roll");
+DEFINE_string(maneuver_file, "",
+              "inverse: a maneuver described in a YAML file "
+              "(docs/maneuvers.md); --maneuver=NAME also finds "
+              "data/maneuvers/NAME.yaml");
 DEFINE_string(aircraft, IFD_DEFAULT_AIRCRAFT, "aircraft data file (YAML)");
 DEFINE_string(output_dir, "", "directory for the output files");
 DEFINE_int32(elements, 0, "number of time elements (odd); 0: default");
@@ -96,9 +100,9 @@ const std::vector<FlagGroup>& FlagGroups() {
        {"problem", "maneuver", "aircraft", "output_dir", "overwrite",
         "tolerance", "max_iterations", "speed", "quiet"}},
       {"inverse (--problem=inverse, the default)",
-       {"elements", "period", "trust_region", "linear_solver", "sparse_library",
-        "threads", "sequencing_above", "validate", "plots", "method",
-        "compare"}},
+       {"maneuver_file", "elements", "period", "trust_region", "linear_solver",
+        "sparse_library", "threads", "sequencing_above", "validate", "plots",
+        "method", "compare"}},
       {"trim (--problem=trim)",
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},
@@ -225,6 +229,7 @@ int main(int argc, char** argv) {
   options.method = FLAGS_method;
   options.compare = FLAGS_compare;
   options.maneuver = FLAGS_maneuver;
+  options.maneuver_file = FLAGS_maneuver_file;
   options.aircraft = FLAGS_aircraft;
   options.output_dir = FLAGS_output_dir;
   options.elements = FLAGS_elements;

@@ -1,0 +1,66 @@
+// A maneuver described in a YAML file (the format: docs/maneuvers.md):
+// period, elements, reference speed, the prescribed motion as sums of terms
+// (maneuvers/motion_terms.h), an optional position offset over the period,
+// the angular velocity of the trim reference (derived or given) and the
+// constraints, each a type of the library of maneuvers/constraints.h.
+//
+// Two steps, both before any solve: Load reads the file and its header
+// (name, period, elements; unknown top-level keys); Make builds the
+// maneuver for an aircraft and a period and checks what needs them: every
+// key and term, the expressions (parse errors with their position), the
+// tables, the control names, the equation count (kNumControls per element
+// and node) and the periodicity of the motion. Every problem is reported as
+//   <file>:<line>: <key.path>: <problem>
+// (src/yaml_reader.h), all of a file's problems together.
+#ifndef IFD_MANEUVERS_MANEUVER_FILE_H_
+#define IFD_MANEUVERS_MANEUVER_FILE_H_
+
+#include <memory>
+#include <string>
+
+#include "maneuvers/maneuver.h"
+#include "src/aircraft_model.h"
+#include "yaml-cpp/yaml.h"
+
+namespace ifd {
+
+class ManeuverFile {
+ public:
+  // Reads `path`; nullptr with *error on a file that cannot be read, a YAML
+  // syntax error, unknown top-level keys or a bad header.
+  static std::unique_ptr<ManeuverFile> Load(const std::string& path,
+                                            std::string* error);
+  // The same from text; `source` names it in messages and `directory`
+  // resolves the relative paths of tables.
+  static std::unique_ptr<ManeuverFile> Parse(const std::string& text,
+                                             const std::string& source,
+                                             const std::string& directory,
+                                             std::string* error);
+
+  const std::string& name() const { return name_; }
+  const std::string& description() const { return description_; }
+  double period() const { return period_; }   // the file's T [s]
+  int elements() const { return elements_; }  // the file's n
+
+  // The maneuver for `aircraft` with period T (0: the file's); nullptr
+  // with *error (all the problems found) if the file does not pose a
+  // periodic problem.
+  std::unique_ptr<Maneuver> Make(const AircraftModel& aircraft, double period,
+                                 std::string* error) const;
+
+ private:
+  ManeuverFile() = default;
+  std::string source_, directory_;
+  YAML::Node document_;
+  std::string name_, description_;
+  double period_ = 0;
+  int elements_ = 0;
+};
+
+// The shipped maneuver file data/maneuvers/<name>.yaml of the source tree,
+// or "" if there is none.
+std::string ShippedManeuverFile(const std::string& name);
+
+}  // namespace ifd
+
+#endif  // IFD_MANEUVERS_MANEUVER_FILE_H_
