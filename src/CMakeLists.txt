@@ -37,7 +37,11 @@ add_library(ifd_solver
   run_common.cc
   run_direct.cc
   run_inverse.cc
+  run_sweep.cc
   run_trim.cc
+  sweep.cc
+  sweep_output.cc
+  sweep_spec.cc
   tentative.cc
   trim_kinds.cc
 )

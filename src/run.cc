@@ -26,6 +26,12 @@ int Run(const RunOptions& options) {
   if (!CheckNumericOptions(options, &error)) {
     return Fail(kExitBadInput, error);
   }
+  // A sweep runs many inverse problems; --merge joins a sweep's shards.
+  if (!options.sweep.empty() && !options.merge.empty()) {
+    return Fail(kExitBadInput, "--sweep and --merge: give one of the two");
+  }
+  if (!options.sweep.empty()) return RunSweep(options);
+  if (!options.merge.empty()) return RunMerge(options);
   std::string names;
   for (const ProblemInfo& problem : kProblems) {
     if (options.problem == problem.name) return problem.run(options);

@@ -44,6 +44,16 @@ struct RunOptions {
   // integration (the marching baselines of src/baselines/).
   std::string method = "time_elements";
   bool compare = false;  // inverse: the three methods side by side
+
+  // Sweeps (src/sweep_spec.h, src/run_sweep.cc): --sweep or --merge select
+  // the sweep runner instead of --problem.
+  std::string sweep;         // the sweep file (YAML)
+  std::string merge;         // shard folders to join: DIR,DIR,... or globs
+  std::string shard;         // "K/N": the K-th of N slices; empty: all
+  int jobs = 0;              // cases in parallel; 0: the number of cores
+  bool keep_cases = false;   // each case's files in case_<index>/
+  bool resume = false;       // skip the cases already in cases.csv
+  bool continuation = true;  // start from a solved neighbour when closer
 };
 
 // Returns the process exit code: 0 on success; 1 on a solve that fails or

@@ -79,6 +79,7 @@ bool CheckNumericOptions(const RunOptions& o, std::string* error) {
   check.Real("tolerance", o.tolerance, l::kMinTolerance, l::kMaxTolerance, "");
   check.Integer("max_iterations", o.max_iterations, 1, l::kMaxIterations);
   check.Integer("threads", o.threads, 1, l::kMaxThreads, true, "automatic");
+  check.Integer("jobs", o.jobs, 1, l::kMaxThreads, true, "the number of cores");
   check.Integer("sequencing_above", o.sequencing_above, 1, INT_MAX, true,
                 "no mesh sequencing");
   check.Real("time", o.time, -l::kMaxAbsTime, l::kMaxAbsTime, "s");

@@ -61,6 +61,9 @@ bool ParseSparseLibrary(const std::string& name,
 int RunInverse(const RunOptions& options);
 int RunTrim(const RunOptions& options);
 int RunDirect(const RunOptions& options);
+// --sweep and --merge (src/run_sweep.cc).
+int RunSweep(const RunOptions& options);
+int RunMerge(const RunOptions& options);
 
 }  // namespace ifd
 

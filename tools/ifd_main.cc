@@ -77,6 +77,25 @@ DEFINE_string(initial_state, "",
               "direct: nodes.csv-style file whose first row is the initial "
               "state, or level_trim (trimmed level flight at --speed); "
               "default: nodes.csv next to --controls");
+DEFINE_string(sweep, "",
+              "a sweep file (YAML, see data/sweeps/): run its cases in "
+              "parallel into --output_dir (cases.csv, sweep.json, "
+              "feasibility.png)");
+DEFINE_string(merge, "",
+              "join the folders of a sweep's shards (DIR,DIR,... or a glob "
+              "such as 'out/shard_*') into --output_dir");
+DEFINE_string(shard, "",
+              "sweep: K/N runs the K-th of N deterministic slices (e.g. "
+              "$SLURM_ARRAY_TASK_ID/N); default: all cases");
+DEFINE_int32(jobs, 0, "sweep: cases in parallel; 0: the number of cores");
+DEFINE_bool(keep_cases, false,
+            "sweep: each case's inverse-run files in case_<index>/");
+DEFINE_bool(resume, false,
+            "sweep: continue the sweep in --output_dir, skipping the cases "
+            "already in its cases.csv");
+DEFINE_bool(continuation, true,
+            "sweep: start each case from its solved neighbour's solution "
+            "when that is closer than the trims");
 
 namespace {
 
@@ -103,6 +122,9 @@ const std::vector<FlagGroup>& FlagGroups() {
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},
       {"direct (--problem=direct)", {"controls", "initial_state"}},
+      {"sweep (--sweep=FILE, --merge=DIR,...; the inverse flags apply)",
+       {"sweep", "merge", "shard", "jobs", "keep_cases", "resume",
+        "continuation"}},
   };
   return groups;
 }
@@ -250,6 +272,13 @@ int main(int argc, char** argv) {
   options.roll_deg = FLAGS_roll_deg;
   options.controls = FLAGS_controls;
   options.initial_state = FLAGS_initial_state;
+  options.sweep = FLAGS_sweep;
+  options.merge = FLAGS_merge;
+  options.shard = FLAGS_shard;
+  options.jobs = FLAGS_jobs;
+  options.keep_cases = FLAGS_keep_cases;
+  options.resume = FLAGS_resume;
+  options.continuation = FLAGS_continuation;
   // The last resort: every failure ends with a message and an exit code,
   // never std::terminate. Run() checks its inputs, so reaching these is a
   // bug or the machine running out of memory.
