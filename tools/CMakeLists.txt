@@ -28,3 +28,12 @@ add_executable(ifd_helicopter_tables helicopter_tables.cc)
 target_link_libraries(ifd_helicopter_tables PRIVATE ifd_core)
 target_compile_definitions(ifd_helicopter_tables PRIVATE
   IFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The throughput of a sweep: --jobs=1 / 2 in one process against one ifd
+# process per case (README, Sweeps).
+add_executable(ifd_sweep_benchmark sweep_benchmark.cc)
+target_link_libraries(ifd_sweep_benchmark PRIVATE ifd_solver gflags)
+target_compile_definitions(ifd_sweep_benchmark PRIVATE
+  IFD_BINARY="$<TARGET_FILE:ifd>"
+  IFD_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/data/aircraft/a4d.yaml")
+add_dependencies(ifd_sweep_benchmark ifd)
