@@ -20,3 +20,10 @@ endif()
 # The Bo105 comparison tables of docs/helicopter.md (README).
 add_executable(ifd_helicopter_tables helicopter_tables.cc)
 target_link_libraries(ifd_helicopter_tables PRIVATE ifd_core)
+# The throughput of a sweep: --jobs=1 / 2 in one process against one ifd
+# process per case (README, Sweeps).
+add_executable(ifd_sweep_benchmark sweep_benchmark.cc)
+target_link_libraries(ifd_sweep_benchmark PRIVATE ifd_solver gflags)
+target_compile_definitions(ifd_sweep_benchmark PRIVATE
+  IFD_BINARY="$<TARGET_FILE:ifd>")
+add_dependencies(ifd_sweep_benchmark ifd)
