@@ -140,6 +140,7 @@ Json InverseSummaryJson(const InverseReport& r, double total_seconds) {
       {"tolerance", o.tolerance},
       {"trust_region", o.trust_region},
       {"linear_solver", o.linear_solver},
+      {"solver", o.solver},
       {"converged", s.converged},
       {"iterations", s.iterations},
       {"final_residual_max_norm", s.final_residual_max_norm},

@@ -19,6 +19,10 @@ struct RunOptions {
   std::string trust_region = "levenberg_marquardt";
   std::string linear_solver = "sparse_schur";
   std::string sparse_library = "suite_sparse";
+  // The nonlinear solver (InverseOptions::solver): ceres | newton_lu; and
+  // the sparse LU of newton_lu: klu | umfpack.
+  std::string solver = "ceres";
+  std::string sparse_lu = "klu";
   int threads = 0;              // 0: automatic (InverseOptions::threads)
   int sequencing_above = 1001;  // mesh sequencing above this n; 0: off
   bool validate = true;

@@ -6,6 +6,7 @@
 #include "maneuvers/registry.h"
 #include "src/baselines/run_baseline.h"
 #include "src/inverse.h"
+#include "src/newton_lu.h"
 #include "src/report.h"
 #include "src/run_common.h"
 #include "src/validation.h"
@@ -63,7 +64,9 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
   s.print_iterations = !options.quiet;
   return ParseTrustRegion(options.trust_region, &s.trust_region, error) &&
          ParseLinearSolver(options.linear_solver, &s.linear_solver, error) &&
-         ParseSparseLibrary(options.sparse_library, &s.sparse_library, error);
+         ParseSparseLibrary(options.sparse_library, &s.sparse_library, error) &&
+         ParseNonlinearSolver(options.solver, &s.solver, error) &&
+         ParseSparseLu(options.sparse_lu, &s.sparse_lu, error);
 }
 
 std::string NotConverged(const InverseReport& r, double tolerance) {

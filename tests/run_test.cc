@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -262,6 +263,59 @@ TEST_F(RunTest, UnknownSolverNamesAreBadInput) {
     options.trust_region = "newton_raphson";
     EXPECT_EQ(RunCapturingStderr(options), 2);
     EXPECT_THAT(stderr_, HasSubstr("newton_raphson"));
+    ExpectNoOutput();
+  }
+}
+
+// --solver and --sparse_lu reach the solve: the square-system Newton with
+// either LU converges to the controls of the default Ceres path (to 1e-10
+// rad, read back from elements.csv) and summary.json names the solver.
+TEST_F(RunTest, SolverFlagsSelectTheNonlinearSolver) {
+  ASSERT_EQ(RunCapturingStderr(InverseOptions()), 0) << stderr_;
+  EXPECT_THAT(ReadFile(out_ / "summary.json"),
+              HasSubstr("\"solver\": \"ceres\""));
+  const std::vector<std::string> ceres_rows =
+      Lines(ReadFile(out_ / "elements.csv"));
+  for (const char* library : {"klu", "umfpack"}) {
+    SCOPED_TRACE(library);
+    fs::remove_all(out_);
+    RunOptions options = InverseOptions();
+    options.solver = "newton_lu";
+    options.sparse_lu = library;
+    ASSERT_EQ(RunCapturingStderr(options), 0) << stderr_;
+    EXPECT_THAT(ReadFile(out_ / "summary.json"),
+                HasSubstr("\"solver\": \"newton_lu\""));
+    const std::vector<std::string> rows =
+        Lines(ReadFile(out_ / "elements.csv"));
+    ASSERT_EQ(rows.size(), ceres_rows.size());
+    double d = 0;
+    for (size_t r = 1; r < rows.size(); ++r) {
+      const std::vector<std::string> a = Split(rows[r]),
+                                     b = Split(ceres_rows[r]);
+      for (int c = 3; c <= 6; ++c) {  // aileron, elevator, rudder, throttle
+        d = std::max(d, std::abs(std::stod(a[c]) - std::stod(b[c])));
+      }
+    }
+    EXPECT_LE(d, 1e-10);
+  }
+}
+
+TEST_F(RunTest, UnknownNonlinearSolverNamesAreBadInput) {
+  {
+    RunOptions options = InverseOptions();
+    options.solver = "newton_raphson";
+    EXPECT_EQ(RunCapturingStderr(options), 2);
+    EXPECT_THAT(stderr_, HasSubstr("--solver=newton_raphson"));
+    EXPECT_THAT(stderr_, HasSubstr("newton_lu"));  // names the choices
+    ExpectNoOutput();
+  }
+  {
+    RunOptions options = InverseOptions();
+    options.solver = "newton_lu";
+    options.sparse_lu = "superlu";
+    EXPECT_EQ(RunCapturingStderr(options), 2);
+    EXPECT_THAT(stderr_, HasSubstr("--sparse_lu=superlu"));
+    EXPECT_THAT(stderr_, HasSubstr("umfpack"));
     ExpectNoOutput();
   }
 }

@@ -29,6 +29,8 @@ DEFINE_string(linear_solver, "sparse_schur",
               "dense_schur | dense_qr | dense_normal_cholesky");
 DEFINE_string(sparse_library, "suite_sparse",
               "suite_sparse | eigen_sparse | cx_sparse");
+DEFINE_string(solver, "ceres", "nonlinear solver: ceres | newton_lu");
+DEFINE_string(sparse_lu, "klu", "newton_lu's sparse LU: klu | umfpack");
 DEFINE_int32(threads, 0,
              "threads for Jacobian evaluation and Schur elimination; 0: "
              "automatic (2, or 1 on a single core)");
@@ -79,6 +81,8 @@ int main(int argc, char** argv) {
   options.trust_region = FLAGS_trust_region;
   options.linear_solver = FLAGS_linear_solver;
   options.sparse_library = FLAGS_sparse_library;
+  options.solver = FLAGS_solver;
+  options.sparse_lu = FLAGS_sparse_lu;
   options.threads = FLAGS_threads;
   options.sequencing_above = FLAGS_sequencing_above;
   options.validate = FLAGS_validate;
