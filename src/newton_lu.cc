@@ -427,21 +427,39 @@ double MaxNorm(const std::vector<double>& r) {
   return m;
 }
 
+// The generic square system with its sparse LU, as the Newton loop sees it.
+class SparseLuSystem : public SquareNewtonSystem {
+ public:
+  SparseLuSystem(SquareSystem* system, SparseLuSolver* lu, int num_threads)
+      : system_(system), lu_(lu), num_threads_(num_threads) {}
+  std::string name() const override { return "newton_lu"; }
+  int size() const override { return system_->size(); }
+  bool Evaluate(bool linearize, double* residuals) override {
+    return system_->Evaluate(linearize, num_threads_, residuals);
+  }
+  bool Solve(double* b, std::string* error) override {
+    return lu_->FactorAndSolve(system_->values().data(), b, error);
+  }
+  void Save() override { system_->Save(); }
+  bool Update(const double* dx, double alpha) override {
+    return system_->Update(dx, alpha);
+  }
+  void Restore() override { system_->Restore(); }
+
+ private:
+  SquareSystem* system_;
+  SparseLuSolver* lu_;
+  int num_threads_;
+};
+
 }  // namespace
 
 bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
                    ResidualMaxNormMonitor* monitor,
                    ceres::Solver::Summary* summary) {
   const auto start = std::chrono::steady_clock::now();
-  *summary = ceres::Solver::Summary();  // its times default to -1
+  *summary = ceres::Solver::Summary();
   summary->termination_type = ceres::FAILURE;
-  summary->preprocessor_time_in_seconds = 0;
-  summary->residual_evaluation_time_in_seconds = 0;
-  summary->jacobian_evaluation_time_in_seconds = 0;
-  summary->linear_solver_time_in_seconds = 0;
-  summary->num_residual_evaluations = 0;
-  summary->num_jacobian_evaluations = 0;
-  summary->num_linear_solves = 0;
   SquareSystem system;
   std::string error;
   if (!system.Init(problem, &error)) {
@@ -449,8 +467,6 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
     return false;
   }
   const int n = system.size();
-  summary->num_residuals_reduced = n;
-  summary->num_effective_parameters_reduced = n;
   std::unique_ptr<SparseLuSolver> lu;
   if (options.library == SparseLu::kUmfpack) {
     lu.reset(new UmfpackSolver);
@@ -462,12 +478,34 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
     summary->message = "newton_lu: " + error;
     return false;
   }
+  SparseLuSystem square(&system, lu.get(), options.num_threads);
+  SolveSquareNewton(options, &square, monitor, start, summary);
+  return true;
+}
+
+void SolveSquareNewton(const NewtonLuOptions& options,
+                       SquareNewtonSystem* system,
+                       ResidualMaxNormMonitor* monitor,
+                       std::chrono::steady_clock::time_point start,
+                       ceres::Solver::Summary* summary) {
+  *summary = ceres::Solver::Summary();  // its times default to -1
+  summary->termination_type = ceres::FAILURE;
   summary->preprocessor_time_in_seconds = SecondsSince(start);
+  summary->residual_evaluation_time_in_seconds = 0;
+  summary->jacobian_evaluation_time_in_seconds = 0;
+  summary->linear_solver_time_in_seconds = 0;
+  summary->num_residual_evaluations = 0;
+  summary->num_jacobian_evaluations = 0;
+  summary->num_linear_solves = 0;
+  const int n = system->size();
+  summary->num_residuals_reduced = n;
+  summary->num_effective_parameters_reduced = n;
+  std::string error;
 
   std::vector<double> r(n), r_trial(n), dx(n);
   auto timed_evaluate = [&](bool jacobian, double* out) {
     const auto t0 = std::chrono::steady_clock::now();
-    const bool ok = system.Evaluate(jacobian, options.num_threads, out);
+    const bool ok = system->Evaluate(jacobian, out);
     if (jacobian) {
       summary->jacobian_evaluation_time_in_seconds += SecondsSince(t0);
       ++summary->num_jacobian_evaluations;
@@ -479,9 +517,9 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
   };
   if (!timed_evaluate(false, r.data())) {
     summary->message =
-        "newton_lu: the residuals cannot be evaluated at the "
-        "start";
-    return true;
+        system->name() + ": the residuals cannot be evaluated at the start";
+    summary->total_time_in_seconds = SecondsSince(start);
+    return;
   }
   double norm = Norm2(r);
   ceres::IterationSummary iteration;
@@ -497,26 +535,25 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
                   summary->termination_type != ceres::CONVERGENCE;
        ++k) {
     if (!timed_evaluate(true, r.data())) {
-      summary->message = "newton_lu: the Jacobian cannot be evaluated";
+      summary->message = system->name() + ": the Jacobian cannot be evaluated";
       break;
     }
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < n; ++i) dx[i] = -r[i];
-    const bool solved =
-        lu->FactorAndSolve(system.values().data(), dx.data(), &error);
+    const bool solved = system->Solve(dx.data(), &error);
     summary->linear_solver_time_in_seconds += SecondsSince(t0);
     ++summary->num_linear_solves;
     if (!solved) {
-      summary->message = "newton_lu: " + error;
+      summary->message = system->name() + ": " + error;
       break;
     }
     // Full step, halved until the residual norm decreases enough.
-    system.Save();
+    system->Save();
     double alpha = 1.0;
     bool accepted = false;
     double trial_norm = 0.0, trial_max = 0.0;
     for (int b = 0; b <= options.max_backtracks; ++b, alpha *= 0.5) {
-      if (system.Update(dx.data(), alpha) &&
+      if (system->Update(dx.data(), alpha) &&
           timed_evaluate(false, r_trial.data())) {
         trial_norm = Norm2(r_trial);
         trial_max = MaxNorm(r_trial);
@@ -529,11 +566,11 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
       }
     }
     if (!accepted) {
-      system.Restore();
-      summary->message =
-          "newton_lu: no decrease of the residual norm along "
-          "the Newton direction after " +
-          std::to_string(options.max_backtracks) + " halvings";
+      system->Restore();
+      summary->message = system->name() +
+                         ": no decrease of the residual norm along "
+                         "the Newton direction after " +
+                         std::to_string(options.max_backtracks) + " halvings";
       break;
     }
     r.swap(r_trial);
@@ -553,13 +590,13 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
     }
   }
   if (summary->termination_type == ceres::CONVERGENCE) {
-    summary->message = "newton_lu: converged";
+    summary->message = system->name() + ": converged";
   } else if (summary->message.empty()) {
     summary->termination_type = ceres::NO_CONVERGENCE;
-    summary->message = "newton_lu: maximum number of iterations reached";
+    summary->message =
+        system->name() + ": maximum number of iterations reached";
   }
   summary->total_time_in_seconds = SecondsSince(start);
-  return true;
 }
 
 bool ParseNonlinearSolver(const std::string& name, NonlinearSolver* solver,

@@ -9,6 +9,7 @@
 #ifndef IFD_SRC_NEWTON_LU_H_
 #define IFD_SRC_NEWTON_LU_H_
 
+#include <chrono>
 #include <string>
 
 #include "ceres/problem.h"
@@ -36,6 +37,37 @@ struct NewtonLuOptions {
   int max_backtracks = 10;
 };
 
+// A square system r(x) = 0 as the Newton loop (SolveSquareNewton) sees it:
+// the residuals in the system's own order, a linearization at the current
+// values and its solve, and the update of the unknowns in place.
+class SquareNewtonSystem {
+ public:
+  virtual ~SquareNewtonSystem() = default;
+  virtual std::string name() const = 0;  // for messages
+  virtual int size() const = 0;          // residuals = tangent unknowns
+  // r(x) at the current values into residuals (size()); with linearize,
+  // also the Jacobian for the next Solve. False if it cannot be evaluated.
+  virtual bool Evaluate(bool linearize, double* residuals) = 0;
+  // b := J^{-1} b, J of the last Evaluate(true, ...). At most one Solve per
+  // linearization (a system may factor in place). False with *error.
+  virtual bool Solve(double* b, std::string* error) = 0;
+  // Save: remember the current values x0; Update: x := Plus(x0, alpha dx)
+  // block by block (false if a manifold refuses); Restore: x := x0.
+  virtual void Save() = 0;
+  virtual bool Update(const double* dx, double alpha) = 0;
+  virtual void Restore() = 0;
+};
+
+// The Newton loop with backtracking (NewtonLuOptions) on *system from its
+// current values, recording every iterate in *monitor and stopping when it
+// reports convergence; `start` is when the caller began (the time before
+// the loop counts as preprocessing). Fills *summary as SolveNewtonLu says.
+void SolveSquareNewton(const NewtonLuOptions& options,
+                       SquareNewtonSystem* system,
+                       ResidualMaxNormMonitor* monitor,
+                       std::chrono::steady_clock::time_point start,
+                       ceres::Solver::Summary* summary);
+
 // Solves *problem from its current values until *monitor (built on
 // *problem, with the tolerance and, if wanted, the step test) reports
 // convergence, or max_iterations Newton steps. The problem must be square:
@@ -54,7 +86,8 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
                    ResidualMaxNormMonitor* monitor,
                    ceres::Solver::Summary* summary);
 
-// Parses "ceres" / "newton_lu" (--solver) and "klu" / "umfpack"
+// Parses "ceres" / "newton_lu" (--solver) and "klu" /
+// "umfpack"
 // (--sparse_lu); false with *error naming the flag otherwise.
 bool ParseNonlinearSolver(const std::string& name, NonlinearSolver* solver,
                           std::string* error);
