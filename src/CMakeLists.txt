@@ -10,6 +10,7 @@ add_library(ifd_core
   continuous_sim.cc
   direct.cc
   io.cc
+  element_jacobian.cc
   newton_lu.cc
   periodic_scales.cc
   plots.cc

@@ -58,6 +58,15 @@ class AircraftModel {
                           Eigen::Vector3d* force_b,
                           Eigen::Vector3d* moment_b) const = 0;
 
+  // The same and its Jacobian (automatic differentiation of the law):
+  // forces = [A_bar, G_bar] (6) and jacobian (6 x 13, row-major) the
+  // derivatives with respect to [v_b (3), omega_b (3), vdot_b (3),
+  // delta (4)]. For the hand-derived element Jacobian
+  // (src/element_jacobian.h).
+  virtual bool BodyForcesJacobian(const double* v_b, const double* omega_b,
+                                  const double* vdot_b, const double* delta,
+                                  double* forces, double* jacobian) const = 0;
+
   // Element equations (a), (b) with this model's law (see the residual).
   virtual ceres::CostFunction* CreateMomentumBalance(double dt) const = 0;
 

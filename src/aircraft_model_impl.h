@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "ceres/jet.h"
 #include "residuals/momentum_balance_residual.h"
 #include "residuals/trim_equilibrium_residual.h"
 #include "src/aircraft_model.h"
@@ -35,6 +36,26 @@ class AircraftModelWithLaw final : public AircraftModel {
                   Eigen::Vector3d* moment_b) const override {
     return law_(v_b.data(), omega_b.data(), vdot_b.data(), delta.data(),
                 force_b->data(), moment_b->data());
+  }
+
+  bool BodyForcesJacobian(const double* v_b, const double* omega_b,
+                          const double* vdot_b, const double* delta,
+                          double* forces, double* jacobian) const override {
+    // 13 derivatives, carried in a Jet of 16 (a multiple of the vector
+    // width: measured 25 % faster than 13).
+    using Jet = ceres::Jet<double, 16>;
+    Jet in[13], out[6];
+    const double* const parts[4] = {v_b, omega_b, vdot_b, delta};
+    const int sizes[4] = {3, 3, 3, 4};
+    for (int p = 0, k = 0; p < 4; ++p) {
+      for (int j = 0; j < sizes[p]; ++j, ++k) in[k] = Jet(parts[p][j], k);
+    }
+    if (!law_(in, in + 3, in + 6, in + 9, out, out + 3)) return false;
+    for (int r = 0; r < 6; ++r) {
+      forces[r] = out[r].a;
+      for (int k = 0; k < 13; ++k) jacobian[13 * r + k] = out[r].v[k];
+    }
+    return true;
   }
 
   ceres::CostFunction* CreateMomentumBalance(double dt) const override {
