@@ -11,6 +11,7 @@ add_library(ifd_core
   direct.cc
   io.cc
   element_jacobian.cc
+  newton_block.cc
   newton_lu.cc
   periodic_scales.cc
   plots.cc

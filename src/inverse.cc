@@ -13,6 +13,7 @@
 #include "ceres/problem.h"
 #include "ceres/solver.h"
 #include "maneuvers/constraint.h"
+#include "src/newton_block.h"
 #include "src/periodic_scales.h"
 #include "src/rotation.h"
 #include "src/time_element.h"
@@ -62,7 +63,8 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
   AddTrajectoryBlocks(trajectory, /*periodic=*/true, nullptr, &problem);
   // Translation gauge: x_1 is held (at the prescribed x(t_1), or the origin).
   problem.SetParameterBlockConstant(trajectory->nodes[0].x.data());
-  AddAllElementEquations(model, trajectory, /*periodic=*/true, &problem);
+  periodic->element_equations_ =
+      AddAllElementEquations(model, trajectory, /*periodic=*/true, &problem);
 
   ConstraintBuilder builder(trajectory, model.scales(), &problem);
   std::string names;
@@ -214,12 +216,29 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
     monitor.EnableStepTest(PeriodicStepScales(traj, model),
                            options.step_tolerance);
   }
-  if (options.solver == NonlinearSolver::kNewtonLu) {
+  if (options.solver != NonlinearSolver::kCeres) {
     NewtonLuOptions lu_options;
     lu_options.max_iterations = options.max_iterations;
     lu_options.num_threads = solver_options.num_threads;
     lu_options.library = options.sparse_lu;
-    if (!SolveNewtonLu(lu_options, &problem, &monitor, &summary)) {
+    bool started;
+    if (options.solver == NonlinearSolver::kNewtonBlock) {
+      PeriodicStructure structure;
+      structure.trajectory = &traj;
+      structure.problem = &problem;
+      structure.element_equations = &periodic->element_equations();
+      std::string fallback;
+      started = SolveNewtonBlock(lu_options, model, structure, &monitor,
+                                 &summary, &fallback);
+      if (!fallback.empty()) {
+        summary.message +=
+            " (newton_block does not fit the problem: " + fallback +
+            "; solved by newton_lu)";
+      }
+    } else {
+      started = SolveNewtonLu(lu_options, &problem, &monitor, &summary);
+    }
+    if (!started) {
       *error = summary.message;
       return false;
     }

@@ -19,6 +19,7 @@
 #include "src/newton_lu.h"
 #include "src/solver_util.h"
 #include "src/tentative.h"
+#include "src/time_element.h"
 #include "src/trajectory.h"
 #include "src/trim.h"
 
@@ -46,9 +47,10 @@ struct InverseOptions {
   // (PeriodicStepScales) estimated from the last Newton steps at most
   // step_tolerance (see ResidualMaxNormMonitor); 0 turns the step test off.
   double step_tolerance = 1e-6;
-  // The nonlinear solver: Ceres (the options above) or the square-system
+  // The nonlinear solver: Ceres (the options above), the square-system
   // Newton with a sparse LU (src/newton_lu.h; uses max_iterations, threads
-  // and sparse_lu).
+  // and sparse_lu), or the same Newton with the element-block elimination
+  // (src/newton_block.h; sparse_lu where the problem does not fit it).
   NonlinearSolver solver = NonlinearSolver::kCeres;
   SparseLu sparse_lu = SparseLu::kKlu;
 };
@@ -93,6 +95,11 @@ class PeriodicProblem {
                                                  std::string* error);
 
   ceres::Problem& problem() { return problem_; }
+  Trajectory* trajectory() { return trajectory_; }
+  // The residual blocks of (a)-(e), by element.
+  const std::vector<ElementEquationIds>& element_equations() const {
+    return element_equations_;
+  }
   // MakeSchurOrdering: group 0 all element blocks, group 1 the rest.
   std::shared_ptr<ceres::ParameterBlockOrdering> MakeOrdering() const;
   // After a solve: node n copies node 0, quaternions made continuous.
@@ -102,6 +109,7 @@ class PeriodicProblem {
   explicit PeriodicProblem(Trajectory* trajectory);
   Trajectory* trajectory_;
   ceres::Problem problem_;
+  std::vector<ElementEquationIds> element_equations_;
 };
 
 // Checks a periodic problem's inputs: n >= 3 and odd, period > 0. With

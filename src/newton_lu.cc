@@ -605,8 +605,11 @@ bool ParseNonlinearSolver(const std::string& name, NonlinearSolver* solver,
     *solver = NonlinearSolver::kCeres;
   } else if (name == "newton_lu") {
     *solver = NonlinearSolver::kNewtonLu;
+  } else if (name == "newton_block") {
+    *solver = NonlinearSolver::kNewtonBlock;
   } else {
-    *error = "--solver=" + name + ": unknown solver (use ceres or newton_lu)";
+    *error = "--solver=" + name +
+             ": unknown solver (use ceres, newton_lu or newton_block)";
     return false;
   }
   return true;

@@ -20,7 +20,9 @@ namespace ifd {
 
 // The nonlinear solver of a square problem: Ceres's trust region (with
 // SetNewtonOptions, Newton-like) or SolveNewtonLu below.
-enum class NonlinearSolver { kCeres, kNewtonLu };
+// kNewtonBlock: the same Newton with the element-block elimination of the
+// periodic problem (src/newton_block.h).
+enum class NonlinearSolver { kCeres, kNewtonLu, kNewtonBlock };
 
 enum class SparseLu { kKlu, kUmfpack };
 
@@ -86,7 +88,7 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
                    ResidualMaxNormMonitor* monitor,
                    ceres::Solver::Summary* summary);
 
-// Parses "ceres" / "newton_lu" (--solver) and "klu" /
+// Parses "ceres" / "newton_lu" / "newton_block" (--solver) and "klu" /
 // "umfpack"
 // (--sparse_lu); false with *error naming the flag otherwise.
 bool ParseNonlinearSolver(const std::string& name, NonlinearSolver* solver,

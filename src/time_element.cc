@@ -53,26 +53,37 @@ void AddTrajectoryBlocks(Trajectory* trajectory, bool periodic,
   }
 }
 
-void AddElementEquations(const AircraftModel& model, double dt,
-                         const ElementBlocks& b, ceres::Problem* problem) {
+ElementEquationIds AddElementEquations(const AircraftModel& model, double dt,
+                                       const ElementBlocks& b,
+                                       ceres::Problem* problem) {
   const Scales& scales = model.scales();
-  problem->AddResidualBlock(model.CreateMomentumBalance(dt), nullptr, b.element,
-                            b.q_i, b.pb_i, b.pb_next);
-  problem->AddResidualBlock(PositionKinematicsResidual::Create(dt, scales),
-                            nullptr, b.element, b.x_i, b.x_next);
-  problem->AddResidualBlock(RotationKinematicsResidual::Create(dt, scales),
-                            nullptr, b.element, b.q_i, b.q_next);
-  problem->AddResidualBlock(
+  ElementEquationIds ids;
+  ids.momentum =
+      problem->AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
+                                b.element, b.q_i, b.pb_i, b.pb_next);
+  ids.position =
+      problem->AddResidualBlock(PositionKinematicsResidual::Create(dt, scales),
+                                nullptr, b.element, b.x_i, b.x_next);
+  ids.rotation =
+      problem->AddResidualBlock(RotationKinematicsResidual::Create(dt, scales),
+                                nullptr, b.element, b.q_i, b.q_next);
+  ids.angular = problem->AddResidualBlock(
       AngularMomentumResidual::Create(model.body().inertia, scales), nullptr,
       b.element, b.q_i, b.q_next);
+  return ids;
 }
 
-void AddAllElementEquations(const AircraftModel& model, Trajectory* trajectory,
-                            bool periodic, ceres::Problem* problem) {
+std::vector<ElementEquationIds> AddAllElementEquations(
+    const AircraftModel& model, Trajectory* trajectory, bool periodic,
+    ceres::Problem* problem) {
+  std::vector<ElementEquationIds> ids;
+  ids.reserve(trajectory->num_elements());
   for (int i = 0; i < trajectory->num_elements(); ++i) {
-    AddElementEquations(model, trajectory->dt(i),
-                        BlocksOfElement(trajectory, i, periodic), problem);
+    ids.push_back(AddElementEquations(model, trajectory->dt(i),
+                                      BlocksOfElement(trajectory, i, periodic),
+                                      problem));
   }
+  return ids;
 }
 
 std::shared_ptr<ceres::ParameterBlockOrdering> MakeSchurOrdering(

@@ -53,14 +53,24 @@ void AddTrajectoryBlocks(Trajectory* trajectory, bool periodic,
                          ceres::Manifold* element_manifold,
                          ceres::Problem* problem);
 
-// Adds equations (a)-(e) of one element of length dt (4 residual blocks:
-// (a)+(b) with the model's force law, (c), (d), (e)).
-void AddElementEquations(const AircraftModel& model, double dt,
-                         const ElementBlocks& blocks, ceres::Problem* problem);
+// The residual blocks of one element's equations, as added.
+struct ElementEquationIds {
+  ceres::ResidualBlockId momentum = nullptr;  // (a)+(b), 12 rows
+  ceres::ResidualBlockId position = nullptr;  // (c), 3
+  ceres::ResidualBlockId rotation = nullptr;  // (d), 3
+  ceres::ResidualBlockId angular = nullptr;   // (e), 3
+};
 
-// Adds (a)-(e) of every element of the trajectory.
-void AddAllElementEquations(const AircraftModel& model, Trajectory* trajectory,
-                            bool periodic, ceres::Problem* problem);
+// Adds equations (a)-(e) of one element of length dt (4 residual blocks:
+// (a)+(b) with the model's force law, (c), (d), (e), in this order).
+ElementEquationIds AddElementEquations(const AircraftModel& model, double dt,
+                                       const ElementBlocks& blocks,
+                                       ceres::Problem* problem);
+
+// Adds (a)-(e) of every element of the trajectory; their ids by element.
+std::vector<ElementEquationIds> AddAllElementEquations(
+    const AircraftModel& model, Trajectory* trajectory, bool periodic,
+    ceres::Problem* problem);
 
 // Schur ordering: group 0 all element blocks (an independent set: no
 // residual joins two elements), group 1 every other parameter block of

@@ -29,7 +29,8 @@ DEFINE_string(linear_solver, "sparse_schur",
               "dense_schur | dense_qr | dense_normal_cholesky");
 DEFINE_string(sparse_library, "suite_sparse",
               "suite_sparse | eigen_sparse | cx_sparse");
-DEFINE_string(solver, "ceres", "nonlinear solver: ceres | newton_lu");
+DEFINE_string(solver, "ceres",
+              "nonlinear solver: ceres | newton_lu | newton_block");
 DEFINE_string(sparse_lu, "klu", "newton_lu's sparse LU: klu | umfpack");
 DEFINE_int32(threads, 0,
              "threads for Jacobian evaluation and Schur elimination; 0: "

@@ -1,0 +1,627 @@
+#include "src/newton_block.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <thread>
+#include <unordered_map>
+
+#include "Eigen/Core"
+#include "Eigen/LU"
+#include "ceres/cost_function.h"
+#include "ceres/manifold.h"
+#include "glog/logging.h"
+#include "src/element_jacobian.h"
+#include "src/notation.h"
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
+namespace ifd {
+namespace {
+
+using C = ElementColumns;
+
+constexpr int kGroupRows = 25;  // 21 element equations + 4 constraints
+constexpr int kNodeSize = C::kNodeSize;
+// A group's block: the 37 tangent columns and the right-hand side.
+constexpr int kWidth = C::kSize + 1;
+constexpr int kRhs = C::kSize;
+constexpr int kElementSize = ElementLayout::kSize;
+// The cycle's work rows: [z_i | z_{i+1} | z_0 | rhs].
+constexpr int kChainWidth = 3 * kNodeSize + 1;
+constexpr int kChainRhs = 3 * kNodeSize;
+constexpr int kMaxBlocks = 4;  // parameter blocks of a constraint term
+
+// Gaussian elimination with partial pivoting of the first kPivots columns
+// of the kRows x kCols row-major matrix a (the right-hand side is one of its
+// columns): rows are swapped in place, so that on return rows 0..kPivots-1
+// hold the upper-triangular pivot rows and rows kPivots.. the reduced
+// system (their pivot columns are left stale: they are zero). False on a
+// zero or non-finite pivot.
+template <int kRows, int kCols, int kPivots>
+bool EliminateColumns(double* a) {
+  for (int c = 0; c < kPivots; ++c) {
+    int p = c;
+    double best = std::abs(a[c * kCols + c]);
+    for (int r = c + 1; r < kRows; ++r) {
+      const double v = std::abs(a[r * kCols + c]);
+      if (v > best) best = v, p = r;
+    }
+    if (!(best > 0.0) || !std::isfinite(best)) return false;
+    if (p != c) {
+      std::swap_ranges(a + c * kCols + c, a + c * kCols + kCols,
+                       a + p * kCols + c);
+    }
+    const double* pivot = a + c * kCols;
+    const double inverse = 1.0 / pivot[c];
+    for (int r = c + 1; r < kRows; ++r) {
+      double* row = a + r * kCols;
+      const double l = row[c] * inverse;
+      if (l == 0.0) continue;  // structural zeros are common
+      for (int k = c + 1; k < kCols; ++k) row[k] -= l * pivot[k];
+    }
+  }
+  return true;
+}
+
+// x := U^{-1} (b - sum of the coupling products, already subtracted into x)
+// for the kN x kN upper triangle of the row-major rows `u` (stride kCols).
+template <int kN, int kCols>
+void SolveUpper(const double* u, double* x) {
+  for (int r = kN - 1; r >= 0; --r) {
+    const double* row = u + r * kCols;
+    double s = x[r];
+    for (int k = r + 1; k < kN; ++k) s -= row[k] * x[k];
+    x[r] = s / row[r];
+  }
+}
+
+// Runs f(begin, end, thread) over [0, count) in num_threads chunks.
+template <typename F>
+void ParallelChunks(int count, int num_threads, const F& f) {
+  num_threads = std::max(1, std::min(num_threads, count));
+  if (num_threads == 1) {
+    f(0, count, 0);
+    return;
+  }
+  std::vector<std::thread> threads;
+  for (int t = 1; t < num_threads; ++t) {
+    threads.emplace_back(f, count * t / num_threads,
+                         count * (t + 1) / num_threads, t);
+  }
+  f(0, count / num_threads, 0);
+  for (std::thread& thread : threads) thread.join();
+}
+
+// An uninitialized array of doubles for the groups' blocks (7.6 kB per
+// element: 760 MB at n = 100001), on transparent huge pages where Linux
+// offers them: measured, the first-touch page faults of 4 kB pages took 13 %
+// of a solve at n = 10001 on the reference machine.
+class LargeBuffer {
+ public:
+  LargeBuffer() = default;
+  LargeBuffer(const LargeBuffer&) = delete;
+  LargeBuffer& operator=(const LargeBuffer&) = delete;
+  ~LargeBuffer() { std::free(data_); }
+  void Allocate(size_t count) {
+    constexpr size_t kHugePage = size_t{2} << 20;
+    const size_t bytes =
+        (count * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
+    data_ = static_cast<double*>(std::aligned_alloc(kHugePage, bytes));
+    CHECK(data_ != nullptr) << "out of memory (" << bytes << " bytes)";
+#ifdef MADV_HUGEPAGE
+    madvise(data_, bytes, MADV_HUGEPAGE);  // a hint; failure is harmless
+#endif
+  }
+  double* data() { return data_; }
+
+ private:
+  double* data_ = nullptr;
+};
+
+// One residual block as the group evaluates it.
+struct Term {
+  const ceres::CostFunction* cost = nullptr;
+  std::array<double*, kMaxBlocks> parameters{};
+  // Per parameter: the first tangent column within the group (-1: held),
+  // its ambient size, and whether it is a quaternion (PlusJacobian).
+  std::array<int, kMaxBlocks> column{};
+  std::array<int, kMaxBlocks> size{};
+  std::array<bool, kMaxBlocks> quaternion{};
+  int num_parameters = 0;
+  int row = 0;  // first row within the group
+  int num_residuals = 0;
+};
+
+class ElementBlockSystem : public SquareNewtonSystem {
+ public:
+  ElementBlockSystem(const AircraftModel& model, Trajectory* trajectory,
+                     int num_threads)
+      : model_(model),
+        trajectory_(trajectory),
+        n_(trajectory->num_elements()),
+        num_threads_(num_threads) {}
+
+  // Classifies the problem's residual blocks into groups; false with
+  // *reason where the problem does not fit.
+  bool Init(const PeriodicStructure& structure, std::string* reason);
+
+  std::string name() const override { return "newton_block"; }
+  int size() const override { return kGroupRows * n_; }
+  bool Evaluate(bool linearize, double* residuals) override;
+  bool Solve(double* b, std::string* error) override;
+  void Save() override;
+  bool Update(const double* dx, double alpha) override;
+  void Restore() override;
+
+ private:
+  bool EvaluateGroup(int i, bool linearize, double* residuals, double* scratch);
+  double* Group(int i) { return jacobian_.data() + i * kGroupRows * kWidth; }
+
+  const AircraftModel& model_;
+  Trajectory* trajectory_;
+  const int n_;
+  const int num_threads_;
+  const ceres::Manifold* quaternion_manifold_ = nullptr;
+  std::vector<Term> terms_;       // by group, in row order
+  std::vector<int> group_begin_;  // n + 1 offsets into terms_
+  LargeBuffer jacobian_;          // n groups of kGroupRows x kWidth
+  std::vector<double> dz_;        // node steps, n x 12
+  std::vector<double> saved_;
+};
+
+bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
+  ceres::Problem& problem = *s.problem;
+  Trajectory& traj = *trajectory_;
+  const int n = n_;
+  if (static_cast<int>(traj.nodes.size()) != n + 1 || n < 3) {
+    *reason = "the trajectory is not a periodic grid";
+    return false;
+  }
+  // Where each parameter block sits: (kind, index).
+  enum Kind { kElement, kAttitude, kMomenta, kPosition };
+  struct Where {
+    Kind kind;
+    int index;
+  };
+  std::unordered_map<const double*, Where> where;
+  for (int i = 0; i < n; ++i) {
+    where[traj.elements[i].data()] = {kElement, i};
+    where[traj.nodes[i].q.data()] = {kAttitude, i};
+    where[traj.nodes[i].pb.data()] = {kMomenta, i};
+  }
+  for (int j = 0; j <= n; ++j) where[traj.nodes[j].x.data()] = {kPosition, j};
+  std::vector<double*> blocks;
+  problem.GetParameterBlocks(&blocks);
+  if (static_cast<int>(blocks.size()) != static_cast<int>(where.size())) {
+    *reason = "the problem has parameter blocks that are not the grid's";
+    return false;
+  }
+  for (double* block : blocks) {
+    const auto it = where.find(block);
+    if (it == where.end()) {
+      *reason = "a parameter block is not one of the grid's";
+      return false;
+    }
+    const Where w = it->second;
+    const bool held = w.kind == kPosition && w.index == 0;
+    if (problem.IsParameterBlockConstant(block) != held) {
+      *reason = held ? "x_0 (the translation gauge) is not held"
+                     : "a parameter block other than x_0 is held";
+      return false;
+    }
+    const ceres::Manifold* manifold = problem.GetManifold(block);
+    if (w.kind == kAttitude) {
+      if (dynamic_cast<const ceres::QuaternionManifold*>(manifold) == nullptr) {
+        *reason = "an attitude is not on ceres::QuaternionManifold";
+        return false;
+      }
+      quaternion_manifold_ = manifold;
+    } else if (manifold != nullptr) {
+      *reason = "a block other than the attitudes has a manifold";
+      return false;
+    }
+  }
+  if (s.element_equations == nullptr ||
+      static_cast<int>(s.element_equations->size()) != n) {
+    *reason = "the element equations are not listed";
+    return false;
+  }
+
+  // Terms by group: first (a)-(e), then the constraints.
+  std::vector<std::vector<Term>> groups(n);
+  std::unordered_map<ceres::ResidualBlockId, int> element_rows;
+  // The column of a block in group i (-1: held; -2: not in the group).
+  auto column_in = [&](int i, const Where& w) {
+    const int next = (i + 1) % n;
+    if (w.kind == kElement) return w.index == i ? C::kElement : -2;
+    if (w.kind == kPosition) {
+      if (w.index == 0) return i == 0 ? -1 : -2;
+      if (w.index == i) return C::kNode + C::kPosition;
+      if (w.index == i + 1) return C::kNextNode + C::kPosition;
+      return -2;
+    }
+    const int offset = w.kind == kAttitude ? C::kAttitude : C::kMomenta;
+    if (w.index == i) return C::kNode + offset;
+    if (w.index == next) return C::kNextNode + offset;
+    return -2;
+  };
+  auto make_term = [&](int i, ceres::ResidualBlockId id, Term* term) {
+    std::vector<double*> parameters;
+    problem.GetParameterBlocksForResidualBlock(id, &parameters);
+    term->cost = problem.GetCostFunctionForResidualBlock(id);
+    term->num_residuals = term->cost->num_residuals();
+    if (static_cast<int>(parameters.size()) > kMaxBlocks) return false;
+    term->num_parameters = static_cast<int>(parameters.size());
+    for (int p = 0; p < term->num_parameters; ++p) {
+      const Where w = where.at(parameters[p]);
+      term->parameters[p] = parameters[p];
+      term->column[p] = column_in(i, w);
+      term->size[p] = problem.ParameterBlockSize(parameters[p]);
+      term->quaternion[p] = w.kind == kAttitude;
+      if (term->column[p] == -2) return false;
+    }
+    return true;
+  };
+  for (int i = 0; i < n; ++i) {
+    const ElementEquationIds& e = (*s.element_equations)[i];
+    for (ceres::ResidualBlockId id :
+         {e.momentum, e.position, e.rotation, e.angular}) {
+      Term term;
+      if (id == nullptr || !make_term(i, id, &term)) {
+        *reason = "the element equations do not match the grid";
+        return false;
+      }
+      element_rows[id] = i;
+      groups[i].push_back(term);
+    }
+  }
+  std::vector<ceres::ResidualBlockId> ids;
+  problem.GetResidualBlocks(&ids);
+  for (ceres::ResidualBlockId id : ids) {
+    if (element_rows.count(id) != 0) continue;
+    std::vector<double*> parameters;
+    problem.GetParameterBlocksForResidualBlock(id, &parameters);
+    // The group: the element's, else the node's (a position alone: the
+    // group that has it as node i+1).
+    int group = -1;
+    bool positions_only = true;
+    int node = -1;
+    bool one_node = true;
+    for (double* p : parameters) {
+      const Where w = where.at(p);
+      if (w.kind == kElement) group = w.index;
+      if (w.kind != kPosition) positions_only = false;
+      if (node >= 0 && w.index != node) one_node = false;
+      node = w.index;
+    }
+    if (group < 0) {
+      if (parameters.empty() || !one_node) {
+        *reason = "a constraint spans more than one node and no element";
+        return false;
+      }
+      group = positions_only ? node - 1 : node;
+      if (group < 0 || group >= n) {
+        *reason = "a constraint acts on the held position x_0 alone";
+        return false;
+      }
+    }
+    Term term;
+    if (!make_term(group, id, &term)) {
+      *reason = "a constraint spans more than one element and its two nodes";
+      return false;
+    }
+    groups[group].push_back(term);
+  }
+  // Rows: exactly 25 per group, and element equations of 21.
+  group_begin_.assign(1, 0);
+  for (int i = 0; i < n; ++i) {
+    int row = 0;
+    for (Term& term : groups[i]) {
+      term.row = row;
+      row += term.num_residuals;
+    }
+    if (groups[i].size() < 4 ||
+        groups[i][3].row + groups[i][3].num_residuals != kElementEquationRows) {
+      *reason = "the element equations do not have 21 rows";
+      return false;
+    }
+    if (row != kGroupRows) {
+      *reason = "element " + std::to_string(i) + " gets " +
+                std::to_string(row) +
+                " rows (equations and constraints), not 25";
+      return false;
+    }
+    terms_.insert(terms_.end(), groups[i].begin(), groups[i].end());
+    group_begin_.push_back(static_cast<int>(terms_.size()));
+  }
+  return true;
+}
+
+bool ElementBlockSystem::EvaluateGroup(int i, bool linearize, double* residuals,
+                                       double* scratch) {
+  double* r = residuals + kGroupRows * i;
+  double* g = linearize ? Group(i) : nullptr;
+  if (linearize) {
+    // (a)-(e) write all their columns; the constraints only theirs.
+    std::fill(g + kElementEquationRows * kWidth, g + kGroupRows * kWidth, 0.0);
+    const ElementBlocks blocks = BlocksOfElement(trajectory_, i, true);
+    if (!ElementEquationsJacobian(model_, trajectory_->dt(i), blocks, kWidth,
+                                  g)) {
+      return false;
+    }
+    if (i == 0) {
+      // x_0 is held: group 0's node-i position columns are those of x_n
+      // (z_0), which its element equations do not touch.
+      for (int row = 0; row < kElementEquationRows; ++row) {
+        double* x = g + row * kWidth + C::kNode + C::kPosition;
+        std::fill(x, x + 3, 0.0);
+      }
+    }
+  }
+  double plus[4 * 3];
+  for (int k = group_begin_[i]; k < group_begin_[i + 1]; ++k) {
+    const Term& t = terms_[k];
+    const bool constraint = t.row >= kElementEquationRows;
+    if (!linearize || !constraint) {
+      if (!t.cost->Evaluate(t.parameters.data(), r + t.row, nullptr)) {
+        return false;
+      }
+      continue;
+    }
+    // A constraint's Jacobian, ambient, then into the tangent columns.
+    std::array<double*, kMaxBlocks> jacobians{};
+    double* next = scratch;
+    for (int p = 0; p < t.num_parameters; ++p) {
+      if (t.column[p] < 0) continue;
+      jacobians[p] = next;
+      next += t.num_residuals * t.size[p];
+    }
+    if (!t.cost->Evaluate(t.parameters.data(), r + t.row, jacobians.data())) {
+      return false;
+    }
+    for (int p = 0; p < t.num_parameters; ++p) {
+      if (t.column[p] < 0) continue;
+      const double* a = jacobians[p];
+      if (t.quaternion[p]) {
+        quaternion_manifold_->PlusJacobian(t.parameters[p], plus);
+      }
+      for (int row = 0; row < t.num_residuals; ++row) {
+        double* out = g + (t.row + row) * kWidth + t.column[p];
+        const double* a_row = a + row * t.size[p];
+        if (!t.quaternion[p]) {
+          for (int c = 0; c < t.size[p]; ++c) out[c] = a_row[c];
+          continue;
+        }
+        for (int c = 0; c < 3; ++c) {
+          double sum = 0.0;
+          for (int q = 0; q < 4; ++q) sum += a_row[q] * plus[3 * q + c];
+          out[c] = sum;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+bool ElementBlockSystem::Evaluate(bool linearize, double* residuals) {
+  if (linearize && jacobian_.data() == nullptr) {
+    jacobian_.Allocate(static_cast<size_t>(n_) * kGroupRows * kWidth);
+  }
+  std::vector<char> ok(std::max(1, num_threads_), 1);
+  ParallelChunks(n_, num_threads_, [&](int begin, int end, int thread) {
+    std::vector<double> scratch(kGroupRows * kElementSize * kMaxBlocks);
+    for (int i = begin; i < end; ++i) {
+      if (!EvaluateGroup(i, linearize, residuals, scratch.data())) {
+        ok[thread] = 0;
+        return;
+      }
+    }
+  });
+  return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+}
+
+bool ElementBlockSystem::Solve(double* b, std::string* error) {
+  const int n = n_;
+  if (dz_.empty()) dz_.resize(static_cast<size_t>(n) * kNodeSize);
+  auto reduced = [&](int i, int row) {  // row of group i's reduced system
+    return Group(i) + (kElementSize + row) * kWidth;
+  };
+  // Forward, group by group (each block is read once, while in cache):
+  // the element columns, then the node z_i of the cycle. carried: the
+  // 12 rows left over, [z_i | (unused) | z_0 | rhs].
+  double carried[kNodeSize * kChainWidth];
+  double work[2 * kNodeSize * kChainWidth];
+  for (int i = 0; i < n; ++i) {
+    double* g = Group(i);
+    for (int row = 0; row < kGroupRows; ++row) {
+      g[row * kWidth + kRhs] = b[kGroupRows * i + row];
+    }
+    if (!EliminateColumns<kGroupRows, kWidth, kElementSize>(g)) {
+      *error = "singular Jacobian: the element unknowns of element " +
+               std::to_string(i);
+      return false;
+    }
+    if (i == 0) {
+      std::fill(carried, carried + kNodeSize * kChainWidth, 0.0);
+      for (int row = 0; row < kNodeSize; ++row) {
+        const double* src = reduced(0, row);
+        double* dst = carried + row * kChainWidth;
+        for (int c = 0; c < kNodeSize; ++c) {
+          dst[c] = src[C::kNextNode + c];              // z_1
+          dst[2 * kNodeSize + c] = src[C::kNode + c];  // z_0
+        }
+        dst[kChainRhs] = src[kRhs];
+      }
+      continue;
+    }
+    const bool last = i == n - 1;  // z_{i+1} is z_0
+    std::copy(carried, carried + kNodeSize * kChainWidth, work);
+    for (int row = 0; row < kNodeSize; ++row) {
+      const double* src = reduced(i, row);
+      double* dst = work + (kNodeSize + row) * kChainWidth;
+      std::fill(dst, dst + kChainWidth, 0.0);
+      for (int c = 0; c < kNodeSize; ++c) {
+        dst[c] = src[C::kNode + c];
+        dst[(last ? 2 : 1) * kNodeSize + c] = src[C::kNextNode + c];
+      }
+      dst[kChainRhs] = src[kRhs];
+    }
+    if (!EliminateColumns<2 * kNodeSize, kChainWidth, kNodeSize>(work)) {
+      *error = "singular Jacobian: the cycle at node " + std::to_string(i);
+      return false;
+    }
+    // Keep the pivot rows of z_i in group i's reduced rows.
+    for (int row = 0; row < kNodeSize; ++row) {
+      std::copy(work + row * kChainWidth, work + (row + 1) * kChainWidth,
+                reduced(i, row));
+    }
+    // Carry the rest: z_{i+1} becomes the current node.
+    for (int row = 0; row < kNodeSize; ++row) {
+      const double* src = work + (kNodeSize + row) * kChainWidth;
+      double* dst = carried + row * kChainWidth;
+      std::fill(dst, dst + kChainWidth, 0.0);
+      for (int c = 0; c < kNodeSize; ++c) {
+        dst[c] = src[kNodeSize + c];
+        dst[2 * kNodeSize + c] = src[2 * kNodeSize + c];
+      }
+      dst[kChainRhs] = src[kChainRhs];
+    }
+  }
+  // The last 12 rows: z_0 alone.
+  Eigen::Matrix<double, kNodeSize, kNodeSize> m;
+  Eigen::Matrix<double, kNodeSize, 1> rhs;
+  for (int row = 0; row < kNodeSize; ++row) {
+    for (int c = 0; c < kNodeSize; ++c) {
+      m(row, c) = carried[row * kChainWidth + 2 * kNodeSize + c];
+    }
+    rhs[row] = carried[row * kChainWidth + kChainRhs];
+  }
+  const Eigen::PartialPivLU<Eigen::Matrix<double, kNodeSize, kNodeSize>> lu(m);
+  Eigen::Map<Eigen::Matrix<double, kNodeSize, 1>> z0(dz_.data());
+  z0 = lu.solve(rhs);
+  if (!z0.allFinite()) {
+    *error = "singular Jacobian: the cycle's closing block";
+    return false;
+  }
+  // Backward: node i, then element i (it needs z_i and z_{i+1}); element
+  // 0 last. The element steps overwrite b's consumed right-hand side.
+  auto element_step = [&](int i) {
+    const double* g = Group(i);
+    const double* z = dz_.data() + kNodeSize * i;
+    const double* next = dz_.data() + kNodeSize * ((i + 1) % n);
+    double* e = b + kElementSize * i;
+    for (int row = 0; row < kElementSize; ++row) {
+      const double* u = g + row * kWidth;
+      double s = u[kRhs];
+      for (int c = 0; c < kNodeSize; ++c) {
+        s -= u[C::kNode + c] * z[c] + u[C::kNextNode + c] * next[c];
+      }
+      e[row] = s;
+    }
+    SolveUpper<kElementSize, kWidth>(g, e);
+  };
+  for (int i = n - 1; i >= 1; --i) {
+    const double* next = dz_.data() + kNodeSize * ((i + 1) % n);
+    double* z = dz_.data() + kNodeSize * i;
+    for (int row = 0; row < kNodeSize; ++row) {
+      const double* u = reduced(i, row);
+      double s = u[kChainRhs];
+      for (int c = 0; c < kNodeSize; ++c) {
+        s -= u[kNodeSize + c] * next[c] + u[2 * kNodeSize + c] * z0[c];
+      }
+      z[row] = s;
+    }
+    SolveUpper<kNodeSize, kWidth>(reduced(i, 0), z);
+    element_step(i);
+  }
+  element_step(0);
+  std::copy(dz_.begin(), dz_.end(), b + kElementSize * n);
+  return true;
+}
+
+// The unknowns' values, in the order of dx: elements, then per node
+// (q, pb, x) with node 0's x being x_n.
+void ElementBlockSystem::Save() {
+  saved_.clear();
+  Trajectory& t = *trajectory_;
+  for (int i = 0; i < n_; ++i) {
+    saved_.insert(saved_.end(), t.elements[i].data(),
+                  t.elements[i].data() + kElementSize);
+  }
+  for (int j = 0; j < n_; ++j) {
+    const NodeState& node = t.nodes[j];
+    saved_.insert(saved_.end(), node.q.data(), node.q.data() + 4);
+    saved_.insert(saved_.end(), node.pb.data(), node.pb.data() + 6);
+    const Eigen::Vector3d& x = t.nodes[j == 0 ? n_ : j].x;
+    saved_.insert(saved_.end(), x.data(), x.data() + 3);
+  }
+}
+
+bool ElementBlockSystem::Update(const double* dx, double alpha) {
+  Trajectory& t = *trajectory_;
+  const double* s = saved_.data();
+  for (int i = 0; i < n_; ++i, s += kElementSize, dx += kElementSize) {
+    for (int k = 0; k < kElementSize; ++k) {
+      t.elements[i][k] = s[k] + alpha * dx[k];
+    }
+  }
+  for (int j = 0; j < n_; ++j, s += 13, dx += kNodeSize) {
+    NodeState& node = t.nodes[j];
+    const double d[3] = {alpha * dx[0], alpha * dx[1], alpha * dx[2]};
+    if (!quaternion_manifold_->Plus(s, d, node.q.data())) return false;
+    for (int k = 0; k < 6; ++k) node.pb[k] = s[4 + k] + alpha * dx[3 + k];
+    Eigen::Vector3d& x = t.nodes[j == 0 ? n_ : j].x;
+    for (int k = 0; k < 3; ++k) x[k] = s[10 + k] + alpha * dx[9 + k];
+  }
+  return true;
+}
+
+void ElementBlockSystem::Restore() {
+  Trajectory& t = *trajectory_;
+  const double* s = saved_.data();
+  for (int i = 0; i < n_; ++i, s += kElementSize) {
+    std::copy(s, s + kElementSize, t.elements[i].data());
+  }
+  for (int j = 0; j < n_; ++j, s += 13) {
+    std::copy(s, s + 4, t.nodes[j].q.data());
+    std::copy(s + 4, s + 10, t.nodes[j].pb.data());
+    std::copy(s + 10, s + 13, t.nodes[j == 0 ? n_ : j].x.data());
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<SquareNewtonSystem> MakeElementBlockSystem(
+    const AircraftModel& model, const PeriodicStructure& structure,
+    int num_threads, std::string* reason) {
+  CHECK(structure.trajectory != nullptr && structure.problem != nullptr);
+  auto system = std::make_unique<ElementBlockSystem>(
+      model, structure.trajectory, num_threads);
+  if (!system->Init(structure, reason)) return nullptr;
+  return system;
+}
+
+bool SolveNewtonBlock(const NewtonLuOptions& options,
+                      const AircraftModel& model,
+                      const PeriodicStructure& structure,
+                      ResidualMaxNormMonitor* monitor,
+                      ceres::Solver::Summary* summary, std::string* fallback) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string reason;
+  std::unique_ptr<SquareNewtonSystem> system =
+      MakeElementBlockSystem(model, structure, options.num_threads, &reason);
+  if (fallback != nullptr) *fallback = reason;
+  if (system == nullptr) {
+    return SolveNewtonLu(options, structure.problem, monitor, summary);
+  }
+  SolveSquareNewton(options, system.get(), monitor, start, summary);
+  return true;
+}
+
+}  // namespace ifd
