@@ -22,7 +22,9 @@
 // The newton_lu_* configurations are the square-system Newton of
 // src/newton_lu.h (KLU or UMFPACK), one thread; there "Jacobian" is its own
 // evaluation into the fixed pattern and "linear solve" the numeric LU and
-// the solve.
+// the solve. newton_block* is the same Newton with the element-block
+// elimination of src/newton_block.h (Jacobian: the hand-derived element
+// blocks; linear solve: the elimination and back substitution).
 #include <sys/resource.h>
 
 #include <memory>
@@ -96,6 +98,13 @@ const Config kConfigs[] = {
      SparseLu::kUmfpack},
     {"newton_lu_no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, NonlinearSolver::kNewtonLu,
+     SparseLu::kKlu},
+    // The element-block Newton (src/newton_block.h), one thread.
+    {"newton_block", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonBlock,
+     SparseLu::kKlu},
+    {"newton_block_no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, NonlinearSolver::kNewtonBlock,
      SparseLu::kKlu},
 };
 

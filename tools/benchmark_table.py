@@ -20,6 +20,11 @@ BINARY = os.path.join(ROOT, "build", "bin", "ifd_benchmark")
 
 SCALING = [61, 101, 1001, 10001, 100001]
 COMPARISON_GRIDS = [61, 1001, 10001]
+# The element-block Newton (src/newton_block.h) against the default, and
+# the square Newton's other variants, up to the largest grid.
+FAST_GRIDS = [61, 1001, 10001, 100001]
+FAST = ["newton_block", "newton_block_no_sequencing", "newton_lu_klu"]
+FAST_MAX_N = {"newton_lu_klu": 10001}
 COMPARISONS = [
     "default", "threads1", "threads2", "dogleg", "no_sequencing", "sequencing_above_100",
     "sparse_schur_eigen", "sparse_schur_cxsparse",
@@ -68,6 +73,8 @@ def run_pair(config, n):
             found[name] = {"error": [b.get("error_message", "error")[:60]]}
         elif b.get("aggregate_name") == "median":
             found[name] = b
+        elif b.get("run_type") == "iteration" and name not in found:
+            found[name] = b  # a single repetition has no aggregates
     return (found.get(config, {"error": ["no result"]}),
             found.get("default", {"error": ["no result"]}))
 
@@ -153,6 +160,35 @@ def main():
                     fmt(r["total_s"]), r["total_s"] / b["total_s"],
                     r["iterations"]))
         print("| %s | %s |" % (config, " | ".join(cells)))
+    fast_grids = [n for n in FAST_GRIDS if not (args.quick and n > 10001)]
+    print("\nThe square Newton (one thread): each configuration alone in its "
+          "process (its own peak memory) and interleaved with the default in "
+          "another (the ratio of total times). Medians of 5 runs (3 at n = "
+          "10001, 1 at n = 100001).\n")
+    print("| configuration | n | total [s] | vs default | Newton iterations | "
+          "coarse levels [s] | Jacobian / iter [s] | linear solve / iter [s] | "
+          "us / element / iter | final residual | peak RSS [MB] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for config in FAST:
+        for n in fast_grids:
+            if n > FAST_MAX_N.get(config, 1 << 30):
+                continue
+            r = run_case(config, n)
+            p, b = run_pair(config, n)
+            results["%s/%d" % (config, n)] = r
+            results["pair-%s/%d" % (config, n)] = p
+            results["pair-default-for-%s/%d" % (config, n)] = b
+            if "error" in r:
+                print("| %s | %d | n/a (%s) |" % (config, n, " ".join(r["error"])[:40]))
+                continue
+            ratio = ("%.2fx" % (p["total_s"] / b["total_s"])
+                     if "error" not in p and "error" not in b else "n/a")
+            print("| %s | %d | %s | %s | %s | %s | %s | %s | %.1f | %.2g | %.0f |" % (
+                config, n, fmt(r["total_s"]), ratio,
+                "%d" % r["iterations"] if r["converged"] else "not converged",
+                fmt(r["sequencing_s"]), fmt(r["jacobian_s_per_iter"]),
+                fmt(r["linear_s_per_iter"]), r["us_per_element_iter"],
+                r["final_residual"], r["peak_rss_mb"]))
     print("\nDirect problem (aileron doublet from the level trim, 6 s): "
           "element-by-element march against one assembled problem, "
           "interleaved in one process, medians of 5 runs.\n")
