@@ -11,6 +11,8 @@ add_library(ifd_core
   data_paths.cc
   direct.cc
   io.cc
+  element_jacobian.cc
+  newton_block.cc
   newton_lu.cc
   periodic_scales.cc
   plots.cc

@@ -21,7 +21,11 @@ struct RunOptions {
   std::string linear_solver = "sparse_schur";
   std::string sparse_library = "suite_sparse";
   bool overwrite = false;  // replace an earlier run's --output_dir as a whole
-  int threads = 0;         // 0: automatic (InverseOptions::threads)
+  // The nonlinear solver (InverseOptions::solver): ceres | newton_lu; and
+  // the sparse LU of newton_lu: klu | umfpack.
+  std::string solver = "ceres";
+  std::string sparse_lu = "klu";
+  int threads = 0;              // 0: automatic (InverseOptions::threads)
   int sequencing_above = 1001;  // mesh sequencing above this n; 0: off
   bool validate = true;
   bool plots = true;

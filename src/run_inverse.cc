@@ -9,6 +9,7 @@
 #include "src/baselines/run_baseline.h"
 #include "src/input_limits.h"
 #include "src/inverse.h"
+#include "src/newton_lu.h"
 #include "src/report.h"
 #include "src/run_common.h"
 #include "src/validation.h"
@@ -88,7 +89,9 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
   s.print_iterations = !options.quiet;
   return ParseTrustRegion(options.trust_region, &s.trust_region, error) &&
          ParseLinearSolver(options.linear_solver, &s.linear_solver, error) &&
-         ParseSparseLibrary(options.sparse_library, &s.sparse_library, error);
+         ParseSparseLibrary(options.sparse_library, &s.sparse_library, error) &&
+         ParseNonlinearSolver(options.solver, &s.solver, error) &&
+         ParseSparseLu(options.sparse_lu, &s.sparse_lu, error);
 }
 
 std::string NotConverged(const InverseReport& r, double tolerance) {
