@@ -122,7 +122,7 @@ const std::vector<FlagGroup>& FlagGroups() {
       {"inverse (--problem=inverse, the default)",
        {"maneuver_file", "elements", "period", "trust_region", "linear_solver",
         "sparse_library", "threads", "sequencing_above", "validate", "plots",
-        "method", "compare"}},
+        "method", "compare", "solver", "sparse_lu"}},
       {"trim (--problem=trim)",
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},
