@@ -105,8 +105,9 @@ TEST(HelicopterTrimTest, LevelFlightFromHoverTo120KnotsMatchesBo105Figures) {
     } else {
       EXPECT_NEAR(t.euler[2], 0.0, 1e-10);
     }
-    // docs/helicopter.md's expectations for this model. Attitudes within 1.5 deg of
-    // Helisim (pitch and roll) and of the flight test (pitch), 0..100 kn.
+    // docs/helicopter.md's expectations for this model. Attitudes within 1.5
+    // deg of Helisim (pitch and roll) and of the flight test (pitch), 0..100
+    // kn.
     if (k < 6) {
       EXPECT_NEAR(t.euler[1] / kDegree, kHelisimPitch[k], 1.5);
       EXPECT_NEAR(t.euler[1] / kDegree, kTestPitch[k], 1.5);
@@ -151,8 +152,9 @@ TEST(HelicopterTrimTest, HoverCreepSpeedDoesNotMatter) {
   EXPECT_LT((a.euler - b.euler).lpNorm<Eigen::Infinity>(), 1e-4 * kDegree);
 }
 
-// With the inflow gradient the lateral cyclic rises at 20-60 kn (docs/helicopter.md:
-// it is needed to approach the flight test there); the rest barely moves.
+// With the inflow gradient the lateral cyclic rises at 20-60 kn
+// (docs/helicopter.md: it is needed to approach the flight test there); the
+// rest barely moves.
 TEST(HelicopterTrimTest, InflowGradientRaisesTheLateralCyclic) {
   const std::vector<TrimResult> uniform =
       Sweep(*Bo105Model(InflowModel::kUniform));
@@ -208,8 +210,8 @@ TEST(HelicopterTrimTest, DerivativesMatchHelisim) {
   }
 }
 
-// The A-4D through the same law table: its documented level trim (docs/aircraft.md),
-// untouched by the helicopter law.
+// The A-4D through the same law table: its documented level trim
+// (docs/aircraft.md), untouched by the helicopter law.
 TEST(HelicopterTrimTest, A4DLevelTrimIsUnchanged) {
   std::unique_ptr<AircraftModel> model;
   std::string error;
