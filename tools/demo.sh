@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds (Release) and runs the main job: the
 # paper's two reference maneuvers, inverse-solved, validated by flying the
-# controls, with their files and plots under out/<maneuver>/.
+# controls, with their files and plots under out/<maneuver>/ (an earlier
+# demo's folders are replaced as a whole: --overwrite).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
 cmake --build build --parallel "$(nproc)" --target ifd
 for maneuver in straight_roll helicoidal_roll; do
   echo "== ${maneuver}"
-  build/bin/ifd --maneuver="${maneuver}" --output_dir="out/${maneuver}"
+  build/bin/ifd --maneuver="${maneuver}" --output_dir="out/${maneuver}" --overwrite
 done
