@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
-targets=(aircraft_yaml csv)
+targets=(aircraft_yaml csv maneuver_file)
 cxx="${IFD_FUZZ_CXX:-$(command -v clang++-14 || command -v clang++)}"
 
 tools/setup.sh  # the libraries (and the normal build's configuration)
