@@ -225,28 +225,9 @@ void RecordSolve(const ResidualMaxNormMonitor& monitor,
 
 }  // namespace
 
-bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
-                  const InverseOptions& options, InverseSolution* solution,
-                  std::string* error) {
-  if (!CheckPeriodicGrid(n, maneuver.period(), error)) return false;
-  *solution = InverseSolution();
-  const std::vector<double> t = UniformGrid(maneuver.period(), n);
-  // 1. The tentative solution: the trims.
-  const auto tentative_start = std::chrono::steady_clock::now();
-  if (!BuildTentativeSolution(model, maneuver, t, options.trim,
-                              &solution->tentative, error)) {
-    return false;
-  }
-  solution->tentative_seconds = SecondsSince(tentative_start);
-  // 2. The Newton start: the trims, or a coarser grid's solution.
-  if (options.sequencing_above > 0 && n > options.sequencing_above) {
-    if (!StartFromCoarserGrid(model, maneuver, t, options, solution, error)) {
-      return false;
-    }
-  } else {
-    solution->trajectory = solution->tentative.trajectory;
-  }
-  // 3. The periodic problem and its Newton solve.
+bool SolvePeriodicFrom(const AircraftModel& model, const Maneuver& maneuver,
+                       const InverseOptions& options, InverseSolution* solution,
+                       std::string* error) {
   const auto solve_start = std::chrono::steady_clock::now();
   Trajectory& traj = solution->trajectory;
   std::unique_ptr<PeriodicProblem> periodic =
@@ -298,6 +279,31 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   RecordSolve(monitor, summary, solution);
   solution->solve_seconds = SecondsSince(solve_start);
   return true;
+}
+
+bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
+                  const InverseOptions& options, InverseSolution* solution,
+                  std::string* error) {
+  if (!CheckPeriodicGrid(n, maneuver.period(), error)) return false;
+  *solution = InverseSolution();
+  const std::vector<double> t = UniformGrid(maneuver.period(), n);
+  // 1. The tentative solution: the trims.
+  const auto tentative_start = std::chrono::steady_clock::now();
+  if (!BuildTentativeSolution(model, maneuver, t, options.trim,
+                              &solution->tentative, error)) {
+    return false;
+  }
+  solution->tentative_seconds = SecondsSince(tentative_start);
+  // 2. The Newton start: the trims, or a coarser grid's solution.
+  if (options.sequencing_above > 0 && n > options.sequencing_above) {
+    if (!StartFromCoarserGrid(model, maneuver, t, options, solution, error)) {
+      return false;
+    }
+  } else {
+    solution->trajectory = solution->tentative.trajectory;
+  }
+  // 3. The periodic problem and its Newton solve.
+  return SolvePeriodicFrom(model, maneuver, options, solution, error);
 }
 
 }  // namespace ifd

@@ -139,6 +139,14 @@ Trajectory InterpolatePeriodic(const Trajectory& coarse,
 // false with *error on bad input or a failed trim. A solve that ends
 // without reaching the tolerance returns true with converged = false (the
 // caller decides); *solution holds the last iterate.
+// Step 3 of SolveInverse alone: the periodic problem over
+// solution->trajectory (the start, on the maneuver's grid) solved by the
+// chosen nonlinear solver; fills the rest of *solution. For callers with a
+// start of their own (a sweep's solved neighbour).
+bool SolvePeriodicFrom(const AircraftModel& model, const Maneuver& maneuver,
+                       const InverseOptions& options, InverseSolution* solution,
+                       std::string* error);
+
 bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
                   const InverseOptions& options, InverseSolution* solution,
                   std::string* error);

@@ -131,52 +131,10 @@ bool SolveInverseFrom(const AircraftModel& model, const Maneuver& maneuver,
     }
   }
   CopyValues(*starts[*chosen], &traj);
-  ceres::Solver::Options solver_options;
-  SetNewtonOptions(options.max_iterations, &solver_options);
-  solver_options.trust_region_strategy_type = options.trust_region;
-  solver_options.linear_solver_type = options.linear_solver;
-  solver_options.sparse_linear_algebra_library_type = options.sparse_library;
-  solver_options.num_threads = std::max(1, options.threads);
-  solver_options.linear_solver_ordering = periodic->MakeOrdering();
-  std::string options_error;
-  if (!solver_options.IsValid(&options_error)) {
-    *error = "solver options: " + options_error;
+  periodic.reset();  // SolvePeriodicFrom assembles its own problem
+  if (!SolvePeriodicFrom(model, maneuver, options, solution, error)) {
     return false;
   }
-  ResidualMaxNormMonitor monitor(problem, options.tolerance,
-                                 options.print_iterations);
-  if (options.step_tolerance > 0.0) {
-    monitor.EnableStepTest(PeriodicStepScales(traj, model),
-                           options.step_tolerance);
-  }
-  solver_options.callbacks.push_back(&monitor);
-  ceres::Solver::Summary summary;
-  if (options.solver == NonlinearSolver::kNewtonLu) {
-    NewtonLuOptions lu_options;
-    lu_options.max_iterations = options.max_iterations;
-    lu_options.num_threads = solver_options.num_threads;
-    lu_options.library = options.sparse_lu;
-    if (!SolveNewtonLu(lu_options, &problem, &monitor, &summary)) {
-      *error = summary.message;
-      return false;
-    }
-  } else {
-    ceres::Solve(solver_options, &problem, &summary);
-  }
-  periodic->FinishSolution();
-  solution->history = monitor.history();
-  solution->converged = monitor.converged();
-  solution->iterations = monitor.iterations();
-  solution->final_residual_max_norm = monitor.last_max_norm();
-  solution->jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
-  solution->linear_solver_seconds = summary.linear_solver_time_in_seconds;
-  solution->residual_seconds = summary.residual_evaluation_time_in_seconds;
-  solution->jacobian_evaluations = summary.num_jacobian_evaluations;
-  solution->linear_solves = summary.num_linear_solves;
-  solution->preprocessor_seconds = summary.preprocessor_time_in_seconds;
-  solution->num_residuals = summary.num_residuals_reduced;
-  solution->num_parameters = summary.num_effective_parameters_reduced;
-  solution->ceres_message = summary.message;
   solution->tentative_seconds = tentative.trim_seconds + tentative.fill_seconds;
   solution->solve_seconds = SecondsFrom(solve_start);
   return true;
