@@ -30,6 +30,9 @@ if (($#)); then
   done
 else
   cmake --build build-sanitize --parallel "$jobs"
-  ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs"
+  # The install test (label "install") builds examples/ against the
+  # installed libraries with the plain compiler flags, which cannot link the
+  # instrumented libraries; it is a packaging test and runs in tools/test.sh.
+  ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs" -LE install
 fi
 echo "sanitize: no sanitizer report, all tests passed"
