@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ with clang (ASan + UBSan) in their
 # own build folder, build-fuzz/, and runs each for a bounded time.
-#   tools/fuzz.sh [SECONDS]     (default 60 per target)
+#   tools/fuzz.sh [SECONDS [TARGET...]]   (default 60 s per target; targets
+#                                          aircraft_yaml csv, the CI set)
+# fuzz/maneuver_file_fuzzer.cc (the maneuver-file loader) is in the tree but
+# not yet in the CI set: it has not had its first long run yet
+# (tools/fuzz.sh 600 maneuver_file).
 # Each target starts from its seed corpus fuzz/corpus/<target>/ (read only;
 # new inputs go to build-fuzz/corpus/<target>/) with its dictionary. Prints
 # the executions and the result per target; exits non-zero if any target
@@ -9,7 +13,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
-targets=(aircraft_yaml csv maneuver_file)
+targets=(aircraft_yaml csv)
+if (($# > 1)); then targets=("${@:2}"); fi
 cxx="${IFD_FUZZ_CXX:-$(command -v clang++-14 || command -v clang++)}"
 
 tools/setup.sh  # the libraries (and the normal build's configuration)
