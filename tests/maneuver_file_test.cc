@@ -24,17 +24,7 @@
 namespace ifd {
 namespace {
 
-const AircraftModel& A4D() {
-  static const std::unique_ptr<AircraftModel> model = [] {
-    std::unique_ptr<AircraftModel> m;
-    std::string error;
-    CHECK(LoadAircraftModel(
-        std::string(IFD_SOURCE_DIR) + "/data/aircraft/a4d.yaml", &m, &error))
-        << error;
-    return m;
-  }();
-  return *model;
-}
+const AircraftModel& A4D() { return test::A4DModelFromFile(); }
 
 std::string Shipped(const std::string& name) {
   return std::string(IFD_SOURCE_DIR) + "/data/maneuvers/" + name + ".yaml";

@@ -3,8 +3,13 @@
 #ifndef IFD_TESTS_TESTING_A4D_H_
 #define IFD_TESTS_TESTING_A4D_H_
 
+#include <memory>
+#include <string>
+
 #include "Eigen/Core"
+#include "glog/logging.h"
 #include "src/aircraft.h"
+#include "src/force_laws.h"
 #include "src/rigid_body.h"
 
 namespace ifd {
@@ -64,6 +69,19 @@ inline RigidBody A4DBody() {
 inline Scales A4DScales() {
   const AircraftData a = A4DAircraftData();
   return Scales::For(A4DBody(), a.airspeed, a.chord);
+}
+
+// The A-4D as loaded from data/aircraft/a4d.yaml of the source tree, once.
+inline const AircraftModel& A4DModelFromFile() {
+  static const std::unique_ptr<AircraftModel> model = [] {
+    std::unique_ptr<AircraftModel> m;
+    std::string error;
+    CHECK(LoadAircraftModel(
+        std::string(IFD_SOURCE_DIR) + "/data/aircraft/a4d.yaml", &m, &error))
+        << error;
+    return m;
+  }();
+  return *model;
 }
 
 }  // namespace test
