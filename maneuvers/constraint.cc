@@ -6,8 +6,19 @@ namespace ifd {
 
 ConstraintBuilder::ConstraintBuilder(Trajectory* trajectory,
                                      const Scales& scales,
-                                     ceres::Problem* problem)
-    : trajectory_(trajectory), scales_(scales), problem_(problem) {}
+                                     ceres::Problem* problem, double law_period)
+    : trajectory_(trajectory),
+      t_(trajectory->t),
+      scales_(scales),
+      problem_(problem) {
+  CHECK(!t_.empty());
+  const double span = t_.back() - t_.front();
+  if (law_period > 0 && span > 0) {
+    const double t0 = t_.front();
+    for (double& t : t_) t = t0 + (t - t0) * (law_period / span);
+    t_.back() = t0 + law_period;
+  }
+}
 
 double* ConstraintBuilder::element(int i) {
   CHECK(i >= 0 && i < num_elements()) << i;

@@ -27,10 +27,14 @@ namespace ifd {
 // translation gauge).
 class ConstraintBuilder {
  public:
+  // `law_period` > 0: the times t() at which the constraints evaluate their
+  // laws are the grid's scaled to span [t_0, t_0 + law_period] (the phase
+  // of an unknown period, see Maneuver::period_unknown); 0: the grid's.
   ConstraintBuilder(Trajectory* trajectory, const Scales& scales,
-                    ceres::Problem* problem);
+                    ceres::Problem* problem, double law_period = 0);
 
-  const std::vector<double>& t() const { return trajectory_->t; }
+  // The times of the nodes for the constraints' laws (see above).
+  const std::vector<double>& t() const { return t_; }
   int num_elements() const { return trajectory_->num_elements(); }
   const Scales& scales() const { return scales_; }
 
@@ -52,6 +56,7 @@ class ConstraintBuilder {
 
  private:
   Trajectory* trajectory_;
+  std::vector<double> t_;
   Scales scales_;
   ceres::Problem* problem_;
   int equations_ = 0;

@@ -27,7 +27,15 @@ class Maneuver {
            std::unique_ptr<ReferenceMotion> reference);
 
   const std::string& name() const { return name_; }
-  double period() const { return period_; }  // T [s]
+  double period() const { return period_; }  // T [s] (or its first guess)
+
+  // An unknown period (docs/method.md section 4.3): period() is the first
+  // guess, the period is an unknown of the periodic problem, and the
+  // constraints need one more equation (a phase condition) to fix it. Their
+  // laws of t are then laws of the phase: evaluated at s T_0 for the node
+  // (or element) at the fraction s of the period, whatever T is found.
+  bool period_unknown() const { return period_unknown_; }
+  void SetPeriodUnknown(bool unknown) { period_unknown_ = unknown; }
   const ReferenceMotion& reference() const { return *reference_; }
 
   // The constraints, in the order they are added to the problem.
@@ -44,6 +52,7 @@ class Maneuver {
  private:
   std::string name_;
   double period_;
+  bool period_unknown_ = false;
   std::unique_ptr<ReferenceMotion> reference_;
   std::vector<std::unique_ptr<Constraint>> constraints_;
 };

@@ -26,8 +26,9 @@ namespace ifd {
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "name",      "description", "period_s", "elements",
-    "speed_m_s", "offset_m",    "motion",   "constraints"};
+    "name",     "description", "period_s",    "period_guess_s",
+    "elements", "speed_m_s",   "offset_m",    "motion",
+    "constraints"};
 const std::vector<std::string> kMotionKeys = {
     "position", "roll_deg", "heading_deg", "angular_velocity"};
 // Periodicity is checked to this relative tolerance (the expressions'
@@ -405,18 +406,31 @@ class Builder {
   std::string directory_;
 };
 
-// The equations a constraint adds per element and node (counted on a
-// grid of 3 elements through the real ConstraintBuilder).
-int EquationsPerElement(const Constraint& constraint, const Scales& scales) {
-  constexpr int kN = 3;
-  Trajectory traj;
-  traj.t = UniformGrid(1.0, kN);
-  traj.nodes.resize(kN + 1);
-  traj.elements.assign(kN, ElementVector::Zero());
-  ceres::Problem problem;
-  ConstraintBuilder builder(&traj, scales, &problem);
-  constraint.AddTo(&builder);
-  return builder.equations() / kN;
+// The equations a constraint adds: `per_element` per element and node and
+// `global` once (a phase condition), counted on grids of 3 and 5 elements
+// through the real ConstraintBuilder.
+struct EquationCount {
+  int per_element = 0;
+  int global = 0;
+};
+EquationCount CountEquations(const Constraint& constraint,
+                             const Scales& scales) {
+  int equations[2];
+  for (int k = 0; k < 2; ++k) {
+    const int n = 3 + 2 * k;
+    Trajectory traj;
+    traj.t = UniformGrid(1.0, n);
+    traj.nodes.resize(n + 1);
+    traj.elements.assign(n, ElementVector::Zero());
+    ceres::Problem problem;
+    ConstraintBuilder builder(&traj, scales, &problem);
+    constraint.AddTo(&builder);
+    equations[k] = builder.equations();
+  }
+  EquationCount count;
+  count.per_element = (equations[1] - equations[0]) / 2;
+  count.global = equations[0] - 3 * count.per_element;
+  return count;
 }
 
 }  // namespace
@@ -445,8 +459,28 @@ std::unique_ptr<ManeuverFile> ManeuverFile::Parse(const std::string& text,
     if (top.count("description")) {
       r.ReadString(top, mark, "", "description", &file->description_);
     }
-    r.ReadBounded(top, mark, "", "period_s", limits::kMinPeriod, false,
-                  &file->period_, limits::kMaxPeriod);
+    // The period: seconds, or "unknown" with a first guess.
+    YAML::Node period;
+    YAML::Mark period_mark;
+    if (r.Find(top, mark, "", "period_s", &period, &period_mark) &&
+        period.IsScalar() && period.Scalar() == "unknown") {
+      file->period_unknown_ = true;
+      if (!top.count("period_guess_s")) {
+        r.Fail(period_mark, "period_s",
+               "an unknown period needs a first guess, period_guess_s");
+      } else {
+        r.ReadBounded(top, mark, "", "period_guess_s", limits::kMinPeriod,
+                      false, &file->period_, limits::kMaxPeriod);
+      }
+    } else {
+      r.ReadBounded(top, mark, "", "period_s", limits::kMinPeriod, false,
+                    &file->period_, limits::kMaxPeriod);
+      if (top.count("period_guess_s")) {
+        r.Fail(top.at("period_guess_s").key_mark, "period_guess_s",
+               "a first guess is for an unknown period (period_s: unknown); "
+               "the period here is given");
+      }
+    }
     double elements = 0;
     YAML::Mark elements_mark;
     if (r.ReadNumber(top, mark, "", "elements", &elements, &elements_mark)) {
@@ -634,28 +668,41 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
       }
     }
   }
-  // The count: kNumControls equations per element and node.
+  // The count: kNumControls equations per element and node, and one global
+  // equation (a phase condition) where the period is unknown.
   if (r.ok() && !constraints.empty()) {
-    int total = 0;
+    EquationCount total;
     std::string counts;
     bool piloting = false;
     for (size_t k = 0; k < constraints.size(); ++k) {
-      const int count = EquationsPerElement(*constraints[k], aircraft.scales());
-      total += count;
-      counts += (k ? " + " : "") + names[k] + " " + std::to_string(count);
+      const EquationCount count =
+          CountEquations(*constraints[k], aircraft.scales());
+      total.per_element += count.per_element;
+      total.global += count.global;
+      counts += (k ? " + " : "") + names[k] + " " +
+                (count.global ? std::to_string(count.global) + " (once)"
+                              : std::to_string(count.per_element));
       std::unique_ptr<ceres::CostFunction> pilot(
           constraints[k]->CreatePilotingResidual(0.0, aircraft.scales()));
       piloting |= pilot != nullptr;
     }
-    if (total != kNumControls) {
+    const int global_needed = period_unknown_ ? 1 : 0;
+    if (total.per_element != kNumControls || total.global != global_needed) {
       std::vector<std::string> controls;
       for (const ControlInfo& c : aircraft.controls())
         controls.push_back(c.name);
       r.Fail(list_mark, "constraints",
-             "the constraints give " + counts + " = " + std::to_string(total) +
-                 " equations per element and node; a periodic problem needs " +
-                 std::to_string(kNumControls) + ", one per control (" +
-                 Join(controls) + ")");
+             "the constraints give " + counts + ": " +
+                 std::to_string(total.per_element) +
+                 " equations per element and node and " +
+                 std::to_string(total.global) +
+                 " once; a periodic problem needs " +
+                 std::to_string(kNumControls) + " per element and node, one "
+                 "per control (" + Join(controls) + "), and " +
+                 (period_unknown_
+                      ? std::string("1 once: a phase condition that fixes the "
+                                    "unknown period")
+                      : std::string("none once (the period is given)")));
     } else if (!piloting) {
       r.Fail(list_mark, "constraints",
              "no constraint gives the trims a piloting condition on the "
@@ -732,6 +779,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
       name_, T,
       std::make_unique<FileMotion>(laws, path_prescribed,
                                    aircraft.body().gravity));
+  maneuver->SetPeriodUnknown(period_unknown_);
   for (std::unique_ptr<Constraint>& c : constraints) {
     maneuver->AddConstraint(std::move(c));
   }

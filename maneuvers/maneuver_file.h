@@ -39,10 +39,13 @@ class ManeuverFile {
 
   const std::string& name() const { return name_; }
   const std::string& description() const { return description_; }
-  double period() const { return period_; }   // the file's T [s]
+  // The file's T [s], or its first guess where the period is unknown.
+  double period() const { return period_; }
+  bool period_unknown() const { return period_unknown_; }
   int elements() const { return elements_; }  // the file's n
 
-  // The maneuver for `aircraft` with period T (0: the file's); nullptr
+  // The maneuver for `aircraft` with period T (0: the file's; with an
+  // unknown period, the first guess); nullptr
   // with *error (all the problems found) if the file does not pose a
   // periodic problem.
   std::unique_ptr<Maneuver> Make(const AircraftModel& aircraft, double period,
@@ -54,6 +57,7 @@ class ManeuverFile {
   YAML::Node document_;
   std::string name_, description_;
   double period_ = 0;
+  bool period_unknown_ = false;
   int elements_ = 0;
 };
 

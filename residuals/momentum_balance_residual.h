@@ -32,9 +32,10 @@ namespace ifd {
 // Mid-element attitude alpha_mid = R(omega dt/2) alpha_i, where the force
 // law is evaluated (also used by the element reports, io.cc).
 template <typename T>
-Matrix3<T> MidElementAttitude(const T* omega, double dt, const T* q_i) {
-  const T half_rotation[3] = {omega[0] * T(0.5 * dt), omega[1] * T(0.5 * dt),
-                              omega[2] * T(0.5 * dt)};
+Matrix3<T> MidElementAttitude(const T* omega, const T& dt, const T* q_i) {
+  const T half_dt = T(0.5) * dt;
+  const T half_rotation[3] = {omega[0] * half_dt, omega[1] * half_dt,
+                              omega[2] * half_dt};
   T q_half[4], q_mid[4];
   ExpQuaternion(half_rotation, q_half);
   ComposeQuaternions(q_half, q_i, q_mid);
@@ -44,7 +45,7 @@ Matrix3<T> MidElementAttitude(const T* omega, double dt, const T* q_i) {
 // The element's generalized force (f_i, m_i), inertial components, shared by
 // the residual and by the double-precision reports.
 template <typename Law, typename T>
-bool ElementGeneralizedForce(const Law& law, const RigidBody& body, double dt,
+bool ElementGeneralizedForce(const Law& law, const RigidBody& body, const T& dt,
                              const T* element, const T* q_i, const T* pb_i,
                              const T* pb_next, Vector3<T>* f, Vector3<T>* m) {
   using L = ElementLayout;
@@ -54,7 +55,7 @@ bool ElementGeneralizedForce(const Law& law, const RigidBody& body, double dt,
   const Eigen::Map<const Vector3<T>> lb_i(pb_i + MomentumLayout::kLinear);
   const Eigen::Map<const Vector3<T>> lb_next(pb_next + MomentumLayout::kLinear);
   const Vector3<T> v_dot_i =
-      (lb_next - lb_i) / T(body.mass * dt) - omega.cross(v);
+      (lb_next - lb_i) / (T(body.mass) * dt) - omega.cross(v);
   const Vector3<T> v_b = alpha_mid.transpose() * v;
   const Vector3<T> omega_b = alpha_mid.transpose() * omega;
   const Vector3<T> vdot_b = alpha_mid.transpose() * v_dot_i;
@@ -79,9 +80,17 @@ class MomentumBalanceResidual {
   template <typename T>
   bool operator()(const T* element, const T* q_i, const T* pb_i,
                   const T* pb_next, T* residual) const {
+    return Evaluate(T(dt_), element, q_i, pb_i, pb_next, residual);
+  }
+
+  // The residual at an element length dt of the caller's (the unknown-period
+  // form below).
+  template <typename T>
+  bool Evaluate(const T& dt, const T* element, const T* q_i, const T* pb_i,
+                const T* pb_next, T* residual) const {
     using L = ElementLayout;
     Vector3<T> f, m;
-    if (!ElementGeneralizedForce(law_, body_, dt_, element, q_i, pb_i, pb_next,
+    if (!ElementGeneralizedForce(law_, body_, dt, element, q_i, pb_i, pb_next,
                                  &f, &m)) {
       return false;
     }
@@ -92,8 +101,9 @@ class MomentumBalanceResidual {
     const Eigen::Map<const Vector3<T>> lb_n(pb_next + MomentumLayout::kLinear);
     const Eigen::Map<const Vector3<T>> hb_n(pb_next + MomentumLayout::kAngular);
     const Vector3<T> l = T(body_.mass) * v;
-    const Vector3<T> half_f = T(0.5 * dt_) * f;
-    const Vector3<T> half_m = T(0.5 * dt_) * m;
+    const T half_dt = T(0.5) * dt;
+    const Vector3<T> half_f = half_dt * f;
+    const Vector3<T> half_m = half_dt * m;
     const T inv_l = T(1.0 / scales_.linear_momentum);
     const T inv_h = T(1.0 / scales_.angular_momentum);
     Eigen::Map<Eigen::Matrix<T, 12, 1>> r(residual);
@@ -119,6 +129,41 @@ class MomentumBalanceResidual {
   const RigidBody body_;
   const double dt_;
   const Scales scales_;
+};
+
+// (a), (b) with the period T an unknown (docs/method.md section 4.3): the
+// element length is dt = s T with the element's fixed fraction s of the
+// period, and T is a parameter block of its own.
+//
+// Parameter blocks: element, q_i, pb_i, pb_next as above; period (1) T [s].
+// Residuals (12) as above.
+template <typename Law>
+class MomentumBalancePeriodResidual {
+ public:
+  MomentumBalancePeriodResidual(const Law& law, const RigidBody& body,
+                                double fraction, const Scales& scales)
+      : balance_(law, body, fraction, scales), fraction_(fraction) {}
+
+  template <typename T>
+  bool operator()(const T* element, const T* q_i, const T* pb_i,
+                  const T* pb_next, const T* period, T* residual) const {
+    return balance_.Evaluate(period[0] * T(fraction_), element, q_i, pb_i,
+                             pb_next, residual);
+  }
+
+  static ceres::CostFunction* Create(const Law& law, const RigidBody& body,
+                                     double fraction, const Scales& scales) {
+    CHECK(fraction > 0.0 && fraction <= 1.0) << fraction;
+    CHECK_GT(body.mass, 0.0);
+    return new ceres::AutoDiffCostFunction<
+        MomentumBalancePeriodResidual, 12, ElementLayout::kSize, 4,
+        MomentumLayout::kSize, MomentumLayout::kSize, 1>(
+        new MomentumBalancePeriodResidual(law, body, fraction, scales));
+  }
+
+ private:
+  const MomentumBalanceResidual<Law> balance_;
+  const double fraction_;
 };
 
 }  // namespace ifd

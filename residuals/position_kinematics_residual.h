@@ -25,9 +25,17 @@ class PositionKinematicsResidual {
   template <typename T>
   bool operator()(const T* element, const T* x_i, const T* x_next,
                   T* residual) const {
+    return Evaluate(T(dt_), element, x_i, x_next, residual);
+  }
+
+  // The residual at an element length dt of the caller's (the unknown-period
+  // form below); the scale stays that of the constructor's dt.
+  template <typename T>
+  bool Evaluate(const T& dt, const T* element, const T* x_i, const T* x_next,
+                T* residual) const {
     const T* v = element + ElementLayout::kVelocity;
     for (int k = 0; k < 3; ++k) {
-      residual[k] = (x_next[k] - x_i[k] - T(dt_) * v[k]) * T(inv_scale_);
+      residual[k] = (x_next[k] - x_i[k] - dt * v[k]) * T(inv_scale_);
     }
     return true;
   }
@@ -43,6 +51,40 @@ class PositionKinematicsResidual {
  private:
   const double dt_;
   const double inv_scale_;
+};
+
+// (c) with the period T an unknown (docs/method.md section 4.3): dt = s T
+// with the element's fixed fraction s of the period, divided by V_ref dt_0
+// (dt_0 = s T_0 at the start: a fixed scale).
+//
+// Parameter blocks: element, x_i, x_next as above; period (1) T [s].
+// Residuals (3).
+class PositionKinematicsPeriodResidual {
+ public:
+  PositionKinematicsPeriodResidual(double fraction, double dt0,
+                                   const Scales& scales)
+      : kinematics_(dt0, scales), fraction_(fraction) {}
+
+  template <typename T>
+  bool operator()(const T* element, const T* x_i, const T* x_next,
+                  const T* period, T* residual) const {
+    return kinematics_.Evaluate(period[0] * T(fraction_), element, x_i, x_next,
+                                residual);
+  }
+
+  static ceres::CostFunction* Create(double fraction, double dt0,
+                                     const Scales& scales) {
+    CHECK(fraction > 0.0 && fraction <= 1.0) << fraction;
+    CHECK_GT(dt0, 0.0);
+    CHECK_GT(scales.speed, 0.0);
+    return new ceres::AutoDiffCostFunction<PositionKinematicsPeriodResidual, 3,
+                                           ElementLayout::kSize, 3, 3, 1>(
+        new PositionKinematicsPeriodResidual(fraction, dt0, scales));
+  }
+
+ private:
+  const PositionKinematicsResidual kinematics_;
+  const double fraction_;
 };
 
 }  // namespace ifd

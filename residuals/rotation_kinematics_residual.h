@@ -30,9 +30,16 @@ class RotationKinematicsResidual {
   template <typename T>
   bool operator()(const T* element, const T* q_i, const T* q_next,
                   T* residual) const {
+    return Evaluate(T(dt_), element, q_i, q_next, residual);
+  }
+
+  // The residual at an element length dt of the caller's (the unknown-period
+  // form below).
+  template <typename T>
+  bool Evaluate(const T& dt, const T* element, const T* q_i, const T* q_next,
+                T* residual) const {
     const T* omega = element + ElementLayout::kOmega;
-    const T rotation[3] = {omega[0] * T(dt_), omega[1] * T(dt_),
-                           omega[2] * T(dt_)};
+    const T rotation[3] = {omega[0] * dt, omega[1] * dt, omega[2] * dt};
     T q_step[4], q_pred[4];
     ExpQuaternion(rotation, q_step);
     ComposeQuaternions(q_step, q_i, q_pred);
@@ -52,6 +59,36 @@ class RotationKinematicsResidual {
  private:
   const double dt_;
   const double inv_scale_;
+};
+
+// (d) with the period T an unknown (docs/method.md section 4.3): dt = s T
+// with the element's fixed fraction s of the period.
+//
+// Parameter blocks: element, q_i, q_next as above; period (1) T [s].
+// Residuals (3) [rad].
+class RotationKinematicsPeriodResidual {
+ public:
+  RotationKinematicsPeriodResidual(double fraction, const Scales& scales)
+      : kinematics_(fraction, scales), fraction_(fraction) {}
+
+  template <typename T>
+  bool operator()(const T* element, const T* q_i, const T* q_next,
+                  const T* period, T* residual) const {
+    return kinematics_.Evaluate(period[0] * T(fraction_), element, q_i, q_next,
+                                residual);
+  }
+
+  static ceres::CostFunction* Create(double fraction, const Scales& scales) {
+    CHECK(fraction > 0.0 && fraction <= 1.0) << fraction;
+    CHECK_GT(scales.angle, 0.0);
+    return new ceres::AutoDiffCostFunction<RotationKinematicsPeriodResidual, 3,
+                                           ElementLayout::kSize, 4, 4, 1>(
+        new RotationKinematicsPeriodResidual(fraction, scales));
+  }
+
+ private:
+  const RotationKinematicsResidual kinematics_;
+  const double fraction_;
 };
 
 }  // namespace ifd

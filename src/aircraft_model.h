@@ -69,6 +69,10 @@ class AircraftModel {
 
   // Element equations (a), (b) with this model's law (see the residual).
   virtual ceres::CostFunction* CreateMomentumBalance(double dt) const = 0;
+  // The same with the period an unknown parameter block: dt = fraction T
+  // (residuals/momentum_balance_residual.h, MomentumBalancePeriodResidual).
+  virtual ceres::CostFunction* CreateMomentumBalanceWithPeriod(
+      double fraction) const = 0;
 
   // Steady-maneuver equilibrium at prescribed inertial v and omega.
   virtual ceres::CostFunction* CreateTrimEquilibrium(

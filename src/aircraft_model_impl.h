@@ -62,6 +62,12 @@ class AircraftModelWithLaw final : public AircraftModel {
     return MomentumBalanceResidual<Law>::Create(law_, body(), dt, scales());
   }
 
+  ceres::CostFunction* CreateMomentumBalanceWithPeriod(
+      double fraction) const override {
+    return MomentumBalancePeriodResidual<Law>::Create(law_, body(), fraction,
+                                                      scales());
+  }
+
   ceres::CostFunction* CreateTrimEquilibrium(
       const Eigen::Vector3d& v_i,
       const Eigen::Vector3d& omega_i) const override {

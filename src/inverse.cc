@@ -14,6 +14,7 @@
 #include "ceres/solver.h"
 #include "maneuvers/constraint.h"
 #include "src/newton_block.h"
+#include "src/notation.h"
 #include "src/periodic_scales.h"
 #include "src/rotation.h"
 #include "src/time_element.h"
@@ -63,23 +64,44 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
   AddTrajectoryBlocks(trajectory, /*periodic=*/true, nullptr, &problem);
   // Translation gauge: x_1 is held (at the prescribed x(t_1), or the origin).
   problem.SetParameterBlockConstant(trajectory->nodes[0].x.data());
-  periodic->element_equations_ =
-      AddAllElementEquations(model, trajectory, /*periodic=*/true, &problem);
+  // An unknown period: one more parameter block, started at the grid's span
+  // and kept positive (a bound far from any solution: it only stops a wild
+  // first step from flipping time).
+  periodic->period_unknown_ = maneuver.period_unknown();
+  periodic->period_ = trajectory->t.back() - trajectory->t.front();
+  CHECK_GT(periodic->period_, 0.0);
+  double* period = periodic->period_block();
+  if (period != nullptr) {
+    problem.AddParameterBlock(period, 1);
+    problem.SetParameterLowerBound(period, 0, 1e-3 * periodic->period_);
+  }
+  periodic->element_equations_ = AddAllElementEquations(
+      model, trajectory, /*periodic=*/true, &problem, period);
 
-  ConstraintBuilder builder(trajectory, model.scales(), &problem);
+  // With an unknown period the constraints' laws are laws of the phase, on
+  // the maneuver's first-guess period.
+  ConstraintBuilder builder(trajectory, model.scales(), &problem,
+                            period != nullptr ? maneuver.period() : 0.0);
   std::string names;
   for (const std::unique_ptr<Constraint>& constraint : maneuver.constraints()) {
     constraint->AddTo(&builder);
     names += (names.empty() ? "" : ", ") + constraint->name();
   }
-  if (builder.equations() != kNumControls * n) {
+  const int needed = kNumControls * n + (period != nullptr ? 1 : 0);
+  if (builder.equations() != needed) {
     std::ostringstream message;
     message << "maneuver " << maneuver.name() << " adds " << builder.equations()
             << " constraint equations for " << n << " elements ("
             << (names.empty() ? "no constraints" : names)
             << "); a periodic problem needs exactly " << kNumControls
-            << " per element and node (one per control), i.e. "
-            << kNumControls * n;
+            << " per element and node (one per control)";
+    if (period != nullptr) {
+      message << " and one more for the unknown period (a phase condition), "
+                 "i.e. "
+              << kNumControls << " x " << n << " + 1 = " << needed;
+    } else {
+      message << ", i.e. " << needed;
+    }
     *error = message.str();
     return nullptr;
   }
@@ -94,6 +116,13 @@ std::shared_ptr<ceres::ParameterBlockOrdering> PeriodicProblem::MakeOrdering()
 void PeriodicProblem::FinishSolution() {
   Trajectory& traj = *trajectory_;
   const int n = traj.num_elements();
+  if (period_unknown_) {
+    // The grid of the period found: t_j = t_0 + s_j T.
+    const double t0 = traj.t.front();
+    const double span = traj.t.back() - t0;
+    for (double& t : traj.t) t = t0 + (t - t0) * (period_ / span);
+    traj.t.back() = t0 + period_;
+  }
   traj.nodes[n].q = traj.nodes[0].q;
   traj.nodes[n].pb = traj.nodes[0].pb;
   MakeQuaternionsContinuous(&traj);
@@ -176,8 +205,17 @@ bool StartFromCoarserGrid(const AircraftModel& model, const Maneuver& maneuver,
   }
   solution->sequence = coarse.sequence;
   solution->sequence.push_back(nc);
+  // An unknown period: the fine grid on the coarse grid's period.
+  std::vector<double> fine_t = t;
+  if (maneuver.period_unknown()) {
+    const double scale = (coarse.trajectory.t.back() - coarse.trajectory.t[0]) /
+                         (t.back() - t.front());
+    for (double& tj : fine_t) tj = t.front() + (tj - t.front()) * scale;
+    fine_t.back() =
+        t.front() + (coarse.trajectory.t.back() - coarse.trajectory.t[0]);
+  }
   solution->trajectory =
-      InterpolatePeriodic(coarse.trajectory, t, model.body().inertia);
+      InterpolatePeriodic(coarse.trajectory, fine_t, model.body().inertia);
   solution->sequencing_seconds = SecondsSince(start);
   return true;
 }
@@ -241,11 +279,27 @@ bool SolvePeriodicFrom(const AircraftModel& model, const Maneuver& maneuver,
   ResidualMaxNormMonitor monitor(problem, options.tolerance,
                                  options.print_iterations);
   if (options.step_tolerance > 0.0) {
-    monitor.EnableStepTest(PeriodicStepScales(traj, model),
-                           options.step_tolerance);
+    std::vector<BlockScales> scales = PeriodicStepScales(traj, model);
+    if (periodic->period_block() != nullptr) {
+      // T / (2 pi): a scaled step of 1e-8 moves the phase at the end of the
+      // period by 1e-8 rad.
+      scales.push_back(
+          {periodic->period_block(), {periodic->period() / (2 * kPi)}});
+    }
+    monitor.EnableStepTest(scales, options.step_tolerance);
   }
   solver_options.callbacks.push_back(&monitor);
   ceres::Solver::Summary summary;
+  if (options.solver != NonlinearSolver::kCeres &&
+      periodic->period_block() != nullptr) {
+    *error = std::string("--solver=") +
+             (options.solver == NonlinearSolver::kNewtonBlock ? "newton_block"
+                                                              : "newton_lu") +
+             ": maneuver " + maneuver.name() +
+             " has an unknown period, which only the Ceres solver "
+             "(--solver=ceres) takes";
+    return false;
+  }
   if (options.solver != NonlinearSolver::kCeres) {
     NewtonLuOptions lu_options;
     lu_options.max_iterations = options.max_iterations;

@@ -88,7 +88,9 @@ class PeriodicProblem {
   // The blocks and equations (a)-(e) of src/time_element.h with the cycle
   // closed, x_1 held, and the maneuver's constraints added through a
   // ConstraintBuilder. Returns nullptr with *error if the constraints do not
-  // add exactly kNumControls equations per element and node.
+  // add exactly kNumControls equations per element and node (and one more,
+  // the phase condition, when the maneuver's period is unknown: then the
+  // period is a parameter block of its own, docs/method.md section 4.3).
   static std::unique_ptr<PeriodicProblem> Create(const AircraftModel& model,
                                                  const Maneuver& maneuver,
                                                  Trajectory* trajectory,
@@ -102,12 +104,22 @@ class PeriodicProblem {
   }
   // MakeSchurOrdering: group 0 all element blocks, group 1 the rest.
   std::shared_ptr<ceres::ParameterBlockOrdering> MakeOrdering() const;
-  // After a solve: node n copies node 0, quaternions made continuous.
+  // After a solve: node n copies node 0, quaternions made continuous, and
+  // with an unknown period the grid scaled to the period found.
   void FinishSolution();
+
+  // The period's parameter block (1 value, T [s], started at the span of
+  // the trajectory's grid) when the maneuver's period is unknown; nullptr
+  // when it is known.
+  double* period_block() { return period_unknown_ ? &period_ : nullptr; }
+  // The period: the unknown's current value, or the grid's span.
+  double period() const { return period_; }
 
  private:
   explicit PeriodicProblem(Trajectory* trajectory);
   Trajectory* trajectory_;
+  bool period_unknown_ = false;
+  double period_ = 0;
   ceres::Problem problem_;
   std::vector<ElementEquationIds> element_equations_;
 };

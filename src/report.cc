@@ -10,6 +10,12 @@
 namespace ifd {
 namespace {
 
+// The period of the solution (found, where it was unknown).
+double SolvedPeriod(const InverseSolution& s) {
+  const std::vector<double>& t = s.trajectory.t;
+  return t.empty() ? 0.0 : t.back() - t.front();
+}
+
 // For display: values below the printed resolution as 0 (no "-0.0000").
 double Shown(double value) { return std::abs(value) < 5e-5 ? 0.0 : value; }
 
@@ -91,6 +97,14 @@ void WarnControlExtremes(const InverseReport& r) {
 
 void PrintInverseStart(const InverseReport& r) {
   if (r.options->quiet) return;
+  if (r.maneuver->period_unknown()) {
+    std::printf(
+        "ifd: %s, %s, T unknown (first guess %g s), n = %d elements, "
+        "tolerance %.1e\n",
+        r.maneuver->name().c_str(), r.model->name().c_str(), r.period,
+        r.elements, r.options->tolerance);
+    return;
+  }
   std::printf("ifd: %s, %s, T = %g s, n = %d elements, tolerance %.1e\n",
               r.maneuver->name().c_str(), r.model->name().c_str(), r.period,
               r.elements, r.options->tolerance);
@@ -104,6 +118,10 @@ void PrintInverseSummary(const InverseReport& r) {
       "per node (max %d)\n",
       s.iterations, s.final_residual_max_norm, s.tentative.trim_iterations_mean,
       s.tentative.trim_iterations_max);
+  if (r.maneuver->period_unknown()) {
+    std::printf("period found: T = %.10g s (first guess %g s)\n",
+                SolvedPeriod(s), r.period);
+  }
   std::printf(
       "time: tentative %.4f s, periodic solve %.4f s (Jacobians %.4f s, "
       "linear solver %.4f s)\n",
@@ -136,7 +154,8 @@ Json InverseSummaryJson(const InverseReport& r, double total_seconds) {
       {"aircraft", r.model->name()},
       {"aircraft_file", o.aircraft},
       {"elements", r.elements},
-      {"period_s", r.period},
+      {"period_s", SolvedPeriod(s)},
+      {"period_unknown", r.maneuver->period_unknown()},
       {"tolerance", o.tolerance},
       {"trust_region", o.trust_region},
       {"linear_solver", o.linear_solver},
@@ -175,6 +194,7 @@ Json InverseSummaryJson(const InverseReport& r, double total_seconds) {
     extremes[c.name + "_max" + suffix] = r.extremes.max[k] / c.display_scale;
   }
   summary["control_extremes"] = extremes;
+  if (r.maneuver->period_unknown()) summary["period_guess_s"] = r.period;
   summary["total_seconds"] = total_seconds;
   return summary;
 }

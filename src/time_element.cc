@@ -55,18 +55,33 @@ void AddTrajectoryBlocks(Trajectory* trajectory, bool periodic,
 
 ElementEquationIds AddElementEquations(const AircraftModel& model, double dt,
                                        const ElementBlocks& b,
-                                       ceres::Problem* problem) {
+                                       ceres::Problem* problem,
+                                       double* period) {
   const Scales& scales = model.scales();
   ElementEquationIds ids;
-  ids.momentum =
-      problem->AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
-                                b.element, b.q_i, b.pb_i, b.pb_next);
-  ids.position =
-      problem->AddResidualBlock(PositionKinematicsResidual::Create(dt, scales),
-                                nullptr, b.element, b.x_i, b.x_next);
-  ids.rotation =
-      problem->AddResidualBlock(RotationKinematicsResidual::Create(dt, scales),
-                                nullptr, b.element, b.q_i, b.q_next);
+  if (period == nullptr) {
+    ids.momentum =
+        problem->AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
+                                  b.element, b.q_i, b.pb_i, b.pb_next);
+    ids.position = problem->AddResidualBlock(
+        PositionKinematicsResidual::Create(dt, scales), nullptr, b.element,
+        b.x_i, b.x_next);
+    ids.rotation = problem->AddResidualBlock(
+        RotationKinematicsResidual::Create(dt, scales), nullptr, b.element,
+        b.q_i, b.q_next);
+  } else {
+    CHECK_GT(*period, 0.0);
+    const double fraction = dt / *period;
+    ids.momentum = problem->AddResidualBlock(
+        model.CreateMomentumBalanceWithPeriod(fraction), nullptr, b.element,
+        b.q_i, b.pb_i, b.pb_next, period);
+    ids.position = problem->AddResidualBlock(
+        PositionKinematicsPeriodResidual::Create(fraction, dt, scales), nullptr,
+        b.element, b.x_i, b.x_next, period);
+    ids.rotation = problem->AddResidualBlock(
+        RotationKinematicsPeriodResidual::Create(fraction, scales), nullptr,
+        b.element, b.q_i, b.q_next, period);
+  }
   ids.angular = problem->AddResidualBlock(
       AngularMomentumResidual::Create(model.body().inertia, scales), nullptr,
       b.element, b.q_i, b.q_next);
@@ -75,13 +90,13 @@ ElementEquationIds AddElementEquations(const AircraftModel& model, double dt,
 
 std::vector<ElementEquationIds> AddAllElementEquations(
     const AircraftModel& model, Trajectory* trajectory, bool periodic,
-    ceres::Problem* problem) {
+    ceres::Problem* problem, double* period) {
   std::vector<ElementEquationIds> ids;
   ids.reserve(trajectory->num_elements());
   for (int i = 0; i < trajectory->num_elements(); ++i) {
     ids.push_back(AddElementEquations(model, trajectory->dt(i),
                                       BlocksOfElement(trajectory, i, periodic),
-                                      problem));
+                                      problem, period));
   }
   return ids;
 }

@@ -63,14 +63,20 @@ struct ElementEquationIds {
 
 // Adds equations (a)-(e) of one element of length dt (4 residual blocks:
 // (a)+(b) with the model's force law, (c), (d), (e), in this order).
+// With `period` (a parameter block of size 1 holding the period T, whose
+// value now is the T of this dt) the element length is an unknown,
+// dt = (dt / T) T: (a)-(d) also depend on the period block
+// (docs/method.md section 4.3).
 ElementEquationIds AddElementEquations(const AircraftModel& model, double dt,
                                        const ElementBlocks& blocks,
-                                       ceres::Problem* problem);
+                                       ceres::Problem* problem,
+                                       double* period = nullptr);
 
 // Adds (a)-(e) of every element of the trajectory; their ids by element.
+// `period` as above (the trajectory's grid spans the period's value).
 std::vector<ElementEquationIds> AddAllElementEquations(
     const AircraftModel& model, Trajectory* trajectory, bool periodic,
-    ceres::Problem* problem);
+    ceres::Problem* problem, double* period = nullptr);
 
 // Schur ordering: group 0 all element blocks (an independent set: no
 // residual joins two elements), group 1 every other parameter block of
