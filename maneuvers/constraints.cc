@@ -11,6 +11,7 @@
 #include "residuals/heading_angle_residual.h"
 #include "residuals/node_position_residual.h"
 #include "residuals/roll_angle_residual.h"
+#include "residuals/sideslip_residual.h"
 #include "residuals/symmetric_flight_residual.h"
 #include "residuals/wing_axis_residual.h"
 
@@ -39,6 +40,18 @@ void NodePositionConstraint::AddTo(ConstraintBuilder* builder) const {
   for (int j = 1; j <= builder->num_elements(); ++j) {
     builder->AddOnPosition(j, make_(t[j], t[j] - t[j - 1], builder->scales()));
   }
+}
+
+void NodeStateConstraint::AddTo(ConstraintBuilder* builder) const {
+  for (int j = 0; j < builder->num_elements(); ++j) {
+    builder->Add(make_(builder->t()[j], builder->scales()),
+                 {builder->attitude(j), builder->momenta(j)});
+  }
+}
+
+ceres::CostFunction* NodeStateConstraint::CreatePilotingResidual(
+    double t, const Scales& scales) const {
+  return piloting_ ? piloting_(t, scales) : nullptr;
 }
 
 void PhaseConstraint::AddTo(ConstraintBuilder* builder) const {
@@ -156,6 +169,21 @@ std::unique_ptr<Constraint> MakeFlightPathAngle(const ConstraintLaws& laws) {
       });
 }
 
+// sideslip: scalar beta(t) [rad], vector v(t) (the trims' velocity).
+std::unique_ptr<Constraint> MakeSideslip(const ConstraintLaws& laws) {
+  CHECK(laws.scalar && laws.vector);
+  const std::function<double(double)> beta = laws.scalar;
+  const std::function<Eigen::Vector3d(double)> v = laws.vector;
+  return std::make_unique<NodeStateConstraint>(
+      "sideslip",
+      [beta](double t, const Scales& s) {
+        return SideslipResidual::Create(beta(t), s);
+      },
+      [beta, v](double t, const Scales& s) {
+        return SideslipAtVelocityResidual::Create(v(t), beta(t), s);
+      });
+}
+
 std::unique_ptr<Constraint> MakePhase(const ConstraintLaws& laws) {
   const int node = laws.index < 0 ? 0 : laws.index;
   const double psi = laws.scalar ? laws.scalar(0.0) : 0.0;
@@ -191,6 +219,10 @@ const std::vector<ConstraintKind>& ConstraintKinds() {
       {"flight_path_angle",
        "asin(-v_i,3 / |v_i|) = gamma(t_mid) on every element (1 per element)",
        &MakeFlightPathAngle},
+      {"sideslip",
+       "sideslip of every node's own velocity alpha_j^T lb_j / m = beta(t_j) "
+       "(1 per node)",
+       &MakeSideslip},
       {"phase",
        "3-2-1 yaw angle of one node (default node 1) = psi, wrap-safe (1 in "
        "all: the phase condition of an unknown period)",

@@ -94,6 +94,28 @@ class PhaseConstraint final : public Constraint {
   std::string origin_;
 };
 
+// On the attitude and boundary momenta of every distinct node j = 0..n-1
+// (a condition on the node's own velocity, such as its sideslip); the trims'
+// piloting condition at t from `piloting` (on q alone, at the trim's given
+// velocity), if set.
+class NodeStateConstraint final : public Constraint {
+ public:
+  NodeStateConstraint(std::string name, NodeResidualFactory make,
+                      NodeResidualFactory piloting)
+      : name_(std::move(name)),
+        make_(std::move(make)),
+        piloting_(std::move(piloting)) {}
+  std::string name() const override { return name_; }
+  void AddTo(ConstraintBuilder* builder) const override;
+  ceres::CostFunction* CreatePilotingResidual(
+      double t, const Scales& scales) const override;
+
+ private:
+  std::string name_;
+  NodeResidualFactory make_;
+  NodeResidualFactory piloting_;
+};
+
 // The time laws a constraint type is made from (those it needs).
 struct ConstraintLaws {
   std::function<double(double)> scalar;           // e.g. phi(t) [rad]

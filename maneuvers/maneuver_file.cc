@@ -27,9 +27,8 @@ namespace ifd {
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "name",     "description", "period_s",    "period_guess_s",
-    "elements", "speed_m_s",   "offset_m",    "motion",
-    "constraints"};
+    "name",      "description", "period_s", "period_guess_s", "elements",
+    "speed_m_s", "offset_m",    "motion",   "constraints"};
 const std::vector<std::string> kMotionKeys = {
     "position", "roll_deg", "heading_deg", "angular_velocity"};
 // Periodicity is checked to this relative tolerance (the expressions'
@@ -409,13 +408,12 @@ class Builder {
 
 // The keys of a constraint and the parameters of each type.
 const std::vector<std::string> kConstraintKeys = {
-    "type",      "control", "value",      "speed_m_s",
-    "gamma_deg", "node",    "heading_deg"};
+    "type",      "control", "value",       "speed_m_s",
+    "gamma_deg", "node",    "heading_deg", "beta_deg"};
 const std::vector<std::string>& ConstraintParameters(const std::string& type) {
   static const std::map<std::string, std::vector<std::string>> table = {
-      {"fixed_control", {"control", "value"}},
-      {"airspeed", {"speed_m_s"}},
-      {"flight_path_angle", {"gamma_deg"}},
+      {"fixed_control", {"control", "value"}}, {"airspeed", {"speed_m_s"}},
+      {"flight_path_angle", {"gamma_deg"}},    {"sideslip", {"beta_deg"}},
       {"phase", {"node", "heading_deg"}},
   };
   static const std::vector<std::string> none;
@@ -692,6 +690,26 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
           c.scalar = [laws](double t) {
             return -laws->position.At(t).value[2];
           };
+        } else if (type == "sideslip") {
+          // beta: the law given (a number or terms) [deg], else zero; the
+          // trims' velocity is the path's rate.
+          std::optional<ScalarLaw> given;
+          if (e.count("beta_deg")) {
+            ScalarLaw law;
+            if (!ReadNumberOrLaw(&b, &r, e.at("beta_deg"), p + ".beta_deg",
+                                 &law)) {
+              continue;
+            }
+            given = law;
+          }
+          c.scalar = [given](double t) {
+            return given ? given->At(t).value * kDegree : 0.0;
+          };
+          c.vector = [laws](double t) { return laws->position.At(t).rate; };
+          if (given) {
+            law_checks.push_back(
+                {e.at("beta_deg").key_mark, p + ".beta_deg", type, c.scalar});
+          }
         } else if (type == "airspeed" || type == "flight_path_angle") {
           // The law given (a number or terms), else the path's.
           const bool speed = type == "airspeed";
@@ -854,10 +872,10 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
     } else if (total_in_all != extra_unknowns) {
       r.Fail(list_mark, "constraints",
              "the constraints give " +
-                 (counts_in_all.empty() ? std::string("no equation")
-                                        : counts_in_all + " = " +
-                                              std::to_string(total_in_all) +
-                                              " equations") +
+                 (counts_in_all.empty()
+                      ? std::string("no equation")
+                      : counts_in_all + " = " + std::to_string(total_in_all) +
+                            " equations") +
                  " in all besides those per element and node; " +
                  (period_unknown_
                       ? std::string("an unknown period (period_s: unknown) "

@@ -455,6 +455,66 @@ TEST(ManeuverFileRefusal, PhaseConditionNeedsAnUnknownPeriod) {
                  "heading 1 = 3 equations per element and node");
 }
 
+// --- An unknown period -----------------------------------------------------
+
+const char kTurn[] =
+    "name: turn_test\n"                         // 1
+    "period_s: unknown\n"                       // 2
+    "period_guess_s: 65\n"                      // 3
+    "elements: 31\n"                            // 4
+    "speed_m_s: aircraft\n"                     // 5
+    "motion:\n"                                 // 6
+    "  position:\n"                             // 7
+    "    - circle: {direction: right}\n"        // 8
+    "  roll_deg:\n"                             // 9
+    "    - polynomial: {coefficients: [60]}\n"  // 10
+    "constraints:\n"                            // 11
+    "  - type: sideslip\n"                      // 12
+    "  - type: roll_angle\n"                    // 13
+    "  - type: altitude\n"                      // 14
+    "  - type: airspeed\n"                      // 15
+    "  - type: phase\n";                        // 16
+
+TEST(ManeuverFile, UnknownPeriodIsReadWithItsGuess) {
+  std::string error;
+  std::unique_ptr<ManeuverFile> file =
+      ManeuverFile::Parse(kTurn, "test.yaml", "", &error);
+  ASSERT_NE(file, nullptr) << error;
+  EXPECT_TRUE(file->period_unknown());
+  EXPECT_EQ(file->period(), 65.0);
+  const std::unique_ptr<Maneuver> m = file->Make(A4D(), 0, &error);
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_TRUE(m->period_unknown());
+  EXPECT_EQ(m->period(), 65.0);
+  // --period overrides the guess.
+  const std::unique_ptr<Maneuver> m70 = file->Make(A4D(), 70, &error);
+  ASSERT_NE(m70, nullptr) << error;
+  EXPECT_EQ(m70->period(), 70.0);
+  EXPECT_TRUE(m70->period_unknown());
+}
+
+TEST(ManeuverFileRefusal, UnknownPeriodNeedsItsGuessAndItsPhaseCondition) {
+  EXPECT_REFUSED(Replace(kTurn, "period_guess_s: 65\n", ""),
+                 "test.yaml:2: period_s: an unknown period needs a first "
+                 "guess, period_guess_s");
+  EXPECT_REFUSED(Replace(kTurn, "period_s: unknown\n", "period_s: 70\n"),
+                 "test.yaml:3: period_guess_s: a first guess is for an unknown "
+                 "period (period_s: unknown)");
+  EXPECT_REFUSED(Replace(kTurn, "period_guess_s: 65\n", "period_guess_s: -1\n"),
+                 "period_guess_s");
+  EXPECT_REFUSED(Replace(kTurn, "  - type: phase\n", ""),
+                 "test.yaml:11: constraints: the constraints give no equation "
+                 "in all besides those per element and node; an unknown period "
+                 "(period_s: unknown) needs exactly 1, a phase condition");
+  EXPECT_REFUSED(Replace(kTurn, "  - type: phase\n",
+                         "  - type: phase\n  - {type: phase, node: 2}\n"),
+                 "the constraints give phase 1 + phase 1 = 2 equations in all");
+  EXPECT_REFUSED(Replace(kTurn, "  - type: sideslip\n",
+                         "  - {type: sideslip, speed_m_s: 3}\n"),
+                 "test.yaml:12: constraints[0].speed_m_s: is not a parameter "
+                 "of sideslip (its parameters: beta_deg)");
+}
+
 // --- The offset needs nothing more of the periodic problem ----------------
 
 TEST(ManeuverFile, OffsetOverThePeriodIsTheSolutionsDisplacement) {

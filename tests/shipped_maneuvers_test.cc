@@ -17,6 +17,7 @@
 #include "maneuvers/maneuver_file.h"
 #include "src/force_laws.h"
 #include "src/inverse.h"
+#include "src/rotation.h"
 #include "src/trim.h"
 #include "src/validation.h"
 #include "tests/testing/a4d.h"
@@ -148,6 +149,94 @@ TEST(CoordinatedTurn, DiscreteSolutionIsSteadyAndTendsToTheTrim) {
       "trim: aileron %.6f elevator %.6f rudder %.6f deg throttle %.6f\n",
       trim.delta[0] * 180 / M_PI, trim.delta[1] * 180 / M_PI,
       trim.delta[2] * 180 / M_PI, trim.delta[3]);
+}
+
+// The trimmed level turn at bank phi and zero sideslip: its turn rate, by a
+// secant iteration on the rate of CoordinatedTurnFromRate (whose trim has
+// zero sideslip and gives the bank that holds the rate).
+double TrimmedTurnRate(double V, double bank) {
+  auto bank_at = [&](double rate) {
+    TrimResult trim;
+    const SteadyCondition turn = CoordinatedTurnFromRate(V, rate);
+    DefaultTrimGuess(turn, &trim.q, &trim.delta);
+    std::string error;
+    EXPECT_TRUE(SolveTrim(A4D(), turn, TrimOptions(), &trim, &error)) << error;
+    return trim.euler[0];
+  };
+  double r0 = 9.80665 * std::tan(bank) / V, r1 = 1.01 * r0;
+  double f0 = bank_at(r0) - bank, f1 = bank_at(r1) - bank;
+  for (int k = 0; k < 20 && std::abs(f1) > 1e-14; ++k) {
+    const double r2 = r1 - f1 * (r1 - r0) / (f1 - f0);
+    r0 = r1, f0 = f1;
+    r1 = r2, f1 = bank_at(r1) - bank;
+  }
+  EXPECT_LT(std::abs(f1), 1e-12);
+  return r1;
+}
+
+// The turn of 60 deg bank at the reference speed with the period an
+// unknown (docs/method.md section 4.3): the period found tends to 2 pi over
+// the trimmed turn rate at that bank and speed at second order, the
+// solution is steady, and it has the bank, airspeed and heading phase it
+// was given.
+TEST(CoordinatedTurnUnknownPeriod, FindsThePeriodOfTheTrimmedTurn) {
+  const std::unique_ptr<Maneuver> m = Load("coordinated_turn_unknown_period");
+  ASSERT_NE(m, nullptr);
+  ASSERT_TRUE(m->period_unknown());
+  EXPECT_EQ(m->period(), 65.0);  // the first guess
+  const double V = A4D().reference_speed();
+  const double T_trim = 2 * M_PI / TrimmedTurnRate(V, 60 * M_PI / 180);
+  double previous = 0;
+  for (int n : {31, 61, 121}) {
+    InverseSolution solution;
+    ASSERT_TRUE(Solve(*m, n, &solution));
+    const Trajectory& traj = solution.trajectory;
+    const double T = traj.t.back() - traj.t.front();
+    EXPECT_NEAR(traj.t[1], T / n, 1e-12 * T);  // the grid of the period found
+    double spread = 0;
+    for (int i = 0; i < n; ++i) {
+      spread = std::max(spread, (traj.elements[i] - traj.elements[0])
+                                    .segment<4>(ElementLayout::kDelta)
+                                    .lpNorm<Eigen::Infinity>());
+      const Eigen::Vector3d euler =
+          QuaternionToEuler321(traj.nodes[i].q.data());
+      EXPECT_NEAR(euler[0], 60 * M_PI / 180, 1e-9);
+      EXPECT_NEAR(traj.elements[i].segment<3>(ElementLayout::kVelocity).norm(),
+                  V, 1e-7 * V);
+    }
+    EXPECT_NEAR(QuaternionToEuler321(traj.nodes[0].q.data())[2], 0.0, 1e-9);
+    EXPECT_LE(spread, 1e-9) << "n = " << n;
+    const double error = std::abs(T - T_trim);
+    std::printf(
+        "coordinated_turn_unknown_period n = %d: %d iterations, T = %.9f s "
+        "(trim %.9f s), |T - T_trim| %.4e s%s\n",
+        n, solution.iterations, T, T_trim, error,
+        previous > 0 ? (", ratio " + std::to_string(previous / error)).c_str()
+                     : "");
+    if (previous > 0) {
+      EXPECT_GT(previous / error, 3.5);  // (2n+-1)/n squared ~ 3.9
+      EXPECT_LT(previous / error, 4.5);
+    }
+    previous = error;
+  }
+}
+
+// The same problem solved by the sparse-LU Newton is refused: only the
+// Ceres solver takes the period block.
+TEST(CoordinatedTurnUnknownPeriod, NewtonLuRefusesTheUnknownPeriod) {
+  const std::unique_ptr<Maneuver> m = Load("coordinated_turn_unknown_period");
+  ASSERT_NE(m, nullptr);
+  InverseOptions options;
+  options.print_iterations = false;
+  options.solver = NonlinearSolver::kNewtonLu;
+  InverseSolution solution;
+  std::string error;
+  EXPECT_FALSE(SolveInverse(A4D(), *m, 31, options, &solution, &error));
+  EXPECT_NE(error.find("--solver=newton_lu: maneuver "
+                       "coordinated_turn_unknown_period has an unknown "
+                       "period, which only the Ceres solver"),
+            std::string::npos)
+      << error;
 }
 
 }  // namespace
