@@ -111,9 +111,19 @@ class FileMotion final : public ReferenceMotion {
 // Walks a maneuver document for one period and speed.
 class Builder {
  public:
+  // `amplitude` scales the position law's terms other than line, helix and
+  // circle (the path's departures from steady flight), which also go to
+  // departures().
   Builder(YamlReader* reader, double period, double speed,
-          std::string directory)
-      : r_(*reader), T_(period), V_(speed), directory_(std::move(directory)) {}
+          std::string directory, double amplitude = 1.0)
+      : r_(*reader),
+        T_(period),
+        V_(speed),
+        directory_(std::move(directory)),
+        amplitude_(amplitude) {}
+
+  // The position law's departures from steady flight, unscaled.
+  const VectorLaw& departures() const { return departures_; }
 
   // A sequence of `size` plain numbers (size < 0: at least one).
   bool ReadNumbers(const YAML::Node& node, const YAML::Mark& mark,
@@ -270,6 +280,10 @@ class Builder {
       }
     }
     if (!ok || s == nullptr) return;
+    if (geometric) {
+      departures_.Add(MakeOnAxis(axis, s));
+      if (amplitude_ != 1.0) s = MakeScaled(s, amplitude_);
+    }
     if (vector) {
       vector_law->Add(MakeOnAxis(axis, s));
     } else {
@@ -404,6 +418,8 @@ class Builder {
   YamlReader& r_;
   double T_, V_;
   std::string directory_;
+  double amplitude_;
+  VectorLaw departures_;
 };
 
 // The keys of a constraint and the parameters of each type.
@@ -550,8 +566,9 @@ std::unique_ptr<ManeuverFile> ManeuverFile::Parse(const std::string& text,
 }
 
 std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
-                                             double period,
-                                             std::string* error) const {
+                                             double period, std::string* error,
+                                             double amplitude) const {
+  CHECK(amplitude >= 0.0 && amplitude <= 1.0) << amplitude;
   const double T = period > 0 ? period : period_;
   YamlReader r(source_);
   YamlEntries top;
@@ -567,7 +584,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
                     &V, limits::kMaxSpeed);
     }
   }
-  Builder b(&r, T, V, directory_);
+  Builder b(&r, T, V, directory_, amplitude);
   auto laws = std::make_shared<Laws>();
   // Motion.
   YamlEntries motion;
@@ -905,6 +922,12 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
                  " m/s, x_dot(T) = " + Format(x1.rate) +
                  " m/s (T = " + Format(T) + " s)");
     }
+    if (offset && amplitude != 1.0) {
+      // The offset of the scaled path: the departures' part scales too.
+      const Eigen::Vector3d departure =
+          b.departures().At(T).value - b.departures().At(0.0).value;
+      *offset -= (1.0 - amplitude) * departure;
+    }
     if (offset && !((x1.value - x0.value - *offset).norm() <=
                     kPeriodicTolerance * (1.0 + offset->norm()))) {
       r.Fail(top.at("offset_m").key_mark, "offset_m",
@@ -966,6 +989,17 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
     maneuver->AddConstraint(std::move(c));
   }
   return maneuver;
+}
+
+bool ManeuverFile::HasDepartures() const {
+  const YAML::Node motion = document_["motion"];
+  if (!motion.IsMap() || !motion["position"].IsSequence()) return false;
+  for (const YAML::Node& term : motion["position"]) {
+    if (!term.IsMap() || term.size() != 1) continue;
+    const std::string type = term.begin()->first.as<std::string>();
+    if (type != "line" && type != "helix" && type != "circle") return true;
+  }
+  return false;
 }
 
 std::string ShippedManeuverFile(const std::string& name) {

@@ -48,8 +48,15 @@ class ManeuverFile {
   // unknown period, the first guess); nullptr
   // with *error (all the problems found) if the file does not pose a
   // periodic problem.
+  // `amplitude` in [0, 1] scales the path's departures from steady flight
+  // (the position terms other than line, helix and circle, and the offset
+  // they make): 0 is the steady flight, 1 the maneuver (the amplitude
+  // continuation of docs/maneuvers.md).
   std::unique_ptr<Maneuver> Make(const AircraftModel& aircraft, double period,
-                                 std::string* error) const;
+                                 std::string* error,
+                                 double amplitude = 1.0) const;
+  // Whether the path has departures from steady flight to scale.
+  bool HasDepartures() const;
 
  private:
   ManeuverFile() = default;

@@ -204,6 +204,23 @@ class Table final : public ScalarTerm {
   std::vector<double> t_, y_, m_;
 };
 
+class Scaled final : public ScalarTerm {
+ public:
+  Scaled(std::shared_ptr<const ScalarTerm> term, double factor)
+      : term_(std::move(term)), factor_(factor) {}
+  ScalarSample At(double t) const override {
+    ScalarSample s = term_->At(t);
+    s.value *= factor_;
+    s.rate *= factor_;
+    s.acceleration *= factor_;
+    return s;
+  }
+
+ private:
+  std::shared_ptr<const ScalarTerm> term_;
+  double factor_;
+};
+
 class OnAxis final : public VectorTerm {
  public:
   OnAxis(int axis, std::shared_ptr<const ScalarTerm> term)
@@ -339,6 +356,12 @@ std::shared_ptr<const ScalarTerm> MakeTable(const std::vector<double>& t,
     }
   }
   return std::make_shared<Table>(t, y);
+}
+
+std::shared_ptr<const ScalarTerm> MakeScaled(
+    std::shared_ptr<const ScalarTerm> term, double factor) {
+  CHECK(term != nullptr);
+  return std::make_shared<Scaled>(std::move(term), factor);
 }
 
 std::shared_ptr<const VectorTerm> MakeOnAxis(

@@ -97,6 +97,11 @@ std::shared_ptr<const ScalarTerm> MakeTable(const std::vector<double>& t,
                                             const std::vector<double>& y,
                                             std::string* error);
 
+// factor * term (value, rate and acceleration): the amplitude continuation
+// of docs/maneuvers.md scales a path's departures from steady flight so.
+std::shared_ptr<const ScalarTerm> MakeScaled(
+    std::shared_ptr<const ScalarTerm> term, double factor);
+
 // --- Vector primitives -----------------------------------------------------
 
 // e_axis s(t): a scalar term on one inertial axis (0, 1, 2).

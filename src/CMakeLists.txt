@@ -42,6 +42,7 @@ add_library(ifd_solver
   baselines/integration.cc
   baselines/marching.cc
   baselines/run_baseline.cc
+  continuation.cc
   inverse.cc
   report.cc
   run.cc

@@ -118,6 +118,20 @@ void PrintInverseSummary(const InverseReport& r) {
       "per node (max %d)\n",
       s.iterations, s.final_residual_max_norm, s.tentative.trim_iterations_mean,
       s.tentative.trim_iterations_max);
+  if (r.continuation != nullptr && !r.continuation->empty()) {
+    std::string steps;
+    for (const ContinuationStep& step : *r.continuation) {
+      char buffer[96];
+      std::snprintf(buffer, sizeof(buffer), "%s%.4g (%d iterations%s)",
+                    steps.empty() ? "" : ", ", step.amplitude, step.iterations,
+                    step.converged ? "" : ", not converged: halved");
+      steps += buffer;
+    }
+    std::printf(
+        "amplitude continuation: a = %s; the trims (trim_*.csv) are those of "
+        "a = %.4g\n",
+        steps.c_str(), r.continuation->front().amplitude);
+  }
   if (r.maneuver->period_unknown()) {
     std::printf("period found: T = %.10g s (first guess %g s)\n",
                 SolvedPeriod(s), r.period);
@@ -195,6 +209,16 @@ Json InverseSummaryJson(const InverseReport& r, double total_seconds) {
   }
   summary["control_extremes"] = extremes;
   if (r.maneuver->period_unknown()) summary["period_guess_s"] = r.period;
+  if (r.continuation != nullptr && !r.continuation->empty()) {
+    Json steps = Json::array();
+    for (const ContinuationStep& step : *r.continuation) {
+      steps.push_back({{"amplitude", step.amplitude},
+                       {"converged", step.converged},
+                       {"iterations", step.iterations},
+                       {"final_residual_max_norm", step.residual_max_norm}});
+    }
+    summary["amplitude_continuation"] = steps;
+  }
   summary["total_seconds"] = total_seconds;
   return summary;
 }

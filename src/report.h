@@ -12,6 +12,7 @@
 #include "maneuvers/maneuver.h"
 #include "nlohmann/json.hpp"
 #include "src/aircraft_model.h"
+#include "src/continuation.h"
 #include "src/direct.h"
 #include "src/inverse.h"
 #include "src/io.h"
@@ -44,6 +45,8 @@ struct InverseReport {
   double period = 0;
   const InverseSolution* solution = nullptr;
   const ValidationReport* validation = nullptr;  // nullptr: not validated
+  // The amplitude continuation's steps (nullptr or empty: none).
+  const std::vector<ContinuationStep>* continuation = nullptr;
   ControlExtremes extremes;
 };
 

@@ -27,6 +27,9 @@ struct RunOptions {
   std::string sparse_lu = "klu";
   int threads = 0;              // 0: automatic (InverseOptions::threads)
   int sequencing_above = 1001;  // mesh sequencing above this n; 0: off
+  // Amplitude continuation of a maneuver file (src/continuation.h): N > 0
+  // steps always; 0: 4 steps when the solve from the trims fails; -1: never.
+  int amplitude_steps = 0;
   bool validate = true;
   bool plots = true;
   bool quiet = false;  // no iteration table

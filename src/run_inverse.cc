@@ -7,6 +7,7 @@
 #include "maneuvers/registry.h"
 #include "src/baselines/compare.h"
 #include "src/baselines/run_baseline.h"
+#include "src/continuation.h"
 #include "src/input_limits.h"
 #include "src/inverse.h"
 #include "src/newton_lu.h"
@@ -141,7 +142,7 @@ int RunInverse(const RunOptions& options) {
   // Load.
   std::unique_ptr<AircraftModel> model;
   if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
-  const std::unique_ptr<Maneuver> maneuver =
+  std::unique_ptr<Maneuver> maneuver =
       setup.file ? setup.file->Make(*model, setup.period, &error)
                  : setup.maneuver->make(*model, setup.period);
   if (maneuver == nullptr || !CheckManeuverSpeeds(*maneuver, &error)) {
@@ -159,13 +160,42 @@ int RunInverse(const RunOptions& options) {
   report.elements = setup.elements;
   report.period = setup.period;
   PrintInverseStart(report);
-  // Solve.
+  // Solve: from the trims, or by amplitude continuation (always with
+  // --amplitude_steps=N, or where the solve from the trims fails).
   InverseSolution solution;
-  if (!SolveInverse(*model, *maneuver, setup.elements, setup.solver, &solution,
-                    &error)) {
-    return Fail(kExitFailure, error);
+  std::vector<ContinuationStep> continuation;
+  const bool can_continue = setup.file != nullptr &&
+                            setup.file->HasDepartures() &&
+                            options.amplitude_steps >= 0;
+  bool solved = false;
+  if (!(can_continue && options.amplitude_steps > 0)) {
+    solved = SolveInverse(*model, *maneuver, setup.elements, setup.solver,
+                          &solution, &error);
+    if (!solved && !can_continue) return Fail(kExitFailure, error);
+  }
+  if (can_continue && !(solved && solution.converged)) {
+    if (!options.quiet && options.amplitude_steps == 0) {
+      std::printf(
+          "the solve from the trims %s: amplitude continuation from the "
+          "steady flight\n",
+          solved ? "did not converge" : ("failed (" + error + ")").c_str());
+    }
+    ContinuationOptions steps;
+    if (options.amplitude_steps > 0) steps.steps = options.amplitude_steps;
+    const ManeuverFile& file = *setup.file;
+    const AircraftModel& aircraft = *model;
+    const double period = setup.period;
+    ManeuverAtAmplitude make = [&](double a, std::string* e) {
+      return file.Make(aircraft, period, e, a);
+    };
+    if (!SolveByContinuation(*model, make, setup.elements, setup.solver, steps,
+                             &solution, &maneuver, &continuation, &error)) {
+      return Fail(kExitFailure, error);
+    }
+    report.maneuver = maneuver.get();
   }
   report.solution = &solution;
+  report.continuation = &continuation;
   if (!solution.converged) {
     return Fail(kExitFailure, NotConverged(report, options.tolerance));
   }

@@ -60,6 +60,11 @@ DEFINE_int32(threads, 0,
 DEFINE_int32(sequencing_above, 1001,
              "start from a solved coarser grid (mesh sequencing) above this "
              "many elements; 0: always start from the trims");
+DEFINE_int32(amplitude_steps, 0,
+             "amplitude continuation of a maneuver file's path, from the "
+             "steady flight to the maneuver in this many steps (each solve "
+             "starting from the last); 0: only when the solve from the trims "
+             "fails (then 4 steps, halved where one fails); -1: never");
 DEFINE_bool(validate, true,
             "fly the computed controls (direct problem and continuous 6-DOF)");
 DEFINE_bool(plots, true, "write PNG plots with gnuplot");
@@ -121,8 +126,8 @@ const std::vector<FlagGroup>& FlagGroups() {
         "tolerance", "max_iterations", "speed", "quiet"}},
       {"inverse (--problem=inverse, the default)",
        {"maneuver_file", "elements", "period", "trust_region", "linear_solver",
-        "sparse_library", "threads", "sequencing_above", "validate", "plots",
-        "method", "compare", "solver", "sparse_lu"}},
+        "sparse_library", "threads", "sequencing_above", "amplitude_steps",
+        "validate", "plots", "method", "compare", "solver", "sparse_lu"}},
       {"trim (--problem=trim)",
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},
@@ -266,6 +271,7 @@ int main(int argc, char** argv) {
   options.sparse_lu = FLAGS_sparse_lu;
   options.threads = FLAGS_threads;
   options.sequencing_above = FLAGS_sequencing_above;
+  options.amplitude_steps = FLAGS_amplitude_steps;
   options.validate = FLAGS_validate;
   options.plots = FLAGS_plots;
   options.quiet = FLAGS_quiet;
