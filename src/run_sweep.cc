@@ -20,6 +20,7 @@
 #include <set>
 #include <thread>
 
+#include "maneuvers/maneuver_file.h"
 #include "maneuvers/registry.h"
 #include "src/force_laws.h"
 #include "src/io.h"
@@ -72,7 +73,7 @@ struct SweepSetup {
 };
 
 Json DescriptionJson(const SweepSetup& s, const RunOptions& o) {
-  return Json{
+  Json description = Json{
       {"sweep_text", s.spec.text},
       {"aircraft_text", s.context.aircraft_text},
       {"maneuver", s.context.maneuver},
@@ -90,6 +91,67 @@ Json DescriptionJson(const SweepSetup& s, const RunOptions& o) {
       {"continuation", o.continuation},
       {"columns", s.columns},
   };
+  // Only with a maneuver file, so that the folders of sweeps of registered
+  // maneuvers written before maneuver files stay resumable.
+  if (!s.context.maneuver_path.empty()) {
+    description["maneuver_text"] = s.context.maneuver_text;
+  }
+  return description;
+}
+
+// "<sweep file>:<line>: <path>: " for a message about the sweep file.
+std::string At(const std::string& sweep, int line, const std::string& path) {
+  return sweep + (line > 0 ? ":" + std::to_string(line) : "") + ": " + path +
+         ": ";
+}
+
+// The maneuver of the sweep: a maneuver file (context->maneuver_path and
+// its text) or a registered maneuver; its default period and n.
+bool ResolveManeuver(const RunOptions& options, const SweepSpec& spec,
+                     SweepContext* c, double* default_period,
+                     int* default_elements, std::string* error) {
+  const SweepManeuver& m = spec.maneuver;
+  std::string path = m.file;
+  const bool plain = path.find_first_of("/\\.") == std::string::npos;
+  if (!path.empty() && plain) {
+    path = ShippedManeuverFile(m.file);
+    if (path.empty()) {
+      *error = At(options.sweep, m.line, "maneuver_file") + m.file +
+               ": no shipped maneuver file of that name (data/maneuvers/" +
+               m.file + ".yaml); give a path to a file";
+      return false;
+    }
+  }
+  if (path.empty()) {
+    if (const ManeuverInfo* info = FindManeuver(m.name)) {
+      c->maneuver = info->name;
+      *default_period = info->default_period;
+      *default_elements = info->default_elements;
+      return true;
+    }
+    path = ShippedManeuverFile(m.name);
+    if (path.empty()) {
+      *error = At(options.sweep, m.line, "maneuver") + m.name +
+               ": unknown maneuver (known: " + ManeuverNames() +
+               ", or a file of data/maneuvers; or maneuver_file:)";
+      return false;
+    }
+  }
+  if (!ReadTextFile(path, "maneuver file", &c->maneuver_text, error)) {
+    *error = At(options.sweep, m.line,
+                m.file.empty() ? "maneuver" : "maneuver_file") +
+             *error;
+    return false;
+  }
+  const std::unique_ptr<ManeuverFile> file = ManeuverFile::Parse(
+      c->maneuver_text, path, fs::path(path).parent_path().string(), error);
+  if (file == nullptr) return false;
+  c->maneuver_path = path;
+  c->maneuver_directory = fs::path(path).parent_path().string();
+  c->maneuver = file->name();
+  *default_period = file->period();
+  *default_elements = file->elements();
+  return true;
 }
 
 bool ParseSweepSetup(const RunOptions& options, SweepSetup* s,
@@ -111,18 +173,16 @@ bool ParseSweepSetup(const RunOptions& options, SweepSetup* s,
   }
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   s->jobs = options.jobs > 0 ? options.jobs : std::max(1, cores);
-  const ManeuverInfo* maneuver = FindManeuver(s->spec.maneuver.name);
-  if (maneuver == nullptr) {
-    *error = options.sweep + ": maneuver: " + s->spec.maneuver.name +
-             ": unknown maneuver (known: " + ManeuverNames() + ")";
-    return false;
-  }
   SweepContext& c = s->context;
   c.spec = &s->spec;
-  c.maneuver = maneuver->name;
-  c.period = s->spec.period > 0 ? s->spec.period : maneuver->default_period;
-  c.elements =
-      s->spec.elements > 0 ? s->spec.elements : maneuver->default_elements;
+  double default_period = 0;
+  int default_elements = 0;
+  if (!ResolveManeuver(options, s->spec, &c, &default_period, &default_elements,
+                       error)) {
+    return false;
+  }
+  c.period = s->spec.period > 0 ? s->spec.period : default_period;
+  c.elements = s->spec.elements > 0 ? s->spec.elements : default_elements;
   c.aircraft_path =
       s->spec.aircraft.empty() ? options.aircraft : s->spec.aircraft;
   if (!ReadTextFile(c.aircraft_path, "aircraft file", &c.aircraft_text,
@@ -133,12 +193,31 @@ bool ParseSweepSetup(const RunOptions& options, SweepSetup* s,
   if (!ParseAircraftModel(c.aircraft_text, c.aircraft_path, &model, error)) {
     return false;
   }
+  // Every file key: present and a plain number, before any solve.
   for (const SweepParameter& p : s->spec.parameters) {
     double value = 0;
     if (p.kind == SweepParameterKind::kAircraftKey &&
-        !ReadYamlNumber(c.aircraft_text, p.aircraft_key, &value, error)) {
-      *error = options.sweep + ": " + p.name + ": " + *error + " (" +
+        !ReadYamlNumber(c.aircraft_text, p.key, &value, error)) {
+      *error = At(options.sweep, p.line, p.path) + *error + " (" +
                c.aircraft_path + ")";
+      return false;
+    }
+    if (p.kind != SweepParameterKind::kManeuverKey) continue;
+    if (c.maneuver_path.empty()) {
+      const bool form = !ShippedManeuverFile(c.maneuver).empty();
+      *error = At(options.sweep, p.line, p.path) + "the maneuver " +
+               c.maneuver +
+               " is a registered (C++) maneuver, not a file; a "
+               "maneuver.<key> needs a maneuver file (" +
+               (form ? "maneuver_file: " + c.maneuver + " is its file form"
+                     : "maneuver_file:") +
+               ")";
+      return false;
+    }
+    if (!ReadYamlNumber(c.maneuver_text, p.key, &value, error,
+                        "maneuver file")) {
+      *error = At(options.sweep, p.line, p.path) + *error + " (" +
+               c.maneuver_path + ")";
       return false;
     }
   }
@@ -289,6 +368,7 @@ bool OpenSweepFolder(const RunOptions& options, const SweepSetup& s,
                 {"shard", ShardJson(s)},
                 {"sweep_file", options.sweep},
                 {"aircraft_file", s.context.aircraft_path},
+                {"maneuver_file", s.context.maneuver_path},
                 {"description", s.description}};
   return WriteFiles(dir.string(),
                     {{"sweep.json", sweep.dump(2) + "\n"},
@@ -426,6 +506,7 @@ int RunSweep(const RunOptions& options) {
       o.period = artifacts->period;
       o.elements = artifacts->elements;
       o.aircraft = setup.context.aircraft_path;
+      o.maneuver_file = setup.context.maneuver_path;
       o.output_dir =
           (fs::path(dir) / ("case_" + std::to_string(result.index))).string();
       InverseReport report;
@@ -472,6 +553,7 @@ int RunSweep(const RunOptions& options) {
                 {"shard", ShardJson(setup)},
                 {"sweep_file", options.sweep},
                 {"aircraft_file", setup.context.aircraft_path},
+                {"maneuver_file", setup.context.maneuver_path},
                 {"jobs", setup.jobs},
                 {"summary", summary},
                 {"map", map},
@@ -639,6 +721,7 @@ int RunMerge(const RunOptions& options) {
                 {"merged_from", from},
                 {"sweep_file", first["sweep_file"]},
                 {"aircraft_file", first["aircraft_file"]},
+                {"maneuver_file", first.value("maneuver_file", "")},
                 {"summary", summary},
                 {"map", map},
                 {"description", description}};

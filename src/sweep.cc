@@ -9,6 +9,7 @@
 
 #include "ceres/rotation.h"
 #include "glog/logging.h"
+#include "maneuvers/maneuver_file.h"
 #include "maneuvers/registry.h"
 #include "src/force_laws.h"
 #include "src/input_limits.h"
@@ -35,8 +36,14 @@ std::vector<double> EffectiveValues(const SweepContext& context,
         break;
       case SweepParameterKind::kAircraftKey: {
         std::string error;
-        ReadYamlNumber(context.aircraft_text, parameter.aircraft_key,
-                       &values[p], &error);  // checked when the sweep loads
+        ReadYamlNumber(context.aircraft_text, parameter.key, &values[p],
+                       &error);  // checked when the sweep loads
+        break;
+      }
+      case SweepParameterKind::kManeuverKey: {
+        std::string error;
+        ReadYamlNumber(context.maneuver_text, parameter.key, &values[p], &error,
+                       "maneuver file");  // checked when it loads
         break;
       }
     }
@@ -175,27 +182,53 @@ void SolveCase(const SweepContext& context, const SweepCase& c,
     previous->valid = false;
     done(result, nullptr);
   };
-  // Parameters.
+  // Parameters: the sweep's period and n, the files' patched texts.
   double period = context.period;
   double elements = context.elements;
+  bool period_set = false, elements_set = false;  // by the sweep's keys
   std::string text = context.aircraft_text;
-  std::string patches;
+  std::string maneuver_text = context.maneuver_text;
+  std::string patches, maneuver_patches;
   const SweepSpec& spec = *context.spec;
   for (size_t p = 0; p < spec.parameters.size(); ++p) {
     const SweepParameter& parameter = spec.parameters[p];
     const double value = result.values[p];
-    if (parameter.kind == SweepParameterKind::kPeriod) period = value;
-    if (parameter.kind == SweepParameterKind::kElements) elements = value;
-    if (parameter.kind == SweepParameterKind::kAircraftKey &&
+    if (parameter.kind == SweepParameterKind::kPeriod) {
+      period = value;
+      period_set = !std::isnan(c.values[p]);
+    }
+    if (parameter.kind == SweepParameterKind::kElements) {
+      elements = value;
+      elements_set = !std::isnan(c.values[p]);
+    }
+    const bool aircraft = parameter.kind == SweepParameterKind::kAircraftKey;
+    if ((aircraft || parameter.kind == SweepParameterKind::kManeuverKey) &&
         !std::isnan(c.values[p])) {
       std::string error;
-      if (!PatchYamlNumber(text, parameter.aircraft_key, value, &text,
-                           &error)) {
+      std::string& patched = aircraft ? text : maneuver_text;
+      if (!PatchYamlNumber(patched, parameter.key, value, &patched, &error,
+                           aircraft ? "aircraft file" : "maneuver file")) {
         return fail(parameter.name + " = " + SweepNumber(value) + ": " + error);
       }
-      patches += (patches.empty() ? "" : ", ") + parameter.aircraft_key +
-                 " = " + SweepNumber(value);
+      std::string& list = aircraft ? patches : maneuver_patches;
+      list += (list.empty() ? "" : ", ") + parameter.key + " = " +
+              SweepNumber(value);
     }
+  }
+  // A maneuver file: its header now (its period_s and elements, patched or
+  // not, are the case's unless the sweep gives them; ParseSweep refuses
+  // both), the maneuver after the aircraft.
+  std::string error;
+  std::unique_ptr<ManeuverFile> file;
+  if (!context.maneuver_path.empty()) {
+    const std::string source =
+        context.maneuver_path +
+        (maneuver_patches.empty() ? "" : " with " + maneuver_patches);
+    file = ManeuverFile::Parse(maneuver_text, source,
+                               context.maneuver_directory, &error);
+    if (file == nullptr) return fail(error);
+    if (!period_set && spec.period == 0) period = file->period();
+    if (!elements_set && spec.elements == 0) elements = file->elements();
   }
   if (!(elements == std::floor(elements) && elements >= 3 &&
         elements <= limits::kMaxElements)) {
@@ -209,7 +242,6 @@ void SolveCase(const SweepContext& context, const SweepCase& c,
                 SweepNumber(limits::kMinPeriod) + ", " +
                 SweepNumber(limits::kMaxPeriod) + "] s");
   }
-  std::string error;
   if (!CheckPeriodicGrid(n, period, &error) || !CheckProblemSize(n, &error)) {
     return fail("elements = " + std::to_string(n) + ": " + error);
   }
@@ -224,9 +256,15 @@ void SolveCase(const SweepContext& context, const SweepCase& c,
   const std::string source =
       context.aircraft_path + (patches.empty() ? "" : " with " + patches);
   if (!ParseAircraftModel(text, source, &model, &error)) return fail(error);
-  const ManeuverInfo* info = FindManeuver(context.maneuver);
-  CHECK(info != nullptr);
-  const std::unique_ptr<Maneuver> maneuver = info->make(*model, period);
+  std::unique_ptr<Maneuver> maneuver;
+  if (file != nullptr) {
+    maneuver = file->Make(*model, period, &error);
+    if (maneuver == nullptr) return fail(error);
+  } else {
+    const ManeuverInfo* info = FindManeuver(context.maneuver);
+    CHECK(info != nullptr);
+    maneuver = info->make(*model, period);
+  }
   if (!CheckManeuverSpeeds(*maneuver, &error)) return fail(error);
   // Solve: the trims, then the periodic problem from the closer start.
   InverseSolution solution;

@@ -24,12 +24,18 @@ struct SweepContext {
   const SweepSpec* spec = nullptr;
   std::string aircraft_path;  // for messages
   std::string aircraft_text;  // the aircraft file, patched per case
-  std::string maneuver;       // a registered maneuver
-  double period = 0;          // fixed values (the maneuver's defaults
-  int elements = 0;           // filled in when the spec gives none)
-  InverseOptions solver;      // threads = 1, no iteration table
-  bool validate = false;      // fly the controls (continuous 6-DOF)
-  bool continuation = true;   // start from the chain predecessor
+  std::string maneuver;       // a registered maneuver, or the file's name
+  // A maneuver file (maneuver_path not empty): its text, patched per case,
+  // and the folder its tables are read from.
+  std::string maneuver_path;
+  std::string maneuver_text;
+  std::string maneuver_directory;
+  double period = 0;      // fixed values (the maneuver's defaults filled in
+  int elements = 0;       // when the spec gives none; a case that patches the
+                          // file's period_s or elements takes the file's)
+  InverseOptions solver;  // threads = 1, no iteration table
+  bool validate = false;  // fly the controls (continuous 6-DOF)
+  bool continuation = true;  // start from the chain predecessor
 };
 
 // A case's result: a row of cases.csv.
@@ -68,7 +74,8 @@ using CaseCallback =
     std::function<void(const CaseResult&, const CaseArtifacts*)>;
 
 // The effective parameter values of a case (the fixed value or the
-// aircraft file's where the case sets none), in spec->parameters order.
+// aircraft or maneuver file's where the case sets none), in
+// spec->parameters order.
 std::vector<double> EffectiveValues(const SweepContext& context,
                                     const SweepCase& c);
 

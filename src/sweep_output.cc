@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "src/notation.h"
@@ -326,7 +327,10 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
                            "#ff7f0e", "#8c564b", "#e377c2"};
   std::ostringstream gp;
   const std::string title =
-      (spec.name.empty() ? spec.maneuver.name : spec.name) +
+      (!spec.name.empty() ? spec.name
+       : !spec.maneuver.name.empty()
+           ? spec.maneuver.name
+           : std::filesystem::path(spec.maneuver.file).stem().string()) +
       ": peak control use (|control| / reference limit)";
   gp << "set terminal pngcairo size 900,650 font 'Sans,11' noenhanced\n"
      << "set datafile missing 'nan'\n"

@@ -127,19 +127,31 @@ int ParameterIndex(const std::string& name, const YAML::Mark& mark,
   }
   SweepParameter p;
   p.name = name;
-  const std::string prefix = "aircraft.";
+  p.line = mark.line + 1;
+  p.path = path;
+  const std::string aircraft = "aircraft.", maneuver = "maneuver.";
+  const auto starts = [&](const std::string& prefix) {
+    return name.compare(0, prefix.size(), prefix) == 0;
+  };
   if (name == "period") {
     p.kind = SweepParameterKind::kPeriod;
   } else if (name == "elements") {
     p.kind = SweepParameterKind::kElements;
-  } else if (name.compare(0, prefix.size(), prefix) == 0 &&
-             name.size() > prefix.size()) {
-    p.kind = SweepParameterKind::kAircraftKey;
-    p.aircraft_key = name.substr(prefix.size());
+  } else if (starts(aircraft) || starts(maneuver)) {
+    const bool is_aircraft = starts(aircraft);
+    p.kind = is_aircraft ? SweepParameterKind::kAircraftKey
+                         : SweepParameterKind::kManeuverKey;
+    p.key = name.substr((is_aircraft ? aircraft : maneuver).size());
+    std::string problem;
+    if (!CheckKeyPath(p.key, &problem)) {
+      reader->Fail(mark, path, problem);
+      return -1;
+    }
   } else {
     reader->Fail(mark, path,
-                 "unknown parameter (use period, elements or "
-                 "aircraft.<key> for a numeric key of the aircraft file)");
+                 "unknown parameter (use period, elements, aircraft.<key> "
+                 "for a numeric key of the aircraft file or maneuver.<key> "
+                 "for one of the maneuver file)");
     return -1;
   }
   spec->parameters.push_back(p);
@@ -238,8 +250,8 @@ bool ParseSweep(const std::string& text, const std::string& source,
   YamlReader reader(source);
   YamlEntries top;
   if (!reader.ReadMap(document, document.Mark(), "",
-                      {"name", "maneuver", "aircraft", "elements", "period",
-                       "vary", "cases", "limits"},
+                      {"name", "maneuver", "maneuver_file", "aircraft",
+                       "elements", "period", "vary", "cases", "limits"},
                       &top)) {
     *error = reader.ErrorText();
     return false;
@@ -248,15 +260,36 @@ bool ParseSweep(const std::string& text, const std::string& source,
   if (top.count("name")) {
     reader.ReadString(top, top_mark, "", "name", &spec->name);
   }
-  reader.ReadString(top, top_mark, "", "maneuver", &spec->maneuver.name);
+  namespace fs = std::filesystem;
+  const auto resolve = [&](const std::string& path) {
+    const fs::path p(path);
+    return p.is_absolute() ? path
+                           : (fs::path(source).parent_path() / p).string();
+  };
+  if (top.count("maneuver") == top.count("maneuver_file")) {
+    reader.Fail(top.count("maneuver_file") ? top.at("maneuver_file").key_mark
+                                           : top_mark,
+                "maneuver",
+                "give exactly one of maneuver: (a registered maneuver or a "
+                "shipped maneuver file's name) and maneuver_file: (a "
+                "maneuver file)");
+  } else if (top.count("maneuver")) {
+    spec->maneuver.line = top.at("maneuver").key_mark.line + 1;
+    reader.ReadString(top, top_mark, "", "maneuver", &spec->maneuver.name);
+  } else {
+    spec->maneuver.line = top.at("maneuver_file").key_mark.line + 1;
+    std::string file;
+    if (reader.ReadString(top, top_mark, "", "maneuver_file", &file)) {
+      // A plain name (no folder, no extension) is a shipped file's.
+      spec->maneuver.file = file.find_first_of("/\\.") == std::string::npos
+                                ? file
+                                : resolve(file);
+    }
+  }
   if (top.count("aircraft")) {
     std::string path;
     if (reader.ReadString(top, top_mark, "", "aircraft", &path)) {
-      namespace fs = std::filesystem;
-      const fs::path p(path);
-      spec->aircraft = p.is_absolute()
-                           ? path
-                           : (fs::path(source).parent_path() / p).string();
+      spec->aircraft = resolve(path);
     }
   }
   YAML::Mark mark;
@@ -335,6 +368,27 @@ bool ParseSweep(const std::string& text, const std::string& source,
   }
   if (top.count("limits")) {
     ReadLimits(top.at("limits").value, "limits", &reader, spec);
+  }
+  // The period and n given twice: by the sweep and by the maneuver file's
+  // key.
+  for (const SweepParameter& p : spec->parameters) {
+    if (p.kind != SweepParameterKind::kManeuverKey ||
+        (p.key != "period_s" && p.key != "elements")) {
+      continue;
+    }
+    const std::string sweep_key = p.key == "period_s" ? "period" : "elements";
+    bool given =
+        sweep_key == "period" ? spec->period != 0 : spec->elements != 0;
+    for (const SweepParameter& q : spec->parameters) {
+      given = given || q.name == sweep_key;
+    }
+    if (given) {
+      YAML::Mark where;
+      where.line = p.line - 1;
+      reader.Fail(where, p.path,
+                  "the sweep also gives " + sweep_key + ": give either " +
+                      sweep_key + " or " + p.name + ", not both");
+    }
   }
   if (reader.ok() && spec->NumCases() == 0) {
     reader.Fail(top_mark, "", "no cases: give vary: or cases:");
@@ -419,43 +473,140 @@ bool InShard(const SweepCase& c, int k, int n) { return c.chain % n == k; }
 
 namespace {
 
-// The node at the dotted `key_path` of `document`, which must be a plain
-// number; false with *error.
-bool FindNumberNode(const YAML::Node& document, const std::string& key_path,
-                    YAML::Node* node, std::string* error) {
-  YAML::Node current = document;
-  size_t begin = 0;
+// One step of a key path: a key of a mapping, or (index >= 0) an item of a
+// list.
+struct KeyStep {
+  std::string key;
+  int index = -1;
+};
+
+bool SplitKeyPath(const std::string& key_path, std::vector<KeyStep>* steps,
+                  std::string* error) {
+  steps->clear();
+  const auto bad = [&](const std::string& why) {
+    *error = "'" + key_path + "' is not a key path (" + why +
+             "; keys are joined by dots, list items written [k], e.g. "
+             "motion.position[1].cosine_bump.amplitude)";
+    return false;
+  };
+  size_t i = 0;
   while (true) {
-    const size_t dot = key_path.find('.', begin);
-    const std::string key = key_path.substr(begin, dot - begin);
-    if (!current.IsMap() || !current[key]) {
-      *error = "the aircraft file has no key " + key_path;
+    // A key, then its items.
+    const size_t end = key_path.find_first_of(".[]", i);
+    const std::string key = key_path.substr(i, end - i);
+    if (key.empty()) return bad("an empty key");
+    steps->push_back(KeyStep{key, -1});
+    i = end;
+    while (i < key_path.size() && key_path[i] == '[') {
+      const size_t close = key_path.find(']', i);
+      const std::string digits = close == std::string::npos
+                                     ? ""
+                                     : key_path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.size() > 6 ||
+          digits.find_first_not_of("0123456789") != std::string::npos) {
+        return bad("an item must be [k] with k a whole number from 0");
+      }
+      steps->push_back(KeyStep{"", std::stoi(digits)});
+      i = close + 1;
+    }
+    if (i >= key_path.size()) return true;
+    if (key_path[i] != '.') return bad("']' or '[' out of place");
+    ++i;
+  }
+}
+
+// The path of the first `count` steps, as written.
+std::string StepsPath(const std::vector<KeyStep>& steps, size_t count) {
+  std::string path;
+  for (size_t k = 0; k < count; ++k) {
+    if (steps[k].index >= 0) {
+      path += "[" + std::to_string(steps[k].index) + "]";
+    } else {
+      path += (path.empty() ? "" : ".") + steps[k].key;
+    }
+  }
+  return path;
+}
+
+std::string NodeKind(const YAML::Node& node) {
+  if (node.IsMap()) return "a mapping";
+  if (node.IsSequence()) {
+    return "a list of " + std::to_string(node.size()) + " items";
+  }
+  if (node.IsScalar()) {
+    return (node.Tag() == "!" ? "the quoted text '" : "'") + node.Scalar() +
+           "'";
+  }
+  return "empty";
+}
+
+// The node at `key_path` of `document`, which must be a plain number; false
+// with *error saying what is there instead.
+bool FindNumberNode(const YAML::Node& document, const std::string& key_path,
+                    const std::string& what, YAML::Node* node,
+                    std::string* error) {
+  std::vector<KeyStep> steps;
+  if (!SplitKeyPath(key_path, &steps, error)) return false;
+  YAML::Node current = document;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const KeyStep& step = steps[k];
+    const std::string parent = k == 0 ? "the top level" : StepsPath(steps, k);
+    YAML::Node next;
+    bool found = false;
+    if (step.index >= 0) {
+      if (current.IsSequence() &&
+          step.index < static_cast<int>(current.size())) {
+        next.reset(current[step.index]);
+        found = true;
+      }
+    } else if (current.IsMap()) {
+      for (auto it = current.begin(); it != current.end() && !found; ++it) {
+        if (it->first.IsScalar() && it->first.Scalar() == step.key) {
+          next.reset(it->second);
+          found = true;
+        }
+      }
+    }
+    if (!found) {
+      std::string there = NodeKind(current);
+      if (current.IsMap()) {
+        std::string keys;
+        for (auto it = current.begin(); it != current.end(); ++it) {
+          keys += (keys.empty() ? "" : ", ") + it->first.Scalar();
+        }
+        there = "a mapping of " + keys;
+      }
+      *error = "the " + what + " has no key " + key_path + " (" + parent +
+               " is " + there + ")";
       return false;
     }
-    current = current[key];
-    if (dot == std::string::npos) break;
-    begin = dot + 1;
-  }
-  if (!current.IsScalar() || current.Tag() != "?") {
-    *error = "the aircraft file's " + key_path + " is not a plain number";
-    return false;
+    current.reset(next);  // (operator= would assign through)
   }
   double value = 0;
-  if (!ParseYamlDouble(current.Scalar(), &value).empty()) {
-    *error = "the aircraft file's " + key_path + " is not a plain number";
+  if (!current.IsScalar() || current.Tag() != "?" ||
+      !ParseYamlDouble(current.Scalar(), &value).empty() ||
+      !std::isfinite(value)) {
+    *error = "the " + what + "'s " + key_path +
+             " is not a plain number (it is " + NodeKind(current) + ")";
     return false;
   }
-  *node = current;
+  node->reset(current);
   return true;
 }
 
 }  // namespace
 
+bool CheckKeyPath(const std::string& key_path, std::string* error) {
+  std::vector<KeyStep> steps;
+  return SplitKeyPath(key_path, &steps, error);
+}
+
 bool ReadYamlNumber(const std::string& text, const std::string& key_path,
-                    double* value, std::string* error) {
+                    double* value, std::string* error,
+                    const std::string& what) {
   YAML::Node document, node;
-  if (!ParseYamlText(text, "aircraft file", &document, error) ||
-      !FindNumberNode(document, key_path, &node, error)) {
+  if (!ParseYamlText(text, what, &document, error) ||
+      !FindNumberNode(document, key_path, what, &node, error)) {
     return false;
   }
   ParseYamlDouble(node.Scalar(), value);
@@ -463,16 +614,17 @@ bool ReadYamlNumber(const std::string& text, const std::string& key_path,
 }
 
 bool PatchYamlNumber(const std::string& text, const std::string& key_path,
-                     double value, std::string* patched, std::string* error) {
+                     double value, std::string* patched, std::string* error,
+                     const std::string& what) {
   YAML::Node document, node;
-  if (!ParseYamlText(text, "aircraft file", &document, error) ||
-      !FindNumberNode(document, key_path, &node, error)) {
+  if (!ParseYamlText(text, what, &document, error) ||
+      !FindNumberNode(document, key_path, what, &node, error)) {
     return false;
   }
   const size_t pos = static_cast<size_t>(node.Mark().pos);
   const std::string& scalar = node.Scalar();
   if (text.compare(pos, scalar.size(), scalar) != 0) {
-    *error = "the aircraft file's " + key_path +
+    *error = "the " + what + "'s " + key_path +
              " is not written as a plain number on one line";
     return false;
   }

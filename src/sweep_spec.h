@@ -4,7 +4,13 @@
 // reported as "<file>:<line>: <key>: <problem>"):
 //
 //   name: straight_roll_period_speed        # optional, for titles
-//   maneuver: straight_roll                 # a registered maneuver
+//   maneuver: straight_roll                 # a registered maneuver, or the
+//                                           # name of a shipped maneuver
+//                                           # file (data/maneuvers/NAME.yaml)
+//   maneuver_file: ../maneuvers/x.yaml      # or: a maneuver file, relative
+//                                           # to this file (or a shipped
+//                                           # file's plain name); exactly
+//                                           # one of the two
 //   aircraft: ../aircraft/a4d.yaml          # optional, relative to this
 //                                           # file; default: --aircraft
 //   elements: 61                            # optional fixed values; 0 or
@@ -20,18 +26,22 @@
 //     throttle: [0, 1]                      # (fraction controls default to
 //                                           # [0, 1])
 //
-// Parameters: `period` [s], `elements`, and `aircraft.<key.path>`, any
-// numeric key of the aircraft file (the file's text is patched at that
-// value and loaded by the aircraft loader, which refuses a bad value with
-// its own message). Values: a list [a, b, ...], {from, to, step} (from +
+// Parameters: `period` [s], `elements`, `aircraft.<key.path>`, any numeric
+// key of the aircraft file, and `maneuver.<key.path>`, any numeric key of
+// the maneuver file (when the maneuver is a file). A key path is the path
+// the loaders print in their messages: keys joined by dots, list items by
+// [k] from 0, e.g. maneuver.motion.position[1].cosine_bump.amplitude or
+// maneuver.offset_m[0]. The file's text is patched at that value in place
+// and loaded by the file's own loader, which refuses a bad value with its
+// message. A key that the file does not have, or that is not a plain
+// number there, is refused before any solve. `maneuver.period_s` and
+// `maneuver.elements` stand for `period` and `elements` (they may not be
+// given together). Values: a list [a, b, ...], {from, to, step} (from +
 // k step up to `to`, which is included when it is on the grid within 1e-9
 // of a step) or {from, to, count} (count evenly spaced values, ends
 // included). A parameter value that no case can use (a negative period, an
-// even number of elements, a mass of 0) is not a file error: that case is
-// recorded as failed with the reason.
-//
-// The maneuver is named by `maneuver:`; a `maneuver_file:` key (maneuvers
-// written in files) is meant to be a second, exclusive way (SweepManeuver).
+// even number of elements, a mass of 0, a bump that ends after the period)
+// is not a file error: that case is recorded as failed with the reason.
 #ifndef IFD_SRC_SWEEP_SPEC_H_
 #define IFD_SRC_SWEEP_SPEC_H_
 
@@ -47,12 +57,21 @@ bool ParseSweepValues(const std::string& yaml_text, const std::string& source,
                       std::vector<double>* values, std::string* error);
 
 // How a parameter acts on a case.
-enum class SweepParameterKind { kPeriod, kElements, kAircraftKey };
+enum class SweepParameterKind {
+  kPeriod,
+  kElements,
+  kAircraftKey,
+  kManeuverKey
+};
 
 struct SweepParameter {
   std::string name;  // as written: period, elements, aircraft.mass_kg
   SweepParameterKind kind = SweepParameterKind::kPeriod;
-  std::string aircraft_key;  // kAircraftKey: the key path in the aircraft file
+  std::string key;  // kAircraftKey, kManeuverKey: the key path in the file
+  // Where the parameter is first written, for messages: its line (1-based)
+  // and key path in the sweep file (e.g. vary.maneuver.period_s).
+  int line = 0;
+  std::string path;
 };
 
 struct SweepAxis {
@@ -73,10 +92,15 @@ struct ControlLimit {
 // a bound of 0 (a throttle below 0) 1 plus the excess over the range.
 double ControlUse(const ControlLimit& limit, double min, double max);
 
-// The maneuver of a sweep. Today a registered name; a maneuver file would
-// be a second field (exactly one of the two given).
+// The maneuver of a sweep: exactly one of `maneuver:` (a registered
+// maneuver, else a shipped maneuver file of that name) and
+// `maneuver_file:` (a path, resolved from the sweep file's folder, or the
+// plain name of a shipped file), resolved to a file or a registered
+// maneuver when the sweep loads (src/run_sweep.cc).
 struct SweepManeuver {
-  std::string name;
+  std::string name;  // maneuver:
+  std::string file;  // maneuver_file:, resolved when a path
+  int line = 0;      // where it is given
 };
 
 struct SweepSpec {
@@ -134,15 +158,23 @@ bool ParseShard(const std::string& text, int* k, int* n, std::string* error);
 // The K-th of N deterministic slices: the cases whose chain % N == K.
 bool InShard(const SweepCase& c, int k, int n);
 
-// The aircraft file's text with the plain number at `key_path` (dotted,
-// e.g. flight_condition.airspeed_m_s) replaced by `value`, in place, so
-// that line numbers of the loader's messages stay those of the file. False
-// with *error if the key is absent or not a plain number.
+// A key path: keys joined by dots, list items by [k] (from 0), e.g.
+// flight_condition.airspeed_m_s or motion.position[1].cosine_bump.amplitude.
+// False with *error if `key_path` is not of that form.
+bool CheckKeyPath(const std::string& key_path, std::string* error);
+
+// A YAML file's text (`what` names it in messages: "aircraft file",
+// "maneuver file") with the plain number at `key_path` replaced by `value`,
+// in place, so that line numbers of the loader's messages stay those of the
+// file. False with *error if the key is absent (the message says what is
+// there instead) or not a plain number on one line.
 bool PatchYamlNumber(const std::string& text, const std::string& key_path,
-                     double value, std::string* patched, std::string* error);
+                     double value, std::string* patched, std::string* error,
+                     const std::string& what = "aircraft file");
 // The plain number at `key_path`.
 bool ReadYamlNumber(const std::string& text, const std::string& key_path,
-                    double* value, std::string* error);
+                    double* value, std::string* error,
+                    const std::string& what = "aircraft file");
 
 // "%.12g" of a value, the format of sweep values in files.
 std::string SweepNumber(double value);

@@ -111,7 +111,7 @@ TEST(SweepSpecTest, ProductInFileOrderLastAxisFastestThenExplicitCases) {
       << error;
   ASSERT_EQ(spec.NumCases(), 7);
   ASSERT_EQ(spec.parameters.size(), 3u);
-  EXPECT_EQ(spec.parameters[1].aircraft_key, "mass_kg");
+  EXPECT_EQ(spec.parameters[1].key, "mass_kg");
   const std::vector<SweepCase> cases = MakeSweepCases(spec);
   EXPECT_EQ(cases[4].values[0], 6);
   EXPECT_EQ(cases[4].values[1], 8000);

@@ -8,7 +8,13 @@
 # FORMAT (this file is the format reference; src/sweep_spec.h reads it)
 # ---------------------------------------------------------------------------
 #   name        optional, for titles
-#   maneuver    a registered maneuver (ifd --help lists them)
+#   maneuver    a registered maneuver (ifd --help lists them), else the
+#               name of a shipped maneuver file (data/maneuvers/NAME.yaml,
+#               e.g. hurdle_hop), as --maneuver finds it
+#   maneuver_file   instead of maneuver: a maneuver file (docs/maneuvers.md),
+#               relative to this file, or a shipped file's plain name
+#               (maneuver_file: straight_roll is the file form of the C++
+#               straight_roll); give exactly one of the two
 #   aircraft    optional aircraft file, relative to this file; default:
 #               the --aircraft flag
 #   elements    optional fixed number of elements (odd); default: the
@@ -20,9 +26,25 @@
 #                 elements               (odd integers)
 #                 aircraft.<key.path>    any numeric key of the aircraft
 #                                        file, e.g. aircraft.mass_kg
+#                 maneuver.<key.path>    any numeric key of the maneuver
+#                                        file (a file maneuver only), e.g.
+#                   maneuver.period_s, maneuver.speed_m_s (where it is a
+#                   number), maneuver.offset_m[0],
+#                   maneuver.motion.position[1].cosine_bump.amplitude
+#               A key path is the one the loaders print in their messages:
+#               keys joined by dots, list items [k] counted from 0. The
+#               file's number at that key is replaced by the case's value
+#               and the file loaded as usual (a value the loader refuses
+#               makes that case a failure with the loader's message); a key
+#               the file does not have, or that is not a plain number there,
+#               is refused before any solve. maneuver.period_s and
+#               maneuver.elements set the case's period and n; they are
+#               refused together with period / elements.
 #   cases       optional list of explicit cases after the product, each a
 #               mapping of parameters to values, e.g.
 #                 - {period: 6, aircraft.mass_kg: 9000}
+#               (in a flow mapping {...} a key with [k] must be quoted:
+#                 - {"maneuver.motion.position[1].cosine_bump.end_s": 8})
 #   limits      reference limits of the controls for the feasibility map,
 #               in display units: a number L for +-L, [lower, upper] for a
 #               range; a fraction control (the throttle) defaults to [0, 1].
