@@ -296,6 +296,12 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
   const int nx = static_cast<int>(spec.axes[0].values.size());
   const int ny = two ? static_cast<int>(spec.axes[1].values.size()) : 1;
   // feasibility.dat: x y peak_use <control>_use... failed, blocks by x.
+  // Which use columns (peak first) have values on both sides of 1, i.e. a
+  // contour at 1, and whether any case failed: gnuplot warns of the
+  // curves it would draw from nothing.
+  std::vector<bool> below(controls.size() + 1, false),
+      above(controls.size() + 1, false);
+  bool any_failed = false;
   std::ostringstream dat;
   dat << "# " << x_name << (two ? " " + y_name : "") << " peak_use";
   for (const std::string& c : controls) dat << " " << c << "_use";
@@ -308,16 +314,23 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
       if (two) dat << " " << SweepNumber(spec.axes[1].values[j]);
       const std::vector<std::string>* fields =
           row == table.rows.end() ? nullptr : &row->second;
-      auto value = [&](const std::string& column) {
+      auto value = [&](const std::string& column, size_t k) {
         const double v = fields == nullptr
                              ? std::nan("")
                              : NumberField(table, *fields, column);
+        if (std::isfinite(v)) {
+          below[k] = below[k] || v < 1;
+          above[k] = above[k] || v > 1;
+        }
         return std::isfinite(v) ? SweepNumber(v) : std::string("nan");
       };
-      dat << " " << value("peak_use");
-      for (const std::string& c : controls) dat << " " << value(c + "_use");
+      dat << " " << value("peak_use", 0);
+      for (size_t k = 0; k < controls.size(); ++k) {
+        dat << " " << value(controls[k] + "_use", k + 1);
+      }
       const bool failed =
           fields == nullptr || !(*fields)[table.Column("failure")].empty();
+      any_failed = any_failed || failed;
       dat << " " << (failed ? 1 : 0) << "\n";
     }
     if (two) dat << "\n";
@@ -345,12 +358,26 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
        << "set palette defined (0 '#1a9850', 0.5 '#a6d96a', 0.95 '#ffffbf', "
           "1.0 '#f46d43', 1.5 '#d73027', 2 '#67001f')\n"
        << "set contour base\nunset surface\nset view map\n"
-       << "set cntrparam levels discrete 1\n"
-       << "set table 'feasibility_contour_peak.dat'\n"
-       << "splot 'feasibility.dat' using 1:2:3 with lines\n";
-    for (size_t k = 0; k < controls.size(); ++k) {
-      gp << "set table 'feasibility_contour_" << controls[k] << ".dat'\n"
-         << "splot 'feasibility.dat' using 1:2:" << 4 + k << " with lines\n";
+       << "set cntrparam levels discrete 1\n";
+    std::vector<std::string> curves = {
+        "'feasibility.dat' using 1:2:($3 > 2 ? 2 : $3) with image notitle"};
+    for (size_t k = 0; k <= controls.size(); ++k) {
+      if (!below[k] || !above[k]) continue;  // no contour at 1
+      const std::string name = k == 0 ? "peak" : controls[k - 1];
+      const std::string file = "feasibility_contour_" + name + ".dat";
+      gp << "set table '" << file << "'\n"
+         << "splot 'feasibility.dat' using 1:2:" << 3 + k << " with lines\n";
+      curves.push_back(
+          "'" + file + "' with lines " +
+          (k == 0 ? std::string("lw 3 lc rgb 'black' title 'peak use = 1'")
+                  : "lw 2 dt 2 lc rgb '" + std::string(colours[(k - 1) % 6]) +
+                        "' title " + Quoted(name + " use = 1")));
+    }
+    if (any_failed) {
+      curves.push_back("'feasibility.dat' using 1:(column(" +
+                       std::to_string(failed_column) +
+                       ") > 0 ? $2 : NaN) with points pt 2 ps 1.5 lc rgb "
+                       "'black' title 'failed'");
     }
     gp << "unset table\nunset contour\n"
        << "set output 'feasibility.png'\n"
@@ -359,18 +386,11 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
        << SweepNumber(spec.axes[0].values.back()) << "]\n"
        << "set yrange [" << SweepNumber(spec.axes[1].values.front()) << ":"
        << SweepNumber(spec.axes[1].values.back()) << "]\n"
-       << "plot 'feasibility.dat' using 1:2:($3 > 2 ? 2 : $3) with image "
-          "notitle, \\\n"
-       << "  'feasibility_contour_peak.dat' with lines lw 3 lc rgb 'black' "
-          "title 'peak use = 1', \\\n";
-    for (size_t k = 0; k < controls.size(); ++k) {
-      gp << "  'feasibility_contour_" << controls[k]
-         << ".dat' with lines lw 2 dt 2 lc rgb '" << colours[k % 6]
-         << "' title " << Quoted(controls[k] + " use = 1") << ", \\\n";
+       << "plot ";
+    for (size_t k = 0; k < curves.size(); ++k) {
+      gp << (k ? ", \\\n  " : "") << curves[k];
     }
-    gp << "  'feasibility.dat' using 1:(column(" << failed_column
-       << ") > 0 ? $2 : NaN) with points pt 2 ps 1.5 lc rgb 'black' "
-          "title 'failed'\n";
+    gp << "\n";
   } else {
     gp << "set ylabel 'use (|control| / reference limit)'\n"
        << "set output 'feasibility.png'\n"
@@ -378,15 +398,18 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
        << "set object 1 rect from graph 0, first 1 to graph 1, graph 1 "
           "behind fc rgb '#fde0dd' fs solid noborder\n"
        << "set yrange [0:*]\n"
-       << "plot 1 with lines lw 2 lc rgb 'black' title 'limit', \\\n";
+       << "plot 1 with lines lw 2 lc rgb 'black' title 'limit'";
     for (size_t k = 0; k < controls.size(); ++k) {
-      gp << "  'feasibility.dat' using 1:" << 3 + k
+      gp << ", \\\n  'feasibility.dat' using 1:" << 3 + k
          << " with linespoints lw 2 lc rgb '" << colours[k % 6] << "' title "
-         << Quoted(controls[k]) << ", \\\n";
+         << Quoted(controls[k]);
     }
-    gp << "  'feasibility.dat' using 1:(column(" << failed_column
-       << ") > 0 ? 0 : NaN) with points pt 2 ps 1.5 lc rgb 'black' "
-          "title 'failed'\n";
+    if (any_failed) {
+      gp << ", \\\n  'feasibility.dat' using 1:(column(" << failed_column
+         << ") > 0 ? 0 : NaN) with points pt 2 ps 1.5 lc rgb 'black' "
+            "title 'failed'";
+    }
+    gp << "\n";
   }
   gp << "unset output\n";
   files["feasibility.gp"] = gp.str();

@@ -211,6 +211,39 @@ TEST(SweepSpecTest, ControlUse) {
   EXPECT_DOUBLE_EQ(ControlUse(throttle, -0.5, 0.9), 1.5);  // below 0
 }
 
+// The map's script draws a control's contour at use = 1 only where its use
+// crosses 1, and the failed cases only if there are some (gnuplot warns of
+// curves drawn from nothing).
+TEST(SweepFeasibilityTest, OnlyContoursThatExist) {
+  SweepSpec spec;
+  std::string error;
+  ASSERT_TRUE(
+      ParseSweep("maneuver: straight_roll\nvary:\n  period: [4, 6]\n"
+                 "  elements: [31, 41]\n",
+                 "s.yaml", &spec, &error))
+      << error;
+  CasesTable table;
+  table.columns = {"case", "aileron_use", "rudder_use", "peak_use", "failure"};
+  const char* aileron[] = {"0.5", "1.5", "0.7", "0.9"};
+  for (int i = 0; i < 4; ++i) {
+    table.rows[i] = {std::to_string(i), aileron[i], "0.1", aileron[i], ""};
+  }
+  std::string why;
+  std::map<std::string, std::string> files =
+      FeasibilityFiles(spec, table, &why);
+  ASSERT_EQ(files.count("feasibility.gp"), 1u) << why;
+  std::string gp = files["feasibility.gp"];
+  EXPECT_THAT(gp, HasSubstr("feasibility_contour_aileron.dat"));
+  EXPECT_THAT(gp, HasSubstr("feasibility_contour_peak.dat"));
+  EXPECT_THAT(gp, ::testing::Not(HasSubstr("feasibility_contour_rudder")));
+  EXPECT_THAT(gp, ::testing::Not(HasSubstr("'failed'")));
+  table.rows[3][4] = "did not converge";
+  table.rows[1][1] = table.rows[1][3] = "0.8";
+  gp = FeasibilityFiles(spec, table, &why)["feasibility.gp"];
+  EXPECT_THAT(gp, HasSubstr("'failed'"));
+  EXPECT_THAT(gp, ::testing::Not(HasSubstr("feasibility_contour_")));
+}
+
 // End to end through Run: a small sweep of the straight roll (n = 31).
 class SweepRunTest : public ::testing::Test {
  protected:
