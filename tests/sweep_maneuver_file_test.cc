@@ -164,6 +164,38 @@ TEST(SweepManeuverSpecTest, FileErrorsNameFileLineAndKey) {
                                "also gives elements"));
 }
 
+// The shipped sweep files parse, and their file keys are numbers of the
+// files they name.
+TEST(SweepManeuverSpecTest, ShippedSweepsAndTheirKeys) {
+  int files = 0;
+  for (const auto& entry :
+       fs::directory_iterator(IFD_SOURCE_DIR "/data/sweeps")) {
+    SCOPED_TRACE(entry.path().string());
+    SweepSpec spec;
+    std::string error;
+    ASSERT_TRUE(ReadSweepFile(entry.path().string(), &spec, &error)) << error;
+    ++files;
+    EXPECT_GE(spec.NumCases(), 50);
+    EXPECT_LE(spec.NumCases(), 250);
+    const std::string maneuver = spec.maneuver.file.empty()
+                                     ? ShippedManeuverFile(spec.maneuver.name)
+                                     : spec.maneuver.file;
+    for (const SweepParameter& p : spec.parameters) {
+      double value = 0;
+      if (p.kind == SweepParameterKind::kAircraftKey) {
+        EXPECT_TRUE(
+            ReadYamlNumber(ReadFile(spec.aircraft), p.key, &value, &error))
+            << error;
+      } else if (p.kind == SweepParameterKind::kManeuverKey) {
+        EXPECT_TRUE(ReadYamlNumber(ReadFile(maneuver), p.key, &value, &error,
+                                   "maneuver file"))
+            << error;
+      }
+    }
+  }
+  EXPECT_GE(files, 2);
+}
+
 // End to end through Run.
 class SweepManeuverRunTest : public ::testing::Test {
  protected:
