@@ -75,6 +75,11 @@ class Constraint {
       double /*t*/, const Scales& /*scales*/) const {
     return nullptr;
   }
+
+  // Whether the constraint can be posed on a grid of `num_elements`
+  // elements: "" if so, else why not (a constraint on one node needs that
+  // node). Checked by the runners before any solve; AddTo may assume it.
+  virtual std::string CheckGrid(int /*num_elements*/) const { return ""; }
 };
 
 }  // namespace ifd

@@ -1,9 +1,13 @@
 #include "maneuvers/constraints.h"
 
+#include <cmath>
+
 #include "glog/logging.h"
+#include "residuals/airspeed_residual.h"
 #include "residuals/altitude_residual.h"
 #include "residuals/element_velocity_residual.h"
 #include "residuals/fixed_control_residual.h"
+#include "residuals/flight_path_angle_residual.h"
 #include "residuals/heading_angle_residual.h"
 #include "residuals/node_position_residual.h"
 #include "residuals/roll_angle_residual.h"
@@ -35,6 +39,21 @@ void NodePositionConstraint::AddTo(ConstraintBuilder* builder) const {
   for (int j = 1; j <= builder->num_elements(); ++j) {
     builder->AddOnPosition(j, make_(t[j], t[j] - t[j - 1], builder->scales()));
   }
+}
+
+void PhaseConstraint::AddTo(ConstraintBuilder* builder) const {
+  CHECK(CheckGrid(builder->num_elements()).empty())
+      << CheckGrid(builder->num_elements());
+  builder->AddOnAttitude(node_,
+                         HeadingAngleResidual::Create(psi_, builder->scales()));
+}
+
+std::string PhaseConstraint::CheckGrid(int num_elements) const {
+  if (node_ >= 0 && node_ < num_elements) return "";
+  return (origin_.empty() ? std::string("phase") : origin_) + ": node " +
+         std::to_string(node_ + 1) + " is not a distinct node of a grid of " +
+         std::to_string(num_elements) + " elements (nodes 1.." +
+         std::to_string(num_elements) + "; node n+1 is node 1)";
 }
 
 namespace {
@@ -119,6 +138,31 @@ std::unique_ptr<Constraint> MakeFixedControl(const ConstraintLaws& laws) {
       });
 }
 
+std::unique_ptr<Constraint> MakeAirspeed(const ConstraintLaws& laws) {
+  CHECK(laws.scalar);
+  const std::function<double(double)> speed = laws.scalar;
+  return std::make_unique<ElementBlockConstraint>(
+      "airspeed", [speed](double t0, double t1, const Scales& s) {
+        return AirspeedResidual::Create(speed(0.5 * (t0 + t1)), s);
+      });
+}
+
+std::unique_ptr<Constraint> MakeFlightPathAngle(const ConstraintLaws& laws) {
+  CHECK(laws.scalar);
+  const std::function<double(double)> gamma = laws.scalar;
+  return std::make_unique<ElementBlockConstraint>(
+      "flight_path_angle", [gamma](double t0, double t1, const Scales& s) {
+        return FlightPathAngleResidual::Create(gamma(0.5 * (t0 + t1)), s);
+      });
+}
+
+std::unique_ptr<Constraint> MakePhase(const ConstraintLaws& laws) {
+  const int node = laws.index < 0 ? 0 : laws.index;
+  const double psi = laws.scalar ? laws.scalar(0.0) : 0.0;
+  CHECK(std::isfinite(psi)) << psi;
+  return std::make_unique<PhaseConstraint>(node, psi, laws.origin);
+}
+
 }  // namespace
 
 const std::vector<ConstraintKind>& ConstraintKinds() {
@@ -142,6 +186,15 @@ const std::vector<ConstraintKind>& ConstraintKinds() {
       {"fixed_control",
        "one control delta_i[k] = a constant on every element (1 per element)",
        &MakeFixedControl},
+      {"airspeed", "|v_i| = V(t_mid) on every element, no wind (1 per element)",
+       &MakeAirspeed},
+      {"flight_path_angle",
+       "asin(-v_i,3 / |v_i|) = gamma(t_mid) on every element (1 per element)",
+       &MakeFlightPathAngle},
+      {"phase",
+       "3-2-1 yaw angle of one node (default node 1) = psi, wrap-safe (1 in "
+       "all: the phase condition of an unknown period)",
+       &MakePhase},
   };
   return table;
 }

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "Eigen/Core"
@@ -70,11 +71,37 @@ class NodePositionConstraint final : public Constraint {
   PositionResidualFactory make_;
 };
 
+// One equation in all, on the attitude of one node: its 3-2-1 heading
+// equals psi (HeadingAngleResidual). The phase condition of a problem whose
+// period is an unknown: a steady or autonomous periodic motion (a 360 deg
+// level turn) is a solution at any shift of the time origin, and fixing the
+// heading of one node picks one. Not a piloting condition.
+class PhaseConstraint final : public Constraint {
+ public:
+  // `node`: 0..n-1 (node 1 of the docs is 0); `origin` names where it was
+  // stated, for CheckGrid's message ("file.yaml:12: constraints[3].node").
+  PhaseConstraint(int node, double psi, std::string origin = "")
+      : node_(node), psi_(psi), origin_(std::move(origin)) {}
+  std::string name() const override { return "phase"; }
+  void AddTo(ConstraintBuilder* builder) const override;
+  std::string CheckGrid(int num_elements) const override;
+  int node() const { return node_; }
+  double psi() const { return psi_; }
+
+ private:
+  int node_;
+  double psi_;
+  std::string origin_;
+};
+
 // The time laws a constraint type is made from (those it needs).
 struct ConstraintLaws {
   std::function<double(double)> scalar;           // e.g. phi(t) [rad]
   std::function<Eigen::Vector3d(double)> vector;  // e.g. x(t), v(t), e_0(t)
-  int index = -1;  // fixed_control: the control (0..kNumControls-1)
+  // fixed_control: the control (0..kNumControls-1); phase: the node
+  // (0..n-1, default 0).
+  int index = -1;
+  std::string origin;  // where it was stated, for messages (may be empty)
 };
 
 struct ConstraintKind {
@@ -86,7 +113,10 @@ struct ConstraintKind {
 // roll_angle (scalar phi(t)), wing_axis (vector e_0(t)), element_velocity
 // (vector v(t), at mid-element), path (vector x(t)), heading (scalar psi(t)),
 // symmetric_flight (vector v(t) at the node), altitude (scalar h(t)),
-// fixed_control (index, scalar value: a constant).
+// fixed_control (index, scalar value: a constant), airspeed (scalar V(t)
+// [m/s], at mid-element), flight_path_angle (scalar gamma(t) [rad], at
+// mid-element), phase (index: the node, default 0; scalar psi: a constant
+// [rad], default 0).
 const std::vector<ConstraintKind>& ConstraintKinds();
 const ConstraintKind* FindConstraintKind(const std::string& name);
 

@@ -1,5 +1,6 @@
 #include "maneuvers/maneuver_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -405,18 +406,76 @@ class Builder {
   std::string directory_;
 };
 
-// The equations a constraint adds per element and node (counted on a
-// grid of 3 elements through the real ConstraintBuilder).
-int EquationsPerElement(const Constraint& constraint, const Scales& scales) {
-  constexpr int kN = 3;
+// The keys of a constraint and the parameters of each type.
+const std::vector<std::string> kConstraintKeys = {
+    "type",      "control", "value",      "speed_m_s",
+    "gamma_deg", "node",    "heading_deg"};
+const std::vector<std::string>& ConstraintParameters(const std::string& type) {
+  static const std::map<std::string, std::vector<std::string>> table = {
+      {"fixed_control", {"control", "value"}},
+      {"airspeed", {"speed_m_s"}},
+      {"flight_path_angle", {"gamma_deg"}},
+      {"phase", {"node", "heading_deg"}},
+  };
+  static const std::vector<std::string> none;
+  const auto it = table.find(type);
+  return it == table.end() ? none : it->second;
+}
+
+// A constraint's own law, checked once the motion is known.
+struct LawCheck {
+  YAML::Mark mark;
+  std::string path, type;
+  std::function<double(double)> law;  // [m/s] or [rad]
+};
+
+// A scalar law given as a plain number (a constant) or a list of terms.
+bool ReadNumberOrLaw(Builder* b, YamlReader* r, const YamlEntry& entry,
+                     const std::string& path, ScalarLaw* law) {
+  if (entry.value.IsScalar()) {
+    double value = 0;
+    const std::string problem =
+        entry.value.Tag() != "!" ? ParseYamlDouble(entry.value.Scalar(), &value)
+                                 : "not a plain number";
+    if (!problem.empty()) {
+      r->Fail(entry.key_mark, path,
+              problem + " (a number, or a list of terms)");
+      return false;
+    }
+    law->Add(MakePolynomial({value}));
+    return true;
+  }
+  return b->ReadLaw(entry.value, entry.key_mark, path, false, false, law,
+                    nullptr);
+}
+
+// The equations a constraint adds on a grid of n elements, through the
+// real ConstraintBuilder.
+int Equations(const Constraint& constraint, const Scales& scales, int n) {
   Trajectory traj;
-  traj.t = UniformGrid(1.0, kN);
-  traj.nodes.resize(kN + 1);
-  traj.elements.assign(kN, ElementVector::Zero());
+  traj.t = UniformGrid(1.0, n);
+  traj.nodes.resize(n + 1);
+  traj.elements.assign(n, ElementVector::Zero());
   ceres::Problem problem;
   ConstraintBuilder builder(&traj, scales, &problem);
   constraint.AddTo(&builder);
-  return builder.equations() / kN;
+  return builder.equations();
+}
+
+// A constraint's count a n + b: a per element and node, b in all (the
+// phase condition), from the counts on grids of 3 and 5 elements.
+struct EquationCount {
+  int per_element = 0;
+  int in_all = 0;
+};
+EquationCount CountEquations(const Constraint& constraint,
+                             const Scales& scales) {
+  const int e3 = Equations(constraint, scales, 3);
+  const int e5 = Equations(constraint, scales, 5);
+  EquationCount count;
+  count.per_element = (e5 - e3) / 2;
+  count.in_all = e3 - 3 * count.per_element;
+  return count;
 }
 
 }  // namespace
@@ -538,6 +597,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
   // Constraints, each a type of the library with its parameters.
   std::vector<std::unique_ptr<Constraint>> constraints;
   std::vector<std::string> names;
+  std::vector<LawCheck> law_checks;
   bool path_prescribed = false;
   YAML::Node list;
   YAML::Mark list_mark;
@@ -553,8 +613,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
         const YAML::Node item = list[k];
         YamlEntries e;
         std::string type;
-        if (!r.ReadMap(item, item.Mark(), p, {"type", "control", "value"},
-                       &e) ||
+        if (!r.ReadMap(item, item.Mark(), p, kConstraintKeys, &e) ||
             !r.ReadString(e, item.Mark(), p, "type", &type)) {
           continue;
         }
@@ -567,12 +626,21 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
           continue;
         }
         const bool control = type == "fixed_control";
-        for (const char* key : {"control", "value"}) {
-          if (!control && e.count(key)) {
-            r.Fail(e.at(key).key_mark, p + "." + key,
-                   "is not a parameter of " + type);
+        const std::vector<std::string>& params = ConstraintParameters(type);
+        bool params_ok = true;
+        for (const auto& [key, entry] : e) {
+          if (key == "type" ||
+              std::find(params.begin(), params.end(), key) != params.end()) {
+            continue;
           }
+          r.Fail(
+              entry.key_mark, p + "." + key,
+              "is not a parameter of " + type +
+                  (params.empty() ? " (it has none)"
+                                  : " (its parameters: " + Join(params) + ")"));
+          params_ok = false;
         }
+        if (!params_ok) continue;
         ConstraintLaws c;
         auto needs = [&](const std::optional<ScalarLaw>& law, const char* key) {
           if (law) return true;
@@ -603,6 +671,64 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
           c.scalar = [laws](double t) {
             return -laws->position.At(t).value[2];
           };
+        } else if (type == "airspeed" || type == "flight_path_angle") {
+          // The law given (a number or terms), else the path's.
+          const bool speed = type == "airspeed";
+          const char* key = speed ? "speed_m_s" : "gamma_deg";
+          std::optional<ScalarLaw> given;
+          if (e.count(key)) {
+            ScalarLaw law;
+            if (!ReadNumberOrLaw(&b, &r, e.at(key), p + "." + key, &law)) {
+              continue;
+            }
+            given = law;
+          }
+          const std::string where = p + "." + (given ? key : "type");
+          const YAML::Mark mark =
+              given ? e.at(key).key_mark : e.at("type").key_mark;
+          if (speed) {
+            c.scalar = [laws, given](double t) {
+              return given ? given->At(t).value
+                           : laws->position.At(t).rate.norm();
+            };
+          } else {
+            c.scalar = [laws, given](double t) {
+              if (given) return given->At(t).value * kDegree;
+              const Eigen::Vector3d v = laws->position.At(t).rate;
+              return std::atan2(-v[2], std::hypot(v[0], v[1]));
+            };
+          }
+          law_checks.push_back({mark, where, type, c.scalar});
+        } else if (type == "phase") {
+          c.index = 0;
+          c.scalar = [](double) { return 0.0; };
+          if (e.count("node")) {
+            double node = 0;
+            YAML::Mark node_mark;
+            if (!r.ReadNumber(e, item.Mark(), p, "node", &node, &node_mark)) {
+              continue;
+            }
+            if (!(node >= 1 && node <= limits::kMaxElements &&
+                  node == std::floor(node))) {
+              r.Fail(e.at("node").key_mark, p + ".node",
+                     "must be a whole number in [1, n], got " + Format(node) +
+                         " (node 1 is the first)");
+              continue;
+            }
+            c.index = static_cast<int>(node) - 1;
+            c.origin = source_ + ":" +
+                       std::to_string(e.at("node").key_mark.line + 1) + ": " +
+                       p + ".node";
+          }
+          if (e.count("heading_deg")) {
+            double psi = 0;
+            YAML::Mark psi_mark;
+            if (!r.ReadNumber(e, item.Mark(), p, "heading_deg", &psi,
+                              &psi_mark)) {
+              continue;
+            }
+            c.scalar = [psi](double) { return psi * kDegree; };
+          }
         } else if (control) {
           std::string name;
           double value = 0;
@@ -634,19 +760,67 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
       }
     }
   }
-  // The count: kNumControls equations per element and node.
+  // The laws of airspeed and flight_path_angle: finite, in range and
+  // periodic in value (sampled at 257 times over the period).
+  if (motion_ok) {
+    for (const LawCheck& check : law_checks) {
+      const bool speed = check.type == "airspeed";
+      constexpr int kSamples = 256;
+      for (int k = 0; k <= kSamples; ++k) {
+        const double t = T * k / kSamples;
+        const double value = check.law(t);
+        const double shown = speed ? value : value / kDegree;
+        const bool in_range =
+            speed ? value >= limits::kMinSpeed && value <= limits::kMaxSpeed
+                  : std::abs(value) <= 0.5 * kPi;
+        if (!in_range) {
+          r.Fail(check.mark, check.path,
+                 check.type + " " + Format(shown) + (speed ? " m/s" : " deg") +
+                     " at t = " + Format(t) + " s is outside " +
+                     (speed ? "[" + Format(limits::kMinSpeed) + ", " +
+                                  Format(limits::kMaxSpeed) + "] m/s"
+                            : std::string("[-90, 90] deg")));
+          break;
+        }
+      }
+      const double a = check.law(0.0), c = check.law(T);
+      if (!(std::abs(c - a) <= kPeriodicTolerance * (1.0 + std::abs(a)))) {
+        const double scale = speed ? 1.0 : 1.0 / kDegree;
+        const char* unit = speed ? " m/s" : " deg";
+        r.Fail(check.mark, check.path,
+               "the " + check.type + " law is not periodic: " +
+                   Format(a * scale) + unit + " at 0, " + Format(c * scale) +
+                   unit + " at T = " + Format(T) + " s");
+      }
+    }
+  }
+  // The count: kNumControls equations per element and node, and as many
+  // in all (phase conditions) as the problem has unknowns besides the grid's
+  // (counted where the laws are sound: the count evaluates them).
   if (r.ok() && !constraints.empty()) {
-    int total = 0;
-    std::string counts;
+    int total = 0, total_in_all = 0;
+    std::string counts, counts_in_all;
     bool piloting = false;
     for (size_t k = 0; k < constraints.size(); ++k) {
-      const int count = EquationsPerElement(*constraints[k], aircraft.scales());
-      total += count;
-      counts += (k ? " + " : "") + names[k] + " " + std::to_string(count);
+      const EquationCount count =
+          CountEquations(*constraints[k], aircraft.scales());
+      if (count.per_element != 0 || count.in_all == 0) {
+        total += count.per_element;
+        counts += (counts.empty() ? "" : " + ") + names[k] + " " +
+                  std::to_string(count.per_element);
+      }
+      if (count.in_all != 0) {
+        total_in_all += count.in_all;
+        counts_in_all += (counts_in_all.empty() ? "" : " + ") + names[k] + " " +
+                         std::to_string(count.in_all);
+      }
       std::unique_ptr<ceres::CostFunction> pilot(
           constraints[k]->CreatePilotingResidual(0.0, aircraft.scales()));
       piloting |= pilot != nullptr;
     }
+    // The unknowns besides the grid's: none while the period is given (an
+    // unknown period adds one, which a phase condition balances).
+    constexpr int kExtraUnknowns = 0;
     if (total != kNumControls) {
       std::vector<std::string> controls;
       for (const ControlInfo& c : aircraft.controls())
@@ -656,6 +830,15 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
                  " equations per element and node; a periodic problem needs " +
                  std::to_string(kNumControls) + ", one per control (" +
                  Join(controls) + ")");
+    } else if (total_in_all != kExtraUnknowns) {
+      r.Fail(list_mark, "constraints",
+             "the constraints give " + counts_in_all + " = " +
+                 std::to_string(total_in_all) +
+                 " equations in all besides those per element and node; a "
+                 "problem with a given period (period_s) has " +
+                 std::to_string(kExtraUnknowns) +
+                 " unknowns more to balance them (a phase condition "
+                 "belongs to a problem whose period is an unknown)");
     } else if (!piloting) {
       r.Fail(list_mark, "constraints",
              "no constraint gives the trims a piloting condition on the "

@@ -147,6 +147,11 @@ int RunInverse(const RunOptions& options) {
   if (maneuver == nullptr || !CheckManeuverSpeeds(*maneuver, &error)) {
     return Fail(kExitBadInput, error);
   }
+  // Constraints on one node need it in the grid (--elements may change n).
+  for (const std::unique_ptr<Constraint>& c : maneuver->constraints()) {
+    const std::string problem = c->CheckGrid(setup.elements);
+    if (!problem.empty()) return Fail(kExitBadInput, problem);
+  }
   InverseReport report;
   report.options = &options;
   report.model = model.get();

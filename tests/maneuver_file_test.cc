@@ -281,6 +281,179 @@ TEST(ManeuverFileRefusal, BadHeaderAndTerms) {
                  "sequence of 3 numbers");
 }
 
+// --- airspeed, flight_path_angle and phase ---------------------------------
+
+// A steady climb posed by its speed and climb angle instead of its path:
+// airspeed 1 + flight_path_angle 1 per element, heading 1 + roll_angle 1
+// per node.
+const char kClimb[] =
+    "name: climb_test\n"                                     // 1
+    "period_s: 10\n"                                         // 2
+    "elements: 31\n"                                         // 3
+    "speed_m_s: 190\n"                                       // 4
+    "motion:\n"                                              // 5
+    "  position:\n"                                          // 6
+    "    - line: {velocity_m_s: [189.2770, 0, -16.5596]}\n"  // 7
+    "  roll_deg:\n"                                          // 8
+    "    - polynomial: {coefficients: [0]}\n"                // 9
+    "  heading_deg:\n"                                       // 10
+    "    - polynomial: {coefficients: [0]}\n"                // 11
+    "constraints:\n"                                         // 12
+    "  - {type: airspeed, speed_m_s: 190}\n"                 // 13
+    "  - {type: flight_path_angle, gamma_deg: 5}\n"          // 14
+    "  - type: heading\n"                                    // 15
+    "  - type: roll_angle\n";                                // 16
+
+InverseSolution SolveFile(const std::string& text, int n) {
+  std::string error;
+  std::unique_ptr<ManeuverFile> file =
+      ManeuverFile::Parse(text, "test.yaml", "", &error);
+  EXPECT_NE(file, nullptr) << error;
+  InverseSolution solution;
+  if (file == nullptr) return solution;
+  const std::unique_ptr<Maneuver> m = file->Make(A4D(), 0, &error);
+  EXPECT_NE(m, nullptr) << error;
+  if (m == nullptr) return solution;
+  InverseOptions options;
+  options.print_iterations = false;
+  EXPECT_TRUE(SolveInverse(A4D(), *m, n, options, &solution, &error)) << error;
+  return solution;
+}
+
+// The solution flies the prescribed speed and climb angle on every element
+// (recomputed from its element velocities), with the same controls on every
+// element (the climb is steady).
+TEST(ManeuverFileConstraints, SteadyClimbByAirspeedAndFlightPathAngle) {
+  const int n = 31;
+  const InverseSolution s = SolveFile(kClimb, n);
+  ASSERT_TRUE(s.converged) << s.ceres_message;
+  double speed = 0, gamma = 0, controls = 0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d v =
+        s.trajectory.elements[i].segment<3>(ElementLayout::kVelocity);
+    speed = std::max(speed, std::abs(v.norm() - 190.0));
+    gamma =
+        std::max(gamma, std::abs(std::asin(-v[2] / v.norm()) / kDegree - 5.0));
+    controls =
+        std::max(controls, (s.trajectory.controls(i) - s.trajectory.controls(0))
+                               .lpNorm<Eigen::Infinity>());
+  }
+  EXPECT_LE(speed, 1e-8);
+  EXPECT_LE(gamma, 1e-8);
+  EXPECT_LE(controls, 1e-8);
+  std::printf(
+      "climb_test: %d iterations, |V - 190| %.2g m/s, |gamma - 5| "
+      "%.2g deg, control spread %.2g\n",
+      s.iterations, speed, gamma, controls);
+}
+
+// Laws of t as terms, taken at the element mid-times: a speed that varies
+// by +-3 m/s over the period and a climb angle that goes 0 -> 4 deg -> 0.
+TEST(ManeuverFileConstraints, AirspeedAndFlightPathAngleLawsOfTime) {
+  const std::string text =
+      Replace(Replace(kClimb, "{type: airspeed, speed_m_s: 190}",
+                      "{type: airspeed, speed_m_s: [{polynomial: "
+                      "{coefficients: [190]}}, {sinusoid: {amplitude: 3, "
+                      "cycles: 1}}]}"),
+              "{type: flight_path_angle, gamma_deg: 5}",
+              "{type: flight_path_angle, gamma_deg: [{cosine_bump: "
+              "{amplitude: 4, start_s: 0, end_s: 10}}]}");
+  const int n = 31;
+  const InverseSolution s = SolveFile(text, n);
+  ASSERT_TRUE(s.converged) << s.ceres_message;
+  double speed = 0, gamma = 0;
+  for (int i = 0; i < n; ++i) {
+    const double tm = 0.5 * (s.trajectory.t[i] + s.trajectory.t[i + 1]);
+    const Eigen::Vector3d v =
+        s.trajectory.elements[i].segment<3>(ElementLayout::kVelocity);
+    speed = std::max(
+        speed, std::abs(v.norm() - 190.0 - 3.0 * std::sin(2 * kPi * tm / 10)));
+    const double bump = 4.0 * 0.5 * (1 - std::cos(2 * kPi * tm / 10));
+    gamma =
+        std::max(gamma, std::abs(std::asin(-v[2] / v.norm()) / kDegree - bump));
+  }
+  EXPECT_LE(speed, 1e-8);
+  EXPECT_LE(gamma, 1e-8);
+}
+
+// The path's speed and climb angle when no law is given.
+TEST(ManeuverFileConstraints, LawsDefaultToThePathsSpeedAndClimbAngle) {
+  const InverseSolution s =
+      SolveFile(Replace(Replace(kClimb, "{type: airspeed, speed_m_s: 190}",
+                                "{type: airspeed}"),
+                        "{type: flight_path_angle, gamma_deg: 5}",
+                        "{type: flight_path_angle}"),
+                31);
+  ASSERT_TRUE(s.converged) << s.ceres_message;
+  const Eigen::Vector3d path(189.2770, 0, -16.5596);
+  for (int i = 0; i < 31; ++i) {
+    const Eigen::Vector3d v =
+        s.trajectory.elements[i].segment<3>(ElementLayout::kVelocity);
+    EXPECT_NEAR(v.norm(), path.norm(), 1e-8);
+    EXPECT_NEAR(v[2] / v.norm(), path[2] / path.norm(), 1e-10);
+  }
+}
+
+TEST(ManeuverFileRefusal, NewConstraintParametersAndLaws) {
+  EXPECT_EQ(Refusal(kClimb), "");
+  EXPECT_REFUSED(Replace(kClimb, "{type: airspeed, speed_m_s: 190}",
+                         "{type: airspeed, gamma_deg: 190}"),
+                 "test.yaml:13: constraints[0].gamma_deg: is not a parameter "
+                 "of airspeed (its parameters: speed_m_s)");
+  EXPECT_REFUSED(
+      Replace(kClimb, "  - type: heading\n", "  - {type: heading, node: 1}\n"),
+      "test.yaml:15: constraints[2].node: is not a parameter of "
+      "heading (it has none)");
+  EXPECT_REFUSED(
+      Replace(kClimb, "speed_m_s: 190}", "speed_m_s: fast}"),
+      "test.yaml:13: constraints[0].speed_m_s: value 'fast' is not a "
+      "number (a number, or a list of terms)");
+  EXPECT_REFUSED(Replace(kClimb, "gamma_deg: 5}", "gamma_deg: 95}"),
+                 "test.yaml:14: constraints[1].gamma_deg: flight_path_angle "
+                 "95 deg at t = 0 s is outside [-90, 90] deg");
+  EXPECT_REFUSED(Replace(kClimb, "speed_m_s: 190}", "speed_m_s: 0}"),
+                 "test.yaml:13: constraints[0].speed_m_s: airspeed 0 m/s at "
+                 "t = 0 s is outside [");
+  EXPECT_REFUSED(
+      Replace(kClimb, "speed_m_s: 190}",
+              "speed_m_s: [{polynomial: {coefficients: [190]}}, "
+              "{ramp: {change: 10}}]}"),
+      "test.yaml:13: constraints[0].speed_m_s: the airspeed law is not "
+      "periodic: 190 m/s at 0, 200 m/s at T = 10 s");
+  EXPECT_REFUSED(Replace(kClimb, "gamma_deg: 5}",
+                         "gamma_deg: [{expression: {value: \"5*\"}}]}"),
+                 "test.yaml:14: constraints[1].gamma_deg[0].expression.value: "
+                 "position");
+  // A velocity constraint too many: the count names them.
+  EXPECT_REFUSED(Replace(kClimb, "  - type: heading\n", ""),
+                 "the constraints give airspeed 1 + flight_path_angle 1 + "
+                 "roll_angle 1 = 3 equations per element and node; a periodic "
+                 "problem needs 4");
+}
+
+// The phase condition: one equation in all, which a problem with a given
+// period cannot balance; its node and heading are checked.
+TEST(ManeuverFileRefusal, PhaseConditionNeedsAnUnknownPeriod) {
+  EXPECT_REFUSED(Replace(kClimb, "  - type: roll_angle\n",
+                         "  - type: roll_angle\n  - type: phase\n"),
+                 "test.yaml:12: constraints: the constraints give phase 1 = 1 "
+                 "equations in all besides those per element and node; a "
+                 "problem with a given period (period_s) has 0 unknowns more");
+  EXPECT_REFUSED(Replace(kClimb, "  - type: roll_angle\n",
+                         "  - type: roll_angle\n  - {type: phase, node: 0}\n"),
+                 "test.yaml:17: constraints[4].node: must be a whole number in "
+                 "[1, n], got 0 (node 1 is the first)");
+  EXPECT_REFUSED(
+      Replace(kClimb, "  - type: roll_angle\n",
+              "  - type: roll_angle\n  - {type: phase, heading_deg: x}\n"),
+      "test.yaml:17: constraints[4].heading_deg");
+  // The per-node count is reported without the phase's.
+  EXPECT_REFUSED(Replace(kClimb, "  - type: roll_angle\n",
+                         "  - {type: phase, node: 3, heading_deg: 10}\n"),
+                 "the constraints give airspeed 1 + flight_path_angle 1 + "
+                 "heading 1 = 3 equations per element and node");
+}
+
 // --- The offset needs nothing more of the periodic problem ----------------
 
 TEST(ManeuverFile, OffsetOverThePeriodIsTheSolutionsDisplacement) {
