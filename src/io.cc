@@ -399,9 +399,9 @@ bool WriteFiles(const std::string& dir,
 }
 
 bool IsRunOutputName(const std::string& name) {
-  static const char* const kNames[] = {"nodes.csv",      "elements.csv",
-                                       "trim_nodes.csv", "trim_elements.csv",
-                                       "summary.json",   "plots.gp"};
+  static const char* const kNames[] = {
+      "nodes.csv",    "elements.csv", "trim_nodes.csv", "trim_elements.csv",
+      "summary.json", "plots.gp",     "path.csv"};
   for (const char* known : kNames) {
     if (name == known) return true;
   }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "Eigen/Core"
 #include "src/aircraft_model.h"
 
 namespace ifd {
@@ -19,6 +20,24 @@ namespace ifd {
 std::string PlotScript(const std::string& title,
                        const std::vector<ControlInfo>& controls,
                        bool with_trims = true);
+
+// The box the path picture shows (all the paths of path.csv): positions
+// [m] and the largest distance along the prescribed path [m].
+struct PathBox {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hi = Eigen::Vector3d::Zero();
+  double s_max = 0;
+  bool flown = false;  // path.csv has the flown path's columns
+};
+
+// The gnuplot script that reads path.csv (src/report.h) in the current
+// directory and writes path.png: the top view (y, i_2, east, to the right;
+// x, i_1, north, up; as seen from above, equal scales) and the side view
+// (altitude -z against the distance s along the prescribed path), the
+// prescribed path thin, the solution's nodes thick and, with `box.flown`,
+// the continuous 6-DOF flight of the validation dashed. The ranges are set
+// from `box` (a straight path has no width: no empty-range warnings).
+std::string PathPlotScript(const std::string& title, const PathBox& box);
 
 // Runs gnuplot on `script_name` inside `dir`: the gnuplot found on $PATH,
 // started with posix_spawn in `dir` (no shell, so `dir` may hold any

@@ -1,8 +1,10 @@
 #include "src/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "glog/logging.h"
 #include "src/io.h"
 #include "src/notation.h"
 #include "src/plots.h"
@@ -179,6 +181,86 @@ Json InverseSummaryJson(const InverseReport& r, double total_seconds) {
   return summary;
 }
 
+PrescribedPath SamplePrescribedPath(const ReferenceMotion& reference,
+                                    const std::vector<double>& t,
+                                    const Eigen::Vector3d& x0) {
+  PrescribedPath path;
+  path.given = !t.empty() && reference.Position(t.front()).has_value();
+  path.x.resize(t.size());
+  path.s.resize(t.size());
+  if (t.empty()) return path;
+  path.x[0] = path.given ? *reference.Position(t[0]) : x0;
+  path.s[0] = 0;
+  constexpr int kIntervals = 16;  // even: Simpson
+  for (size_t j = 1; j < t.size(); ++j) {
+    const double h = (t[j] - t[j - 1]) / kIntervals;
+    Eigen::Vector3d dx = Eigen::Vector3d::Zero();
+    double ds = 0;
+    for (int k = 0; k <= kIntervals; ++k) {
+      const double w = (k == 0 || k == kIntervals) ? 1 : (k % 2 ? 4 : 2);
+      const Eigen::Vector3d v = reference.Velocity(t[j - 1] + k * h);
+      dx += w * v;
+      ds += w * v.norm();
+    }
+    path.x[j] = path.given ? *reference.Position(t[j])
+                           : Eigen::Vector3d(path.x[j - 1] + dx * h / 3);
+    path.s[j] = path.s[j - 1] + ds * h / 3;
+  }
+  return path;
+}
+
+std::string PathCsv(const PrescribedPath& prescribed,
+                    const Trajectory& solution,
+                    const std::vector<Eigen::Vector3d>* flown, PathBox* box) {
+  const size_t rows = solution.nodes.size();
+  CHECK_EQ(prescribed.x.size(), rows);
+  CHECK_EQ(solution.t.size(), rows);
+  if (flown != nullptr) CHECK_EQ(flown->size(), rows);
+  PathBox b;
+  if (rows > 0) b.lo = b.hi = prescribed.x[0];
+  const auto extend = [&b](const Eigen::Vector3d& x) {
+    b.lo = b.lo.cwiseMin(x);
+    b.hi = b.hi.cwiseMax(x);
+  };
+  std::string text = "node,t,s,x_prescribed,y_prescribed,z_prescribed,x,y,z";
+  if (flown != nullptr) text += ",x_flown,y_flown,z_flown";
+  text += "\n";
+  char buffer[40];
+  const auto append = [&text, &buffer](double value) {
+    std::snprintf(buffer, sizeof(buffer), ",%.17g", value);
+    text += buffer;
+  };
+  for (size_t j = 0; j < rows; ++j) {
+    text += std::to_string(j + 1);
+    append(solution.t[j]);
+    append(prescribed.s[j]);
+    std::vector<const Eigen::Vector3d*> points = {&prescribed.x[j],
+                                                  &solution.nodes[j].x};
+    if (flown != nullptr) points.push_back(&(*flown)[j]);
+    for (const Eigen::Vector3d* x : points) {
+      for (int k = 0; k < 3; ++k) append((*x)[k]);
+      extend(*x);
+    }
+    text += "\n";
+    b.s_max = std::max(b.s_max, prescribed.s[j]);
+  }
+  b.flown = flown != nullptr;
+  if (box != nullptr) *box = b;
+  return text;
+}
+
+std::string InversePathCsv(const Maneuver& maneuver, const Trajectory& solution,
+                           const ValidationReport* validation, PathBox* box) {
+  const std::vector<Eigen::Vector3d>* flown =
+      validation != nullptr &&
+              validation->continuous_path.size() == solution.nodes.size()
+          ? &validation->continuous_path
+          : nullptr;
+  return PathCsv(SamplePrescribedPath(maneuver.reference(), solution.t,
+                                      solution.nodes.at(0).x),
+                 solution, flown, box);
+}
+
 OutputFiles InverseFiles(const InverseReport& r, const Json& summary) {
   const RigidBody& body = r.model->body();
   const std::vector<ControlInfo>& controls = r.model->controls();
@@ -189,8 +271,12 @@ OutputFiles InverseFiles(const InverseReport& r, const Json& summary) {
   files["trim_elements.csv"] =
       ElementsCsv(r.solution->tentative.trajectory, controls);
   files["summary.json"] = Dump(summary);
+  PathBox box;
+  files["path.csv"] =
+      InversePathCsv(*r.maneuver, r.solution->trajectory, r.validation, &box);
   if (r.options->plots) {
-    files["plots.gp"] = PlotScript(r.maneuver->name(), controls);
+    files["plots.gp"] = PlotScript(r.maneuver->name(), controls) +
+                        PathPlotScript(r.maneuver->name(), box);
   }
   return files;
 }

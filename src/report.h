@@ -15,6 +15,7 @@
 #include "src/direct.h"
 #include "src/inverse.h"
 #include "src/io.h"
+#include "src/plots.h"
 #include "src/run.h"
 #include "src/trim.h"
 #include "src/validation.h"
@@ -53,9 +54,40 @@ void WarnControlExtremes(const InverseReport& report);
 void PrintInverseStart(const InverseReport& report);
 void PrintInverseSummary(const InverseReport& report);
 Json InverseSummaryJson(const InverseReport& report, double total_seconds);
-// nodes.csv, elements.csv, trim_nodes.csv, trim_elements.csv,
-// summary.json and, with --plots, plots.gp.
+// nodes.csv, elements.csv, trim_nodes.csv, trim_elements.csv, path.csv,
+// summary.json and, with --plots, plots.gp (the control plots and the path
+// picture path.png).
 OutputFiles InverseFiles(const InverseReport& report, const Json& summary);
+
+// The prescribed path at the times t: ReferenceMotion::Position where the
+// maneuver prescribes one, else x0 plus the integral of the reference
+// velocity; s is the distance along it, the integral of the reference
+// speed (composite Simpson, 16 intervals per step of t).
+struct PrescribedPath {
+  bool given = false;  // Position prescribed (else integrated)
+  std::vector<Eigen::Vector3d> x;
+  std::vector<double> s;
+};
+PrescribedPath SamplePrescribedPath(const ReferenceMotion& reference,
+                                    const std::vector<double>& t,
+                                    const Eigen::Vector3d& x0);
+
+// path.csv, one row per node j = 1..n+1 [s, m]:
+//   node,t,s,x_prescribed,y_prescribed,z_prescribed,x,y,z
+// (x, y, z the solution's node positions), and with `flown` (the
+// validation's continuous 6-DOF positions at t_j)
+//   ...,x_flown,y_flown,z_flown.
+// *box, if given, is the box of all of them (for PathPlotScript).
+std::string PathCsv(const PrescribedPath& prescribed,
+                    const Trajectory& solution,
+                    const std::vector<Eigen::Vector3d>* flown,
+                    PathBox* box = nullptr);
+
+// path.csv of an inverse run: the maneuver's prescribed path from the
+// solution's first node, the solution and, where `validation` has it, the
+// continuous 6-DOF flight.
+std::string InversePathCsv(const Maneuver& maneuver, const Trajectory& solution,
+                           const ValidationReport* validation, PathBox* box);
 
 // The direct problem's report.
 struct DirectRunReport {

@@ -189,7 +189,7 @@ int RunInverse(const RunOptions& options) {
   }
   if (!options.quiet) {
     std::printf(
-        "wrote %s/{nodes,elements,trim_nodes,trim_elements}.csv, "
+        "wrote %s/{nodes,elements,trim_nodes,trim_elements,path}.csv, "
         "summary.json%s\n",
         options.output_dir.c_str(), options.plots ? ", plots" : "");
   }

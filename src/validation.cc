@@ -75,9 +75,11 @@ bool ValidateByFlying(const AircraftModel& model, const Trajectory& solution,
     return false;
   }
   std::vector<NodeState> continuous_nodes(states.size());
+  report->continuous_path.resize(states.size());
   for (size_t j = 0; j < states.size(); ++j) {
     continuous_nodes[j].x = states[j].x;
     continuous_nodes[j].q = states[j].q;
+    report->continuous_path[j] = states[j].x;
   }
   report->continuous = CompareNodes(continuous_nodes, solution.nodes);
   report->continuous.seconds = Seconds(start);

@@ -8,7 +8,9 @@
 #define IFD_SRC_VALIDATION_H_
 
 #include <string>
+#include <vector>
 
+#include "Eigen/Core"
 #include "src/aircraft_model.h"
 #include "src/trajectory.h"
 
@@ -23,6 +25,9 @@ struct Deviation {
 struct ValidationReport {
   Deviation direct;
   Deviation continuous;
+  // The continuous 6-DOF flight's positions at the node times t_j [m] (the
+  // flown path of the reports' path picture).
+  std::vector<Eigen::Vector3d> continuous_path;
 };
 
 // Max position and attitude deviation between two node sequences of the

@@ -138,9 +138,10 @@ class RunTest : public ::testing::Test {
 TEST_F(RunTest, InverseRunWritesTheFilesOfSection9) {
   const int code = RunCapturingStderr(InverseOptions());
   ASSERT_EQ(code, 0) << stderr_;
-  EXPECT_EQ(ListDir(out_), (std::vector<std::string>{
-                               "elements.csv", "nodes.csv", "summary.json",
-                               "trim_elements.csv", "trim_nodes.csv"}));
+  EXPECT_EQ(ListDir(out_),
+            (std::vector<std::string>{"elements.csv", "nodes.csv", "path.csv",
+                                      "summary.json", "trim_elements.csv",
+                                      "trim_nodes.csv"}));
 
   for (const char* file : {"nodes.csv", "trim_nodes.csv"}) {
     SCOPED_TRACE(file);
@@ -192,6 +193,61 @@ TEST_F(RunTest, InverseRunWritesTheFilesOfSection9) {
   const size_t at = summary.find(key);
   ASSERT_NE(at, std::string::npos);
   EXPECT_LE(std::stod(summary.substr(at + key.size())), 1e-10);
+}
+
+// path.csv of the validated straight roll: the solution's columns are
+// nodes.csv's positions, the prescribed path (none given: the integral of
+// V i_1 from node 1) is x_1 + V t i_1, s = V t, and the flown path deviates
+// from the solution by the summary's continuous deviation; with --plots,
+// path.png beside the control plots.
+TEST_F(RunTest, InverseRunWritesThePathPicture) {
+  RunOptions options = InverseOptions();
+  options.plots = true;
+  const int code = RunCapturingStderr(options);
+  ASSERT_EQ(code, 0) << stderr_;
+  const std::vector<std::string> path = Lines(ReadFile(out_ / "path.csv"));
+  const std::vector<std::string> nodes = Lines(ReadFile(out_ / "nodes.csv"));
+  ASSERT_EQ(path.size(), static_cast<size_t>(kElements + 2));
+  ASSERT_EQ(nodes.size(), path.size());
+  EXPECT_EQ(path[0],
+            "node,t,s,x_prescribed,y_prescribed,z_prescribed,x,y,z,x_flown,"
+            "y_flown,z_flown");
+  const double V = 193.2432;
+  const std::vector<std::string> first = Split(nodes[1]);
+  double worst_flown = 0;
+  for (size_t r = 1; r < path.size(); ++r) {
+    const std::vector<std::string> p = Split(path[r]);
+    const std::vector<std::string> n = Split(nodes[r]);
+    ASSERT_EQ(p.size(), 12u);
+    EXPECT_EQ(p[0], n[0]);  // node
+    EXPECT_EQ(p[1], n[1]);  // t
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(p[6 + k], n[2 + k]) << r;
+    const double t = std::stod(p[1]);
+    EXPECT_NEAR(std::stod(p[2]), V * t, 1e-9);
+    EXPECT_NEAR(std::stod(p[3]), std::stod(first[2]) + V * t, 1e-9);
+    EXPECT_NEAR(std::stod(p[4]), std::stod(first[3]), 1e-12);
+    EXPECT_NEAR(std::stod(p[5]), std::stod(first[4]), 1e-12);
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      d2 += std::pow(std::stod(p[9 + k]) - std::stod(p[6 + k]), 2);
+    }
+    worst_flown = std::max(worst_flown, std::sqrt(d2));
+  }
+  const std::string summary = ReadFile(out_ / "summary.json");
+  const std::string key = "\"continuous_max_position_m\": ";
+  const size_t at = summary.find(key);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NEAR(worst_flown, std::stod(summary.substr(at + key.size())),
+              1e-9 * (1 + worst_flown));
+  EXPECT_GT(worst_flown, 0.0);
+  const std::string script = ReadFile(out_ / "plots.gp");
+  EXPECT_THAT(script, HasSubstr("set output 'path.png'"));
+  EXPECT_THAT(script, HasSubstr("column('x_flown')"));
+  if (fs::exists(out_ / "alpha.png")) {  // gnuplot installed
+    EXPECT_TRUE(fs::exists(out_ / "path.png"));
+    EXPECT_GT(fs::file_size(out_ / "path.png"), 10000u);
+    EXPECT_THAT(stderr_, ::testing::Not(HasSubstr("warning")));
+  }
 }
 
 TEST_F(RunTest, UnknownManeuverIsBadInput) {

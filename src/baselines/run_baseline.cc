@@ -189,10 +189,16 @@ int RunBaselineInverse(const RunOptions& options) {
   files["nodes.csv"] = NodesCsv(model->body(), solution.trajectory);
   files["elements.csv"] = ElementsCsv(solution.trajectory, model->controls());
   files["summary.json"] = summary.dump(1) + "\n";
+  PathBox box;
+  files["path.csv"] =
+      InversePathCsv(*maneuver, solution.trajectory,
+                     options.validate ? &validation : nullptr, &box);
   if (options.plots) {
+    const std::string title =
+        maneuver->name() + " (" + options.method + " method)";
     files["plots.gp"] =
-        PlotScript(maneuver->name() + " (" + options.method + " method)",
-                   model->controls(), /*with_trims=*/false);
+        PlotScript(title, model->controls(), /*with_trims=*/false) +
+        PathPlotScript(title, box);
   }
   if (!WriteOutput(&output, files, options.plots, &error)) {
     return Fail(kExitFailure, error);
@@ -208,7 +214,7 @@ int RunBaselineInverse(const RunOptions& options) {
           validation.continuous.max_position,
           validation.continuous.max_attitude / kDegree);
     }
-    std::printf("wrote %s/{nodes,elements}.csv, summary.json%s\n",
+    std::printf("wrote %s/{nodes,elements,path}.csv, summary.json%s\n",
                 options.output_dir.c_str(), options.plots ? ", plots" : "");
   }
   return kExitOk;
