@@ -263,6 +263,145 @@ std::string ManyUnknownKeys() {
   return yaml;
 }
 
+// A valid maneuver file (a wings-level 100 m climb, the loader tests'
+// popup), and the rows of --maneuver_file: each edits it into one bad
+// specification, which the loader refuses (exit 2) with the file, line and
+// key before any solve and without touching the output folder.
+const char kManeuver[] =
+    "name: popup_cli\n"                                                   // 1
+    "period_s: 20\n"                                                      // 2
+    "elements: 31\n"                                                      // 3
+    "speed_m_s: aircraft\n"                                               // 4
+    "offset_m: [3864.864, 0, -100]\n"                                     // 5
+    "motion:\n"                                                           // 6
+    "  position:\n"                                                       // 7
+    "    - line: {velocity_m_s: [193.2432, 0, 0]}\n"                      // 8
+    "    - quintic: {axis: z, amplitude: -100, start_s: 2, end_s: 18}\n"  // 9
+    "  roll_deg:\n"                                                       // 10
+    "    - polynomial: {coefficients: [0]}\n"                             // 11
+    "constraints:\n"                                                      // 12
+    "  - type: path\n"                                                    // 13
+    "  - type: roll_angle\n";                                             // 14
+
+std::string EditedManeuver(const std::string& from, const std::string& to) {
+  std::string text = kManeuver;
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+Case ManeuverFile(const std::string& name, const std::string& yaml,
+                  const std::vector<std::string>& messages,
+                  const std::vector<std::string>& extra = {},
+                  std::map<std::string, std::string> files = {}) {
+  std::vector<std::string> args = {"--maneuver_file={dir}/m.yaml", kFast,
+                                   kNoValidate, kOut};
+  args.insert(args.end(), extra.begin(), extra.end());
+  files.emplace("m.yaml", yaml);  // unless the row makes it a folder
+  return {name, args, 2, messages, files};
+}
+
+std::vector<Case> ManeuverFileCases() {
+  return {
+      ManeuverFile("mfile_missing", kManeuver,
+                   {"{dir}/missing.yaml: cannot open the maneuver file"},
+                   {"--maneuver_file={dir}/missing.yaml"}),
+      ManeuverFile("mfile_folder", kManeuver,
+                   {"{dir}/m.yaml: cannot open the maneuver file",
+                    "not a "
+                    "regular file"},
+                   {"--maneuver_file={dir}/m.yaml"}, {{"m.yaml", "<dir>"}}),
+      ManeuverFile("mfile_syntax", "name: [popup\n",
+                   {"m.yaml:", "YAML syntax error"}),
+      ManeuverFile(
+          "mfile_unknown_key",
+          EditedManeuver("elements: 31\n", "elements: 31\nperiod: 3\n"),
+          {"m.yaml:4: period: unknown key (expected one of: name,"}),
+      ManeuverFile("mfile_unknown_motion_key",
+                   EditedManeuver("  roll_deg:", "  roll:"),
+                   {"m.yaml:10: motion.roll: unknown key"}),
+      ManeuverFile("mfile_unknown_constraint",
+                   EditedManeuver("type: path", "type: trajectory"),
+                   {"m.yaml:13: constraints[0].type: unknown constraint type "
+                    "'trajectory' (known: roll_angle, wing_axis,",
+                    "airspeed, flight_path_angle, phase)"}),
+      ManeuverFile("mfile_constraint_parameter",
+                   EditedManeuver("  - type: path\n",
+                                  "  - {type: path, speed_m_s: 190}\n"),
+                   {"m.yaml:13: constraints[0].speed_m_s: is not a parameter "
+                    "of path (it has none)"}),
+      ManeuverFile("mfile_count_too_many",
+                   EditedManeuver("  - type: roll_angle\n",
+                                  "  - type: roll_angle\n"
+                                  "  - type: element_velocity\n"),
+                   {"m.yaml:12: constraints: the constraints give path 3 + "
+                    "roll_angle 1 + element_velocity 3 = 7 equations per "
+                    "element and node; a periodic problem needs 4, one per "
+                    "control (aileron, elevator, rudder, throttle)"}),
+      ManeuverFile("mfile_count_too_few",
+                   EditedManeuver("  - type: path\n", ""),
+                   {"the constraints give roll_angle 1 = 1 equations per "
+                    "element and node; a periodic problem needs 4"}),
+      ManeuverFile("mfile_phase_with_given_period",
+                   EditedManeuver("  - type: roll_angle\n",
+                                  "  - type: roll_angle\n  - type: phase\n"),
+                   {"m.yaml:12: constraints: the constraints give phase 1 = 1 "
+                    "equations in all besides those per element and node"}),
+      ManeuverFile("mfile_roll_not_periodic",
+                   EditedManeuver("coefficients: [0]}",
+                                  "coefficients: [0]}\n"
+                                  "    - ramp: {change: 90}"),
+                   {"m.yaml:10: motion.roll_deg: changes by 90 deg over the "
+                    "period, not a multiple of 360 deg"}),
+      ManeuverFile("mfile_airspeed_not_periodic",
+                   EditedManeuver("  - type: path\n",
+                                  "  - type: path\n  - {type: airspeed, "
+                                  "speed_m_s: [{ramp: {change: 10}}, "
+                                  "{polynomial: {coefficients: [190]}}]}\n"),
+                   {"m.yaml:14: constraints[1].speed_m_s: the airspeed law is "
+                    "not periodic: 190 m/s at 0, 200 m/s at T = 20 s"}),
+      ManeuverFile("mfile_expression_syntax",
+                   EditedManeuver("- polynomial: {coefficients: [0]}",
+                                  "- expression: {value: \"2*q\"}"),
+                   {"m.yaml:11: motion.roll_deg[0].expression.value: position "
+                    "3 of the expression '2*q': Unexpected token \"q\""}),
+      ManeuverFile("mfile_table_times_not_increasing",
+                   EditedManeuver("- polynomial: {coefficients: [0]}",
+                                  "- table: {file: bank.csv}"),
+                   {"m.yaml:11: motion.roll_deg[0].table.file: ",
+                    "bank.csv:4: t: the times must increase, got 5 after 5"},
+                   {}, {{"bank.csv", "t,value\n0,0\n5,30\n5,40\n20,0\n"}}),
+      ManeuverFile("mfile_table_missing",
+                   EditedManeuver("- polynomial: {coefficients: [0]}",
+                                  "- table: {file: nope.csv}"),
+                   {"m.yaml:11: motion.roll_deg[0].table.file: ", "nope.csv"}),
+      ManeuverFile("mfile_elements_even",
+                   EditedManeuver("elements: 31", "elements: 30"),
+                   {"m.yaml:3: elements: must be an odd whole number in [3, ",
+                    "got 30"}),
+      ManeuverFile("mfile_elements_flag_even", kManeuver, {"--elements=30"},
+                   {"--elements=30"}),
+      ManeuverFile("mfile_period_zero",
+                   EditedManeuver("period_s: 20", "period_s: 0"),
+                   {"m.yaml:2: period_s: must be >= 0.1"}),
+      ManeuverFile("mfile_period_negative",
+                   EditedManeuver("period_s: 20", "period_s: -20"),
+                   {"m.yaml:2: period_s: must be >= 0.1"}),
+      ManeuverFile("mfile_period_flag_negative", kManeuver, {"--period=-6"},
+                   {"--period=-6"}),
+      ManeuverFile("mfile_with_compare", kManeuver,
+                   {"--maneuver_file", "marching baselines"}, {"--compare"}),
+      // The unedited file solves and writes its run.
+      {"mfile_valid",
+       {"--maneuver_file={dir}/m.yaml", kFast, kNoValidate, "--quiet", kOut},
+       0,
+       {},
+       {{"m.yaml", kManeuver}},
+       {"out/summary.json", "out/path.csv", "out/nodes.csv"}},
+  };
+}
+
 const char kControlsHeader[] =
     "element,t0,t1,aileron,elevator,rudder,throttle\n";
 
@@ -492,6 +631,12 @@ std::vector<Case> Cases() {
        {"out/nodes.csv"}},
   };
 }
+
+INSTANTIATE_TEST_SUITE_P(ManeuverFile, CliRobustnessTest,
+                         ::testing::ValuesIn(ManeuverFileCases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name;
+                         });
 
 INSTANTIATE_TEST_SUITE_P(Table, CliRobustnessTest, ::testing::ValuesIn(Cases()),
                          [](const ::testing::TestParamInfo<Case>& info) {
