@@ -8,8 +8,11 @@
 // (name, period, elements; unknown top-level keys); Make builds the
 // maneuver for an aircraft and a period and checks what needs them: every
 // key and term, the expressions (parse errors with their position), the
-// tables, the control names, the equation count (kNumControls per element
-// and node) and the periodicity of the motion. Every problem is reported as
+// tables, the control names, each constraint type's parameters and laws
+// (airspeed and flight-path angle in range and periodic), the equation count
+// (kNumControls per element and node, and none in all while the period is
+// given: a phase condition needs an unknown period) and the periodicity of
+// the motion. Every problem is reported as
 //   <file>:<line>: <key.path>: <problem>
 // (src/yaml_reader.h), all of a file's problems together.
 #ifndef IFD_MANEUVERS_MANEUVER_FILE_H_
