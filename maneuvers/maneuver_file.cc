@@ -100,6 +100,10 @@ class FileMotion final : public ReferenceMotion {
         gravity_ * Eigen::Vector3d::UnitZ() - x.acceleration;
     return std::atan2(-f.dot(h), f[2]);
   }
+  std::optional<double> HeadingGuess(double t) const override {
+    if (!laws_->heading_deg) return std::nullopt;
+    return laws_->heading_deg->At(t).value * kDegree;
+  }
 
  private:
   std::shared_ptr<const Laws> laws_;

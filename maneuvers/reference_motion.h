@@ -25,6 +25,11 @@ class ReferenceMotion {
   }
   // A roll angle near the expected one at time t, to start a trim [rad].
   virtual double RollGuess(double t) const = 0;
+  // A heading near the expected one at time t [rad], where the motion knows
+  // it (a heading law); none: the trims start along the velocity.
+  virtual std::optional<double> HeadingGuess(double /*t*/) const {
+    return std::nullopt;
+  }
 };
 
 }  // namespace ifd

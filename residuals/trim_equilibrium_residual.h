@@ -56,7 +56,9 @@ class TrimEquilibriumResidual {
                                      const Eigen::Vector3d& omega_i,
                                      const Scales& scales) {
     CHECK_GT(body.mass, 0.0);
-    CHECK_GT(v_i.norm(), 0.0);
+    // v_i = 0 (hover) is allowed: nothing here divides by the speed; a
+    // law that cannot be evaluated there returns false.
+    CHECK(v_i.allFinite());
     CHECK_GT(scales.force, 0.0);
     CHECK_GT(scales.moment, 0.0);
     return new ceres::AutoDiffCostFunction<TrimEquilibriumResidual, 6, 4, 4>(

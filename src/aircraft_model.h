@@ -12,6 +12,7 @@
 
 #include "Eigen/Core"
 #include "ceres/cost_function.h"
+#include "src/notation.h"
 #include "src/rigid_body.h"
 
 namespace ifd {
@@ -29,6 +30,32 @@ struct ControlInfo {
 // The controls of a fixed-wing aircraft: aileron, elevator, rudder [rad],
 // throttle [-] (the order of the element block's delta).
 std::vector<ControlInfo> AirplaneControls();
+
+// What the trims need to know of an aircraft beyond its forces: the start
+// of a trim without continuation (DefaultTrimGuess of src/trim.h) and the
+// range its result is checked in (--problem=trim). The defaults are a
+// fixed-wing aircraft's; a helicopter's are set by its law's reader.
+struct TrimProfile {
+  // Start: pitch `pitch` [rad] above the flight path (pitch_along_path) or
+  // above the horizon, roll the condition's roll guess plus `roll`, heading
+  // along the velocity (or the condition's heading guess where it has
+  // one), controls `controls`.
+  double pitch = 4.0 * kDegree;
+  bool pitch_along_path = true;
+  double roll = 0;
+  Eigen::Vector4d controls = Eigen::Vector4d(0.0, -1.0 * kDegree, 0.0, 0.3);
+  // The force law holds at v = 0 (hover): steady conditions and maneuvers
+  // through zero speed are accepted.
+  bool hover = false;
+  // Straight flight (--problem=trim --maneuver=level) is trimmed at zero
+  // sideslip, the roll following (a helicopter), instead of wings level.
+  bool level_zero_sideslip = false;
+  // The range of --problem=trim: an airplane's TrimEnvelope (angle of
+  // attack, sideslip, throttle), or else the control limits below [SI].
+  bool airplane_envelope = true;
+  Eigen::Vector4d control_min = Eigen::Vector4d::Constant(-1e300);
+  Eigen::Vector4d control_max = Eigen::Vector4d::Constant(1e300);
+};
 
 class AircraftModel {
  public:
@@ -49,6 +76,8 @@ class AircraftModel {
   double reference_length() const { return reference_length_; }  // [m]
   // kNumControls entries, in the order of the element block's delta.
   const std::vector<ControlInfo>& controls() const { return controls_; }
+  const TrimProfile& trim_profile() const { return trim_profile_; }
+  void set_trim_profile(const TrimProfile& profile) { trim_profile_ = profile; }
 
   // Body force A_bar [N] and moment G_bar [N m] (no gravity), in doubles.
   virtual bool BodyForces(const Eigen::Vector3d& v_b,
@@ -86,6 +115,7 @@ class AircraftModel {
   double reference_length_;
   Scales scales_;
   std::vector<ControlInfo> controls_;
+  TrimProfile trim_profile_;
 };
 
 }  // namespace ifd

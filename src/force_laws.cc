@@ -6,6 +6,7 @@
 #include "src/aircraft_model_impl.h"
 #include "src/helicopter_data.h"
 #include "src/helicopter_law.h"
+#include "src/helicopter_trim.h"
 #include "src/linear_aero_law.h"
 #include "src/notation.h"
 
@@ -23,7 +24,8 @@ std::unique_ptr<AircraftModel> ReadLinearModel(const AircraftBodyData& body,
 }
 
 // law: helicopter_quasi_steady. Reference speed: the file's
-// flight_condition.airspeed_m_s; reference length: the rotor radius.
+// flight_condition.airspeed_m_s; reference length: the rotor radius; the
+// trims start and are checked as a helicopter's (HelicopterTrimProfile).
 std::unique_ptr<AircraftModel> ReadHelicopterModel(const AircraftBodyData& body,
                                                    const YamlEntries& root,
                                                    YamlReader* reader) {
@@ -35,9 +37,12 @@ std::unique_ptr<AircraftModel> ReadHelicopterModel(const AircraftBodyData& body,
   rigid_body.mass = data.mass;
   rigid_body.inertia = data.inertia;
   rigid_body.gravity = kStandardGravity;
-  return MakeAircraftModel(data.name, rigid_body,
-                           HelicopterLaw(data, data.density), data.airspeed,
-                           data.main_rotor.radius, HelicopterControls());
+  std::unique_ptr<AircraftModel> model = MakeAircraftModel(
+      data.name, rigid_body, HelicopterLaw(data, data.density), data.airspeed,
+      data.main_rotor.radius, HelicopterControls());
+  // A helicopter's trim start, hover and control limits.
+  model->set_trim_profile(HelicopterTrimProfile());
+  return model;
 }
 
 }  // namespace

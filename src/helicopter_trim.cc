@@ -17,23 +17,46 @@ SteadyCondition HelicopterHover(double heading) {
   std::snprintf(buffer, sizeof(buffer), "hover at heading %.4g deg",
                 heading / kDegree);
   c.description = buffer;
-  c.v_i = kHoverCreepSpeed *
-          Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+  c.v_i = Eigen::Vector3d::Zero();
+  c.heading_guess = heading;
   c.make_piloting = [heading](const Scales& s) {
     return HeadingAngleResidual::Create(heading, s);
   };
   return c;
 }
 
-SteadyCondition HelicopterLevelFlight(double speed) {
+TrimProfile HelicopterTrimProfile() {
+  TrimProfile p;
+  p.pitch = 3.0 * kDegree;
+  p.pitch_along_path = false;
+  p.roll = -2.0 * kDegree;
+  p.controls << 13.0 * kDegree, 0.0, 0.0, 6.0 * kDegree;
+  p.hover = true;
+  p.level_zero_sideslip = true;
+  p.airplane_envelope = false;
+  p.control_min << 0.0, -10.0 * kDegree, -8.0 * kDegree, -10.0 * kDegree;
+  p.control_max << 20.0 * kDegree, 10.0 * kDegree, 8.0 * kDegree,
+      20.0 * kDegree;
+  return p;
+}
+
+SteadyCondition HelicopterLevelFlight(double speed, double gamma) {
   CHECK_GT(speed, 0.0);
   SteadyCondition c;
-  char buffer[120];
-  std::snprintf(buffer, sizeof(buffer),
-                "helicopter level flight at %.4g kn (%.4g m/s), zero sideslip",
-                speed / kKnot, speed);
+  char buffer[160];
+  if (gamma == 0.0) {
+    std::snprintf(buffer, sizeof(buffer),
+                  "helicopter level flight at %.4g kn (%.4g m/s), zero "
+                  "sideslip",
+                  speed / kKnot, speed);
+  } else {
+    std::snprintf(buffer, sizeof(buffer),
+                  "helicopter flight at %.4g kn (%.4g m/s), flight-path "
+                  "angle %.4g deg, zero sideslip",
+                  speed / kKnot, speed, gamma / kDegree);
+  }
   c.description = buffer;
-  c.v_i = Eigen::Vector3d(speed, 0.0, 0.0);
+  c.v_i = speed * Eigen::Vector3d(std::cos(gamma), 0.0, -std::sin(gamma));
   const Eigen::Vector3d v = c.v_i;
   c.make_piloting = [v](const Scales& s) {
     return SymmetricFlightResidual::Create(v, s);
@@ -43,12 +66,12 @@ SteadyCondition HelicopterLevelFlight(double speed) {
 
 void HelicopterTrimGuess(const SteadyCondition& condition, double heading,
                          TrimResult* trim) {
+  const TrimProfile p = HelicopterTrimProfile();
   const Eigen::Vector3d& v = condition.v_i;
-  const double psi = v.head<2>().norm() > 10.0 * kHoverCreepSpeed
-                         ? std::atan2(v[1], v[0])
-                         : heading;
-  Euler321ToQuaternion(-2.0 * kDegree, 3.0 * kDegree, psi, trim->q.data());
-  trim->delta << 13.0 * kDegree, 0.0, 0.0, 6.0 * kDegree;
+  const double psi =
+      v.head<2>().norm() > 0.0 ? std::atan2(v[1], v[0]) : heading;
+  Euler321ToQuaternion(p.roll, p.pitch, psi, trim->q.data());
+  trim->delta = p.controls;
 }
 
 bool HelicopterLevelSweep(const AircraftModel& model,

@@ -16,18 +16,21 @@ namespace ifd {
 
 inline constexpr double kKnot = 1852.0 / 3600.0;  // [m/s]
 
-// The trim equilibrium residual refuses v = 0 (TrimEquilibriumResidual
-// CHECKs |v| > 0), so the hover is trimmed at this creep speed along the
-// heading. Its effect on the trim is below 1e-4 deg (tested).
-inline constexpr double kHoverCreepSpeed = 1e-3;  // [m/s]
-
-// Hover with the nose at `heading` [rad]: the piloting condition is the yaw
+// Hover with the nose at `heading` [rad], at v = 0 exactly (the law is
+// smooth there, src/helicopter_law.h): the piloting condition is the yaw
 // angle (zero sideslip means nothing without a velocity).
 SteadyCondition HelicopterHover(double heading);
 
-// Straight level flight at `speed` > 0 [m/s] along i_1, zero sideslip (the
-// heading follows from the piloting condition).
-SteadyCondition HelicopterLevelFlight(double speed);
+// The TrimProfile of a helicopter (src/aircraft_model.h): the start of
+// HelicopterTrimGuess, hover allowed, and the control limits of
+// docs/helicopter.md (collective [0, 20] deg, |th1s| <= 10 deg,
+// |th1c| <= 8 deg, tail rotor [-10, 20] deg).
+TrimProfile HelicopterTrimProfile();
+
+// Straight flight at `speed` > 0 [m/s] along i_1 at flight-path angle
+// `gamma` [rad] (climb positive), zero sideslip (the heading follows from
+// the piloting condition).
+SteadyCondition HelicopterLevelFlight(double speed, double gamma = 0.0);
 
 // A start for a helicopter trim: pitch 3 deg, roll -2 deg, heading along
 // the velocity (or the yaw condition's heading at hover), mid-range

@@ -111,16 +111,18 @@ bool CheckProblemSize(int n, std::string* error) {
   return false;
 }
 
-bool CheckManeuverSpeeds(const Maneuver& maneuver, std::string* error) {
+bool CheckManeuverSpeeds(const Maneuver& maneuver, std::string* error,
+                         bool hover_allowed) {
   constexpr int kSamples = 16;
+  const double min_speed = hover_allowed ? 0.0 : limits::kMinSpeed;
   for (int k = 0; k <= kSamples; ++k) {
     const double t = maneuver.period() * k / kSamples;
     const double speed = maneuver.reference().Velocity(t).norm();
-    if (!(speed >= limits::kMinSpeed && speed <= limits::kMaxSpeed)) {
+    if (!(speed >= min_speed && speed <= limits::kMaxSpeed)) {
       *error = "--period=" + FormatNumber(maneuver.period()) + ": the " +
                maneuver.name() + " reference speed at t = " + FormatNumber(t) +
                " s is " + FormatNumber(speed) + " m/s, outside [" +
-               FormatNumber(limits::kMinSpeed) + ", " +
+               FormatNumber(min_speed) + ", " +
                FormatNumber(limits::kMaxSpeed) + "] m/s";
       return false;
     }

@@ -40,8 +40,10 @@ bool CheckProblemSize(int n, std::string* error);
 
 // The speeds of a maneuver's reference motion over its period lie in
 // [kMinSpeed, kMaxSpeed] (a long period can make a prescribed path's speed
-// underflow); false with *error naming --period.
-bool CheckManeuverSpeeds(const Maneuver& maneuver, std::string* error);
+// underflow); false with *error naming --period. With `hover_allowed` (a
+// model whose law holds at v = 0, TrimProfile::hover) any speed from 0 up.
+bool CheckManeuverSpeeds(const Maneuver& maneuver, std::string* error,
+                         bool hover_allowed = false);
 
 // Step "load": the aircraft file of --aircraft with its force law.
 bool LoadModel(const RunOptions& options, std::unique_ptr<AircraftModel>* model,

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "src/direct.h"
+#include "src/helicopter_trim.h"
 #include "src/io.h"
 #include "src/report.h"
 #include "src/run_common.h"
@@ -22,9 +23,11 @@ int InitialState(const RunOptions& options, const AircraftModel& model,
   if (options.initial_state == "level_trim") {
     const double speed =
         options.speed > 0 ? options.speed : model.reference_speed();
-    const SteadyCondition level = LevelFlight(speed, 0.0);
+    const SteadyCondition level = model.trim_profile().level_zero_sideslip
+                                      ? HelicopterLevelFlight(speed)
+                                      : LevelFlight(speed, 0.0);
     TrimResult trim;
-    DefaultTrimGuess(level, &trim.q, &trim.delta);
+    DefaultTrimGuess(model, level, &trim.q, &trim.delta);
     if (!SolveTrim(model, level, TrimOptions(), &trim, &error)) {
       return Fail(kExitFailure, "--initial_state=level_trim: " + error);
     }

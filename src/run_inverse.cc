@@ -144,7 +144,8 @@ int RunInverse(const RunOptions& options) {
   const std::unique_ptr<Maneuver> maneuver =
       setup.file ? setup.file->Make(*model, setup.period, &error)
                  : setup.maneuver->make(*model, setup.period);
-  if (maneuver == nullptr || !CheckManeuverSpeeds(*maneuver, &error)) {
+  if (maneuver == nullptr ||
+      !CheckManeuverSpeeds(*maneuver, &error, model->trim_profile().hover)) {
     return Fail(kExitBadInput, error);
   }
   InverseReport report;

@@ -38,7 +38,7 @@ int RunTrim(const RunOptions& options) {
   }
   // Solve.
   TrimResult trim;
-  DefaultTrimGuess(condition, &trim.q, &trim.delta);
+  DefaultTrimGuess(*model, condition, &trim.q, &trim.delta);
   TrimOptions trim_options;
   trim_options.tolerance = options.tolerance;
   trim_options.max_iterations = options.max_iterations;
@@ -46,7 +46,7 @@ int RunTrim(const RunOptions& options) {
     return Fail(kExitFailure, error);
   }
   // Check.
-  if (!CheckEnvelope(condition, trim, TrimEnvelope(), &error)) {
+  if (!CheckTrimRange(*model, condition, trim, &error)) {
     return Fail(kExitFailure, error);
   }
   // Report.

@@ -17,8 +17,8 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 // Step 1: the trims of the distinct nodes t_0..t_{n-1}, by continuation
-// (the first from DefaultTrimGuess), into tentative->trims and the node
-// attitudes.
+// (the first from the model's DefaultTrimGuess), into tentative->trims and the
+// node attitudes.
 bool TrimNodes(const AircraftModel& model, const Maneuver& maneuver,
                const std::vector<double>& t, const TrimOptions& options,
                TentativeSolution* tentative, std::string* error) {
@@ -30,7 +30,7 @@ bool TrimNodes(const AircraftModel& model, const Maneuver& maneuver,
     const SteadyCondition condition = SteadyConditionOf(maneuver, t[j]);
     TrimResult& trim = tentative->trims[j];
     if (j == 0) {
-      DefaultTrimGuess(condition, &trim.q, &trim.delta);
+      DefaultTrimGuess(model, condition, &trim.q, &trim.delta);
     } else {
       const TrimResult& previous = tentative->trims[j - 1];
       const Eigen::Vector3d rotation =
@@ -124,6 +124,7 @@ SteadyCondition SteadyConditionOf(const Maneuver& maneuver, double t) {
     return m->CreatePilotingResidual(t, s);
   };
   c.roll_guess = reference.RollGuess(t);
+  c.heading_guess = reference.HeadingGuess(t);
   return c;
 }
 

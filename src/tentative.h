@@ -30,8 +30,9 @@ struct TentativeSolution {
 SteadyCondition SteadyConditionOf(const Maneuver& maneuver, double t);
 
 // Trims every node t_j, j = 1..n, with the maneuver's reference and piloting
-// condition (continuation from the previous node; the first from
-// DefaultTrimGuess), then fills the elements:
+// condition (continuation from the previous node; the first from the
+// model's DefaultTrimGuess: an airplane's or a helicopter's start, by its
+// TrimProfile), then fills the elements:
 // v_i from the reference at mid-element (the path chord where the path is
 // prescribed), omega_i = log(alpha_{i+1} alpha_i^T)/dt, delta_i the mean of
 // the two nodal trims, h_i from (e), pb_j the mean of the momenta of the two

@@ -13,14 +13,32 @@
 
 namespace ifd {
 
-void DefaultTrimGuess(const SteadyCondition& condition, Eigen::Vector4d* q,
+namespace {
+
+void GuessFromProfile(const TrimProfile& profile,
+                      const SteadyCondition& condition, Eigen::Vector4d* q,
                       Eigen::Vector4d* delta) {
   const Eigen::Vector3d& v = condition.v_i;
-  const double heading = std::atan2(v[1], v[0]);
-  const double gamma = std::atan2(-v[2], std::hypot(v[0], v[1]));
-  Euler321ToQuaternion(condition.roll_guess, gamma + 4.0 * kDegree, heading,
-                       q->data());
-  *delta << 0.0, -1.0 * kDegree, 0.0, 0.3;
+  const double heading = condition.heading_guess ? *condition.heading_guess
+                                                 : std::atan2(v[1], v[0]);
+  const double gamma =
+      profile.pitch_along_path ? std::atan2(-v[2], std::hypot(v[0], v[1])) : 0;
+  Euler321ToQuaternion(condition.roll_guess + profile.roll,
+                       gamma + profile.pitch, heading, q->data());
+  *delta = profile.controls;
+}
+
+}  // namespace
+
+void DefaultTrimGuess(const SteadyCondition& condition, Eigen::Vector4d* q,
+                      Eigen::Vector4d* delta) {
+  GuessFromProfile(TrimProfile(), condition, q, delta);
+}
+
+void DefaultTrimGuess(const AircraftModel& model,
+                      const SteadyCondition& condition, Eigen::Vector4d* q,
+                      Eigen::Vector4d* delta) {
+  GuessFromProfile(model.trim_profile(), condition, q, delta);
 }
 
 bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
@@ -51,7 +69,9 @@ bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
   result->v_b = alpha.transpose() * condition.v_i;
   result->omega_b = alpha.transpose() * condition.omega_i;
   result->alpha_aoa = std::atan2(result->v_b[2], result->v_b[0]);
-  result->beta = std::asin(result->v_b[1] / result->v_b.norm());
+  // (At hover, v = 0, both angles are 0.)
+  const double speed = result->v_b.norm();
+  result->beta = speed > 0 ? std::asin(result->v_b[1] / speed) : 0.0;
   Eigen::Vector3d force_b, moment_b;
   if (model.BodyForces(result->v_b, result->omega_b, Eigen::Vector3d::Zero(),
                        result->delta, &force_b, &moment_b)) {
@@ -92,6 +112,32 @@ bool CheckEnvelope(const SteadyCondition& condition, const TrimResult& trim,
   }
   *error = message.str();
   return false;
+}
+
+bool CheckTrimRange(const AircraftModel& model,
+                    const SteadyCondition& condition, const TrimResult& trim,
+                    std::string* error) {
+  const TrimProfile& profile = model.trim_profile();
+  if (profile.airplane_envelope) {
+    return CheckEnvelope(condition, trim, TrimEnvelope(), error);
+  }
+  for (int k = 0; k < kNumControls; ++k) {
+    if (trim.delta[k] >= profile.control_min[k] &&
+        trim.delta[k] <= profile.control_max[k]) {
+      continue;
+    }
+    const ControlInfo& c = model.controls()[k];
+    std::ostringstream message;
+    message << "trim for " << condition.description << " needs the " << c.name
+            << " at " << trim.delta[k] / c.display_scale << " "
+            << c.display_unit << ", outside its range ["
+            << profile.control_min[k] / c.display_scale << ", "
+            << profile.control_max[k] / c.display_scale << "] "
+            << c.display_unit;
+    *error = message.str();
+    return false;
+  }
+  return true;
 }
 
 namespace {

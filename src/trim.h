@@ -8,6 +8,7 @@
 #define IFD_SRC_TRIM_H_
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "Eigen/Core"
@@ -24,6 +25,9 @@ struct SteadyCondition {
   // Makes the piloting-condition residual on q (one equation).
   std::function<ceres::CostFunction*(const Scales&)> make_piloting;
   double roll_guess = 0;  // [rad], for a start without continuation
+  // The heading to start from [rad], where the condition knows it (a
+  // heading law, a hover); none: along the velocity.
+  std::optional<double> heading_guess;
 };
 
 struct TrimOptions {
@@ -54,8 +58,15 @@ struct TrimResult {
 };
 
 // A start for a trim: level-flight attitude along v with a few degrees of
-// angle of attack, the condition's roll guess, mid controls.
+// angle of attack, the condition's roll guess, mid controls (the start of
+// a fixed-wing aircraft, TrimProfile's defaults).
 void DefaultTrimGuess(const SteadyCondition& condition, Eigen::Vector4d* q,
+                      Eigen::Vector4d* delta);
+// The start `model`'s TrimProfile gives: as above for an airplane; for a
+// helicopter the attitude of its profile (pitch above the horizon) and its
+// mid-range controls, the nose on the condition's heading guess if any.
+void DefaultTrimGuess(const AircraftModel& model,
+                      const SteadyCondition& condition, Eigen::Vector4d* q,
                       Eigen::Vector4d* delta);
 
 // Solves the trim from the start (q, delta) in *result (use
@@ -69,6 +80,13 @@ bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
 // violated quantity.
 bool CheckEnvelope(const SteadyCondition& condition, const TrimResult& trim,
                    const TrimEnvelope& envelope, std::string* error);
+
+// The range check of `model`'s TrimProfile: CheckEnvelope with the default
+// TrimEnvelope for an airplane, else the profile's control limits (the
+// message names the control and its limits in display units).
+bool CheckTrimRange(const AircraftModel& model,
+                    const SteadyCondition& condition, const TrimResult& trim,
+                    std::string* error);
 
 // Ready-made steady conditions at speed V [m/s]:
 // wings-level flight at flight-path angle gamma (climb positive), heading 0.

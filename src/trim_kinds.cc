@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "maneuvers/registry.h"
+#include "src/helicopter_trim.h"
 #include "src/input_limits.h"
 #include "src/notation.h"
 #include "src/run_common.h"
@@ -27,7 +28,30 @@ bool MakeLevel(const TrimRequest& r, SteadyCondition* condition,
              ": must lie in (-90, 90) deg";
     return false;
   }
-  *condition = LevelFlight(r.speed, gamma_deg * kDegree);
+  // A helicopter flies straight at zero sideslip (its roll follows); an
+  // airplane wings level.
+  *condition = r.model->trim_profile().level_zero_sideslip
+                   ? HelicopterLevelFlight(r.speed, gamma_deg * kDegree)
+                   : LevelFlight(r.speed, gamma_deg * kDegree);
+  return true;
+}
+
+// Hover at v = 0 exactly, nose at heading 0: only for a model whose law
+// holds there (TrimProfile::hover).
+bool MakeHover(const TrimRequest& r, SteadyCondition* condition,
+               std::unique_ptr<Maneuver>*, std::string* error) {
+  if (!r.model->trim_profile().hover) {
+    *error = "--maneuver=hover: the force law of " + r.model->name() +
+             " does not hold at zero airspeed (hover needs a helicopter, "
+             "e.g. --aircraft=data/aircraft/bo105.yaml)";
+    return false;
+  }
+  if (r.options->speed != 0) {
+    *error = "--speed=" + FormatNumber(r.options->speed) +
+             ": a hover has no speed (leave --speed out)";
+    return false;
+  }
+  *condition = HelicopterHover(0.0);
   return true;
 }
 
@@ -111,7 +135,8 @@ bool MakeManeuverTrim(const TrimRequest& r, SteadyCondition* condition,
     return false;
   }
   *maneuver = info->make(*r.model, period);
-  if (!CheckManeuverSpeeds(**maneuver, error)) return false;
+  if (!CheckManeuverSpeeds(**maneuver, error, r.model->trim_profile().hover))
+    return false;
   *condition = SteadyConditionOf(**maneuver, o.time);
   return true;
 }
@@ -123,7 +148,11 @@ const TrimKind kManeuverTrim = {
 
 const std::vector<TrimKind>& TrimKinds() {
   static const std::vector<TrimKind> table = {
-      {"level", "wings-level flight at --gamma_deg", &MakeLevel},
+      {"level",
+       "straight flight at --gamma_deg: wings level (an airplane) or zero "
+       "sideslip (a helicopter)",
+       &MakeLevel},
+      {"hover", "hover at heading 0, v = 0 exactly (a helicopter)", &MakeHover},
       {"turn",
        "coordinated level turn at one of --bank_deg, --turn_rate_deg_s, "
        "--load_factor",

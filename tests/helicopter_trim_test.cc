@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "src/helicopter_data.h"
 #include "src/helicopter_law.h"
 #include "src/notation.h"
+#include "src/run.h"
 #include "src/trim.h"
 
 namespace ifd {
@@ -94,9 +96,7 @@ TEST(HelicopterTrimTest, LevelFlightFromHoverTo120KnotsMatchesBo105Figures) {
     EXPECT_TRUE(t.converged);
     EXPECT_LE(t.iterations, 8);
     // Independent route: the equilibrium by hand.
-    const Eigen::Vector3d v_i = speed > 0
-                                    ? Eigen::Vector3d(speed, 0, 0)
-                                    : Eigen::Vector3d(kHoverCreepSpeed, 0, 0);
+    const Eigen::Vector3d v_i = Eigen::Vector3d(speed, 0, 0);  // hover: 0
     EXPECT_LT(EquilibriumDefect(*model, v_i, t), 1e-9);
     // Piloting conditions: zero sideslip in forward flight, heading 0 in
     // hover.
@@ -133,23 +133,41 @@ TEST(HelicopterTrimTest, LevelFlightFromHoverTo120KnotsMatchesBo105Figures) {
   EXPECT_NEAR(trims[6].euler[1] / kDegree, kHelisimPitch[6] - 2.44, 0.3);
 }
 
-// The hover is trimmed at a creep speed (TrimEquilibriumResidual refuses
-// v = 0): doubling it moves the trim by less than 1e-4 deg (the rotor
-// responds linearly to the advance ratio, about 1e-3 rad per m/s).
-TEST(HelicopterTrimTest, HoverCreepSpeedDoesNotMatter) {
+// The hover is trimmed at v = 0 exactly (the law is smooth there): its
+// equilibrium holds by hand, and trims at creep speeds of 1e-3 and 2e-3
+// m/s along the heading tend to it linearly (the rotor responds linearly
+// to the advance ratio, about 1e-3 rad per m/s), so the limit is the exact
+// hover's and the creep speed formerly used moved it by under 1e-4 deg.
+TEST(HelicopterTrimTest, HoverIsExactAndTheLimitOfCreepSpeeds) {
   const std::unique_ptr<AircraftModel> model =
       Bo105Model(InflowModel::kUniform);
   std::string error;
-  TrimResult a, b;
-  SteadyCondition hover = HelicopterHover(0.3);
-  HelicopterTrimGuess(hover, 0.3, &a);
-  ASSERT_TRUE(SolveTrim(*model, hover, TrimOptions(), &a, &error)) << error;
-  hover.v_i *= 2.0;
-  HelicopterTrimGuess(hover, 0.3, &b);
-  ASSERT_TRUE(SolveTrim(*model, hover, TrimOptions(), &b, &error)) << error;
-  EXPECT_NEAR(a.euler[2], 0.3, 1e-10);
-  EXPECT_LT((a.delta - b.delta).lpNorm<Eigen::Infinity>(), 1e-4 * kDegree);
-  EXPECT_LT((a.euler - b.euler).lpNorm<Eigen::Infinity>(), 1e-4 * kDegree);
+  const SteadyCondition hover = HelicopterHover(0.3);
+  EXPECT_EQ(hover.v_i.norm(), 0.0);
+  TrimResult exact;
+  HelicopterTrimGuess(hover, 0.3, &exact);
+  ASSERT_TRUE(SolveTrim(*model, hover, TrimOptions(), &exact, &error)) << error;
+  EXPECT_NEAR(exact.euler[2], 0.3, 1e-10);
+  EXPECT_LT(EquilibriumDefect(*model, Eigen::Vector3d::Zero(), exact), 1e-9);
+  TrimResult creep[2];
+  for (int k = 0; k < 2; ++k) {
+    SteadyCondition c = hover;
+    c.v_i = (k + 1) * 1e-3 * Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0);
+    HelicopterTrimGuess(c, 0.3, &creep[k]);
+    ASSERT_TRUE(SolveTrim(*model, c, TrimOptions(), &creep[k], &error))
+        << error;
+  }
+  const double d1 = (creep[0].delta - exact.delta).lpNorm<Eigen::Infinity>();
+  const double d2 = (creep[1].delta - exact.delta).lpNorm<Eigen::Infinity>();
+  std::printf(
+      "hover: creep 1e-3 m/s moves the controls by %.3e deg, 2e-3 by "
+      "%.3e deg\n",
+      d1 / kDegree, d2 / kDegree);
+  EXPECT_LT(d1, 1e-4 * kDegree);
+  EXPECT_GT(d1, 0.0);
+  EXPECT_NEAR(d2 / d1, 2.0, 0.05);  // linear in the creep speed
+  EXPECT_LT((creep[0].euler - exact.euler).lpNorm<Eigen::Infinity>(),
+            1e-4 * kDegree);
 }
 
 // With the inflow gradient the lateral cyclic rises at 20-60 kn
@@ -167,10 +185,9 @@ TEST(HelicopterTrimTest, InflowGradientRaisesTheLateralCyclic) {
     EXPECT_NEAR(gradient[k].delta[0], uniform[k].delta[0], 0.05 * kDegree);
     EXPECT_NEAR(gradient[k].euler[1], uniform[k].euler[1], 0.05 * kDegree);
   }
-  // In hover the gradient vanishes (k_x = g V_ip = 0; at the creep speed
-  // of the hover trim it moves the controls by about 1e-4 deg).
+  // In hover the gradient vanishes (k_x = g V_ip = 0 at v = 0).
   EXPECT_LT((gradient[0].delta - uniform[0].delta).lpNorm<Eigen::Infinity>(),
-            1e-3 * kDegree);
+            1e-9 * kDegree);
 }
 
 // The main control and damping derivatives within 10 % of Helisim's at
@@ -226,6 +243,141 @@ TEST(HelicopterTrimTest, A4DLevelTrimIsUnchanged) {
   EXPECT_NEAR(trim.alpha_aoa / kDegree, 3.656, 0.5e-3);
   EXPECT_NEAR(trim.delta[1] / kDegree, -1.230, 0.5e-3);
   EXPECT_NEAR(trim.delta[3], 0.2642, 0.5e-4);
+}
+
+// The start of a trim without continuation is the aircraft's
+// (TrimProfile): the Bo105 file gives the helicopter's (the one of
+// HelicopterTrimGuess, nose on the heading guess at hover), from which the
+// hover trims in a few iterations; the A-4D file keeps the airplane start
+// bit for bit, so its tentative solutions do not change.
+TEST(HelicopterTrimTest, TrimStartIsTheAircraftsOwn) {
+  std::unique_ptr<AircraftModel> bo105, a4d;
+  std::string error;
+  ASSERT_TRUE(LoadAircraftModel(Bo105Path(), &bo105, &error)) << error;
+  ASSERT_TRUE(LoadAircraftModel(
+      std::string(IFD_SOURCE_DIR) + "/data/aircraft/a4d.yaml", &a4d, &error))
+      << error;
+  const SteadyCondition hover = HelicopterHover(0.5);
+  TrimResult from_model, from_helper;
+  DefaultTrimGuess(*bo105, hover, &from_model.q, &from_model.delta);
+  HelicopterTrimGuess(hover, 0.5, &from_helper);
+  EXPECT_EQ(from_model.q, from_helper.q);
+  EXPECT_EQ(from_model.delta, from_helper.delta);
+  EXPECT_NEAR(from_model.delta[0] / kDegree, 13.0, 1e-12);
+  ASSERT_TRUE(SolveTrim(*bo105, hover, TrimOptions(), &from_model, &error))
+      << error;
+  EXPECT_LE(from_model.iterations, 6);
+  EXPECT_NEAR(from_model.euler[2], 0.5, 1e-10);
+  EXPECT_TRUE(CheckTrimRange(*bo105, hover, from_model, &error)) << error;
+  EXPECT_TRUE(bo105->trim_profile().hover);
+  EXPECT_FALSE(a4d->trim_profile().hover);
+  for (const SteadyCondition& c :
+       {LevelFlight(193.2432, 0.0), CoordinatedTurnFromBank(193.2432, 1.0)}) {
+    Eigen::Vector4d q_model, d_model, q_plain, d_plain;
+    DefaultTrimGuess(*a4d, c, &q_model, &d_model);
+    DefaultTrimGuess(c, &q_plain, &d_plain);
+    EXPECT_EQ(q_model, q_plain);
+    EXPECT_EQ(d_model, d_plain);
+  }
+  // The control limits of docs/helicopter.md bound the helicopter's trims.
+  TrimResult outside = from_model;
+  outside.delta[1] = -12.0 * kDegree;
+  EXPECT_FALSE(CheckTrimRange(*bo105, hover, outside, &error));
+  EXPECT_NE(error.find("longitudinal_cyclic at -12 deg, outside its range "
+                       "[-10, 10] deg"),
+            std::string::npos)
+      << error;
+}
+
+// --problem=trim with the Bo105 file (Run, as the command line): the
+// printed trims of straight level flight at the aircraft's speed and at 60
+// kn, and of the hover at v = 0, equal the library's HelicopterLevelSweep
+// (another start: continuation over the speeds from HelicopterTrimGuess) to
+// the printed 4 decimals. Hover on the A-4D is refused with exit code 2.
+struct PrintedTrim {
+  double euler[3] = {0, 0, 0};
+  double controls[4] = {0, 0, 0, 0};
+  double sideslip = 1e9;
+};
+
+bool ParsePrintedTrim(const std::string& text, PrintedTrim* t) {
+  const char* names[] = {"collective", "longitudinal_cyclic", "lateral_cyclic",
+                         "tail_rotor_collective"};
+  auto value_after = [&](const std::string& key, int count, double* out) {
+    const size_t at = text.find("  " + key + " ");
+    if (at == std::string::npos) return false;
+    const char* p = text.c_str() + at + 2 + key.size();
+    for (int k = 0; k < count; ++k) {
+      char* end = nullptr;
+      out[k] = std::strtod(p, &end);
+      if (end == p) return false;
+      p = end;
+    }
+    return true;
+  };
+  bool ok = value_after("roll, pitch, yaw", 3, t->euler) &&
+            value_after("sideslip", 1, &t->sideslip);
+  for (int k = 0; k < 4; ++k) {
+    ok = ok && value_after(names[k], 1, &t->controls[k]);
+  }
+  return ok;
+}
+
+TEST(HelicopterTrimTest, CommandLineTrimEqualsTheLibraryTrim) {
+  const std::unique_ptr<AircraftModel> model =
+      Bo105Model(InflowModel::kUniform);
+  std::vector<TrimResult> library;
+  std::string error;
+  // The aircraft's reference speed is 51.444 m/s (100 kn to 5 digits).
+  ASSERT_TRUE(HelicopterLevelSweep(
+      *model, {0, 60, model->reference_speed() / kKnot}, &library, &error))
+      << error;
+  struct Case {
+    const char* maneuver;
+    double speed;  // --speed [m/s]; 0: the aircraft's 100 kn
+    int library;
+  };
+  const Case cases[] = {
+      {"level", 0.0, 2}, {"level", 60 * kKnot, 1}, {"hover", 0.0, 0}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(c.maneuver) + " " + std::to_string(c.speed));
+    RunOptions options;
+    options.problem = "trim";
+    options.maneuver = c.maneuver;
+    options.speed = c.speed;
+    options.aircraft = Bo105Path();
+    ::testing::internal::CaptureStdout();
+    const int code = ifd::Run(options);
+    const std::string out = ::testing::internal::GetCapturedStdout();
+    ASSERT_EQ(code, 0) << out;
+    PrintedTrim printed;
+    ASSERT_TRUE(ParsePrintedTrim(out, &printed)) << out;
+    const TrimResult& t = library[c.library];
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(printed.euler[k], t.euler[k] / kDegree, 1e-4) << k;
+    }
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(printed.controls[k], t.delta[k] / kDegree, 1e-4) << k;
+    }
+    EXPECT_NEAR(printed.sideslip, 0.0, 1e-4);
+  }
+  // An airplane does not hover; a hover has no speed.
+  RunOptions a4d;
+  a4d.problem = "trim";
+  a4d.maneuver = "hover";
+  a4d.aircraft = std::string(IFD_SOURCE_DIR) + "/data/aircraft/a4d.yaml";
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(ifd::Run(a4d), 2);
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find(
+                "does not hold at zero airspeed"),
+            std::string::npos);
+  RunOptions fast = a4d;
+  fast.aircraft = Bo105Path();
+  fast.speed = 5.0;
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(ifd::Run(fast), 2);
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find("--speed=5"),
+            std::string::npos);
 }
 
 }  // namespace
