@@ -26,7 +26,7 @@ namespace ifd {
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "name",      "description", "period_s", "elements",
+    "name",      "description", "aircraft", "period_s",   "elements",
     "speed_m_s", "offset_m",    "motion",   "constraints"};
 const std::vector<std::string> kMotionKeys = {
     "position", "roll_deg", "heading_deg", "angular_velocity"};
@@ -448,6 +448,25 @@ std::unique_ptr<ManeuverFile> ManeuverFile::Parse(const std::string& text,
     r.ReadString(top, mark, "", "name", &file->name_);
     if (top.count("description")) {
       r.ReadString(top, mark, "", "description", &file->description_);
+    }
+    if (top.count("aircraft") &&
+        r.ReadString(top, mark, "", "aircraft", &file->aircraft_)) {
+      // A plain name of a shipped aircraft file, nothing outside the folder.
+      const std::string& a = file->aircraft_;
+      const std::filesystem::path path = DataPath("aircraft/" + a + ".yaml");
+      std::error_code ec;
+      if (a.empty() || a.find_first_of("/\\.") != std::string::npos) {
+        r.Fail(top.at("aircraft").key_mark, "aircraft",
+               "must be the name of a shipped aircraft file (e.g. bo105 for "
+               "data/aircraft/bo105.yaml), got '" +
+                   a + "'");
+      } else if (!std::filesystem::is_regular_file(path, ec)) {
+        r.Fail(top.at("aircraft").key_mark, "aircraft",
+               "no shipped aircraft '" + a + "' (" + path.string() +
+                   " does not exist)");
+      } else {
+        file->aircraft_path_ = path.string();
+      }
     }
     r.ReadBounded(top, mark, "", "period_s", limits::kMinPeriod, false,
                   &file->period_, limits::kMaxPeriod);

@@ -41,6 +41,13 @@ class ManeuverFile {
   const std::string& description() const { return description_; }
   double period() const { return period_; }   // the file's T [s]
   int elements() const { return elements_; }  // the file's n
+  // The aircraft the file is written for (its optional `aircraft:` key: the
+  // name of a shipped aircraft file, data/aircraft/<name>.yaml), or "".
+  // `ifd` flies it when --aircraft is not given.
+  const std::string& aircraft() const { return aircraft_; }
+  // That aircraft file's path (checked to exist when the file was read), or
+  // "" without the key.
+  const std::string& aircraft_path() const { return aircraft_path_; }
 
   // The maneuver for `aircraft` with period T (0: the file's); nullptr
   // with *error (all the problems found) if the file does not pose a
@@ -52,7 +59,7 @@ class ManeuverFile {
   ManeuverFile() = default;
   std::string source_, directory_;
   YAML::Node document_;
-  std::string name_, description_;
+  std::string name_, description_, aircraft_, aircraft_path_;
   double period_ = 0;
   int elements_ = 0;
 };

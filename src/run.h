@@ -30,6 +30,9 @@ struct RunOptions {
   bool validate = true;
   bool plots = true;
   bool quiet = false;  // no iteration table
+  // --aircraft was not given (the command line's default): a maneuver file
+  // that names its aircraft (`aircraft:`) then flies that one instead.
+  bool aircraft_default = false;
   // Trim:
   double time = 0;       // [s], for the paper maneuvers
   double speed = 0;      // [m/s]; 0: the aircraft's airspeed

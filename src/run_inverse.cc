@@ -113,9 +113,10 @@ std::string NotConverged(const InverseReport& r, double tolerance) {
 
 }  // namespace
 
-int RunInverse(const RunOptions& options) {
+int RunInverse(const RunOptions& given) {
   // --compare, --method: the marching baselines (src/baselines/), which
   // take the C++ maneuvers only.
+  RunOptions options = given;
   if ((options.compare || options.method != "time_elements") &&
       !options.maneuver_file.empty()) {
     return Fail(kExitBadInput,
@@ -131,6 +132,11 @@ int RunInverse(const RunOptions& options) {
   InverseSetup setup;
   if (!ParseInverse(options, &setup, &error)) {
     return Fail(kExitBadInput, error);
+  }
+  // Without --aircraft, a maneuver file that names its aircraft flies it.
+  if (options.aircraft_default && setup.file &&
+      !setup.file->aircraft_path().empty()) {
+    options.aircraft = setup.file->aircraft_path();
   }
   // Output folder: checked and staged before any work.
   OutputFolder output;

@@ -281,6 +281,30 @@ TEST(ManeuverFileRefusal, BadHeaderAndTerms) {
                  "sequence of 3 numbers");
 }
 
+// The optional aircraft: key names a shipped aircraft file
+// (data/aircraft/<name>.yaml, found as the loaders find the data); a path
+// or an unknown name is refused with the line.
+TEST(ManeuverFileRefusal, AircraftKey) {
+  std::string error;
+  const std::unique_ptr<ManeuverFile> file = ManeuverFile::Parse(
+      Replace(kValid, "period_s: 20\n", "period_s: 20\naircraft: bo105\n"),
+      "test.yaml", "", &error);
+  ASSERT_NE(file, nullptr) << error;
+  EXPECT_EQ(file->aircraft(), "bo105");
+  EXPECT_EQ(std::filesystem::path(file->aircraft_path()).filename(),
+            "bo105.yaml");
+  EXPECT_TRUE(std::filesystem::is_regular_file(file->aircraft_path()));
+  EXPECT_EQ(
+      ManeuverFile::Parse(kValid, "test.yaml", "", &error)->aircraft_path(),
+      "");
+  EXPECT_REFUSED(
+      Replace(kValid, "period_s: 20\n", "period_s: 20\naircraft: ../a4d\n"),
+      "test.yaml:3: aircraft: must be the name of a shipped aircraft file");
+  EXPECT_REFUSED(
+      Replace(kValid, "period_s: 20\n", "period_s: 20\naircraft: cessna\n"),
+      "test.yaml:3: aircraft: no shipped aircraft 'cessna'");
+}
+
 // --- The offset needs nothing more of the periodic problem ----------------
 
 TEST(ManeuverFile, OffsetOverThePeriodIsTheSolutionsDisplacement) {

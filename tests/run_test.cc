@@ -194,6 +194,27 @@ TEST_F(RunTest, InverseRunWritesTheFilesOfSection9) {
   EXPECT_LE(std::stod(summary.substr(at + key.size())), 1e-10);
 }
 
+// A shipped maneuver file that names its aircraft (data/maneuvers/
+// bo105_turn.yaml: aircraft: bo105) flies it when --aircraft is not given
+// (aircraft_default), and the given aircraft otherwise.
+TEST_F(RunTest, ManeuverFileNamesItsAircraftUnlessOneIsGiven) {
+  RunOptions options = InverseOptions();
+  options.maneuver = "bo105_turn";
+  options.elements = 11;
+  options.aircraft_default = true;  // aircraft: the A-4D path, not given
+  ASSERT_EQ(RunCapturingStderr(options), 0) << stderr_;
+  const std::string summary = ReadFile(out_ / "summary.json");
+  EXPECT_THAT(summary, HasSubstr("\"aircraft\": \"MBB Bo105"));
+  EXPECT_THAT(summary, HasSubstr("bo105.yaml\""));
+  // Given explicitly, the given aircraft flies it (here the A-4D, which
+  // the inverse problem lets fly anything).
+  fs::remove_all(out_);
+  options.aircraft_default = false;
+  ASSERT_EQ(RunCapturingStderr(options), 0) << stderr_;
+  EXPECT_THAT(ReadFile(out_ / "summary.json"),
+              HasSubstr("\"aircraft\": \"A-4D"));
+}
+
 TEST_F(RunTest, UnknownManeuverIsBadInput) {
   RunOptions options = InverseOptions();
   options.maneuver = "barrel_roll_of_doom";

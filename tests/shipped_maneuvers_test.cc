@@ -1,10 +1,12 @@
 // The maneuver files of data/maneuvers (the contract of every shipped file):
-// each loads and poses its problem, converges from the trims, and the
-// continuous 6-DOF flight of its controls (ValidateByFlying, an independent
-// integrator) deviates from the inverse trajectory by an amount that falls
-// about 4x when n doubles (second order). The steady coordinated turn's
-// discrete solution is the same on every element and tends to the
-// steady-turn trim at second order.
+// each loads and poses its problem for its aircraft (the A-4D, or the one
+// its `aircraft:` key names: the Bo105 files), converges from the trims,
+// and the continuous 6-DOF flight of its controls (ValidateByFlying, an
+// independent integrator) deviates from the inverse trajectory by an amount
+// that falls about 4x when n doubles (second order). The steady turns'
+// discrete solutions (the A-4D's coordinated turn, the Bo105's turn) are
+// the same on every element and tend to the steady-turn trim at second
+// order.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,25 +28,51 @@ namespace {
 
 const AircraftModel& A4D() { return test::A4DModelFromFile(); }
 
+// The Bo105 of data/aircraft/bo105.yaml, loaded once.
+const AircraftModel& Bo105() {
+  static const AircraftModel* const model = [] {
+    std::unique_ptr<AircraftModel> m;
+    std::string error;
+    CHECK(LoadAircraftModel(
+        std::string(IFD_SOURCE_DIR) + "/data/aircraft/bo105.yaml", &m, &error))
+        << error;
+    return m.release();
+  }();
+  return *model;
+}
+
 std::string Path(const std::string& name) {
   return std::string(IFD_SOURCE_DIR) + "/data/maneuvers/" + name + ".yaml";
 }
 
-std::unique_ptr<Maneuver> Load(const std::string& name) {
+// The aircraft a file is written for: its aircraft: key, else the A-4D.
+const AircraftModel* ModelFor(const ManeuverFile& file) {
+  if (file.aircraft().empty()) return &A4D();
+  if (file.aircraft() == "bo105") return &Bo105();
+  ADD_FAILURE() << "no test model for aircraft " << file.aircraft();
+  return nullptr;
+}
+
+std::unique_ptr<Maneuver> Load(const std::string& name,
+                               const AircraftModel** model = nullptr) {
   std::string error;
   std::unique_ptr<ManeuverFile> file = ManeuverFile::Load(Path(name), &error);
   EXPECT_NE(file, nullptr) << error;
   if (file == nullptr) return nullptr;
-  std::unique_ptr<Maneuver> m = file->Make(A4D(), 0, &error);
+  const AircraftModel* aircraft = ModelFor(*file);
+  if (aircraft == nullptr) return nullptr;
+  if (model != nullptr) *model = aircraft;
+  std::unique_ptr<Maneuver> m = file->Make(*aircraft, 0, &error);
   EXPECT_NE(m, nullptr) << error;
   return m;
 }
 
-bool Solve(const Maneuver& m, int n, InverseSolution* solution) {
+bool Solve(const AircraftModel& model, const Maneuver& m, int n,
+           InverseSolution* solution) {
   InverseOptions options;
   options.print_iterations = false;
   std::string error;
-  if (!SolveInverse(A4D(), m, n, options, solution, &error)) {
+  if (!SolveInverse(model, m, n, options, solution, &error)) {
     ADD_FAILURE() << error;
     return false;
   }
@@ -67,16 +95,21 @@ std::vector<std::string> ShippedFiles() {
 class ShippedManeuver : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedManeuver, ConvergesAndFliesAtSecondOrder) {
-  const std::unique_ptr<Maneuver> m = Load(GetParam());
+  const AircraftModel* model = nullptr;
+  const std::unique_ptr<Maneuver> m = Load(GetParam(), &model);
   ASSERT_NE(m, nullptr);
   double previous = 0;
-  for (int n : {241, 481}) {
+  // The Bo105 files are asymptotic earlier (ratios 3.9-4.2 from 121 to 241;
+  // the hover sidestep 4.6 from 61 to 121) and cost more per element.
+  const bool bo105 = model == &Bo105();
+  for (int n :
+       bo105 ? std::vector<int>{121, 241} : std::vector<int>{241, 481}) {
     InverseSolution solution;
-    ASSERT_TRUE(Solve(*m, n, &solution));
+    ASSERT_TRUE(Solve(*model, *m, n, &solution));
     EXPECT_LE(solution.iterations, 6);
     ValidationReport report;
     std::string error;
-    ASSERT_TRUE(ValidateByFlying(A4D(), solution.trajectory, &report, &error))
+    ASSERT_TRUE(ValidateByFlying(*model, solution.trajectory, &report, &error))
         << error;
     EXPECT_LE(report.direct.max_position, 1e-5);
     const double d = report.continuous.max_position;
@@ -88,8 +121,9 @@ TEST_P(ShippedManeuver, ConvergesAndFliesAtSecondOrder) {
         previous > 0 ? (", ratio " + std::to_string(previous / d)).c_str()
                      : "");
     if (previous > 0) {
-      // dt ratio 481/241: second order gives 3.98. (At 61 -> 121 the
-      // quintic transitions are not yet asymptotic: 3.3 and 5.5.)
+      // dt ratio 481/241: second order gives 3.98 (241/121: 3.97). (At
+      // 61 -> 121 the A-4D's quintic transitions are not yet asymptotic:
+      // 3.3 and 5.5.)
       EXPECT_GT(previous / d, 3.5);
       EXPECT_LT(previous / d, 4.5);
     }
@@ -118,7 +152,7 @@ TEST(CoordinatedTurn, DiscreteSolutionIsSteadyAndTendsToTheTrim) {
   double previous = 0;
   for (int n : {31, 61, 121}) {
     InverseSolution solution;
-    ASSERT_TRUE(Solve(*m, n, &solution));
+    ASSERT_TRUE(Solve(A4D(), *m, n, &solution));
     const std::vector<ElementVector>& e = solution.trajectory.elements;
     double spread = 0, error_to_trim = 0;
     for (int i = 0; i < n; ++i) {
@@ -148,6 +182,61 @@ TEST(CoordinatedTurn, DiscreteSolutionIsSteadyAndTendsToTheTrim) {
       "trim: aileron %.6f elevator %.6f rudder %.6f deg throttle %.6f\n",
       trim.delta[0] * 180 / M_PI, trim.delta[1] * 180 / M_PI,
       trim.delta[2] * 180 / M_PI, trim.delta[3]);
+}
+
+// The Bo105's steady level turn (data/maneuvers/bo105_turn.yaml: 60 kn,
+// turn rate g tan(30 deg) / V, zero sideslip) is the helicopter analogue:
+// the same controls on every element, tending at second order in dt to the
+// steady-turn trim (ifd --problem=trim --maneuver=turn with the rate),
+// which is solved here from the helicopter's own start.
+TEST(Bo105Turn, DiscreteSolutionIsSteadyAndTendsToTheTrim) {
+  const AircraftModel* model = nullptr;
+  const std::unique_ptr<Maneuver> m = Load("bo105_turn", &model);
+  ASSERT_NE(m, nullptr);
+  const double V = 60 * 1852.0 / 3600, T = m->period();
+  EXPECT_NEAR(T, 2 * M_PI * V / (9.80665 * std::tan(M_PI / 6)), 1e-6);
+  TrimResult trim;
+  const SteadyCondition turn = CoordinatedTurnFromRate(V, 2 * M_PI / T);
+  DefaultTrimGuess(*model, turn, &trim.q, &trim.delta);
+  std::string error;
+  ASSERT_TRUE(SolveTrim(*model, turn, TrimOptions(), &trim, &error)) << error;
+  double previous = 0;
+  for (int n : {31, 61, 121}) {
+    InverseSolution solution;
+    ASSERT_TRUE(Solve(*model, *m, n, &solution));
+    EXPECT_LE(solution.iterations, 4);
+    const std::vector<ElementVector>& e = solution.trajectory.elements;
+    double spread = 0, error_to_trim = 0;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector4d d = e[i].segment<4>(ElementLayout::kDelta);
+      spread = std::max(spread, (d - e[0].segment<4>(ElementLayout::kDelta))
+                                    .lpNorm<Eigen::Infinity>());
+      error_to_trim =
+          std::max(error_to_trim, (d - trim.delta).lpNorm<Eigen::Infinity>());
+    }
+    EXPECT_LE(spread, 1e-9) << "n = " << n;
+    const Eigen::Vector4d d = e[0].segment<4>(ElementLayout::kDelta);
+    std::printf(
+        "bo105_turn n = %d: collective %.6f long. cyclic %.6f lat. cyclic "
+        "%.6f tail rotor %.6f deg; %d iterations; spread %.1e; "
+        "|delta - trim| %.4e deg%s\n",
+        n, d[0] * 180 / M_PI, d[1] * 180 / M_PI, d[2] * 180 / M_PI,
+        d[3] * 180 / M_PI, solution.iterations, spread,
+        error_to_trim * 180 / M_PI,
+        previous > 0
+            ? (", ratio " + std::to_string(previous / error_to_trim)).c_str()
+            : "");
+    if (previous > 0) {
+      EXPECT_GT(previous / error_to_trim, 3.5);  // (2n+-1)/n squared ~ 3.9
+      EXPECT_LT(previous / error_to_trim, 4.5);
+    }
+    previous = error_to_trim;
+  }
+  std::printf(
+      "trim: collective %.6f long. cyclic %.6f lat. cyclic %.6f tail rotor "
+      "%.6f deg\n",
+      trim.delta[0] * 180 / M_PI, trim.delta[1] * 180 / M_PI,
+      trim.delta[2] * 180 / M_PI, trim.delta[3] * 180 / M_PI);
 }
 
 }  // namespace

@@ -176,6 +176,10 @@ void PrintHelp() {
   }
 }
 
+// Whether --aircraft was on the command line (a maneuver file's aircraft:
+// key applies otherwise).
+bool aircraft_given = false;
+
 int BadFlag(const std::string& message) {
   std::fprintf(stderr, "ifd: error: %s (see ifd --help)\n", message.c_str());
   return kExitBadInput;
@@ -231,6 +235,7 @@ int ParseFlags(int argc, char** argv) {
         return BadFlag("--" + name + " needs a value (" + info.type + ")");
       }
     }
+    if (name == "aircraft") aircraft_given = true;
     if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
       return BadFlag("--" + name + "=" + value + ": not a valid " + info.type +
                      (info.type == "int32" ? " (a 32-bit integer)" : ""));
@@ -254,6 +259,7 @@ int main(int argc, char** argv) {
   options.maneuver = FLAGS_maneuver;
   options.maneuver_file = FLAGS_maneuver_file;
   options.aircraft = FLAGS_aircraft;
+  options.aircraft_default = !aircraft_given;
   options.output_dir = FLAGS_output_dir;
   options.elements = FLAGS_elements;
   options.period = FLAGS_period;
