@@ -31,14 +31,16 @@ DEFINE_bool(compare, false,
             "inverse: the time elements, differentiation and integration "
             "methods side by side, their controls overlaid (compare_*.png)");
 DEFINE_string(maneuver, "",
-              "inverse: straight_roll | helicoidal_roll; trim: level | turn | "
-              "steady_roll | straight_roll | helicoidal_roll");
+              "inverse: straight_roll | helicoidal_roll | a file of "
+              "data/maneuvers; trim: level | hover | turn | steady_roll | "
+              "straight_roll | helicoidal_roll");
 DEFINE_string(maneuver_file, "",
               "inverse: a maneuver described in a YAML file "
               "(docs/maneuvers.md); --maneuver=NAME also finds "
               "data/maneuvers/NAME.yaml");
 DEFINE_string(aircraft, ifd::DefaultAircraftPath().c_str(),
-              "aircraft data file (YAML)");
+              "aircraft data file (YAML); default: a maneuver file's "
+              "aircraft: key, else the A-4D");
 DEFINE_string(output_dir, "", "directory for the output files");
 DEFINE_int32(elements, 0, "number of time elements (odd); 0: default");
 DEFINE_double(period, 0, "maneuver period T [s]; 0: the maneuver's default");
