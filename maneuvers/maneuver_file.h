@@ -46,6 +46,13 @@ class ManeuverFile {
   double period() const { return period_; }
   bool period_unknown() const { return period_unknown_; }
   int elements() const { return elements_; }  // the file's n
+  // The aircraft the file is written for (its optional `aircraft:` key: the
+  // name of a shipped aircraft file, data/aircraft/<name>.yaml), or "".
+  // `ifd` flies it when --aircraft is not given.
+  const std::string& aircraft() const { return aircraft_; }
+  // That aircraft file's path (checked to exist when the file was read), or
+  // "" without the key.
+  const std::string& aircraft_path() const { return aircraft_path_; }
 
   // The maneuver for `aircraft` with period T (0: the file's; with an
   // unknown period, the first guess); nullptr
@@ -65,7 +72,7 @@ class ManeuverFile {
   ManeuverFile() = default;
   std::string source_, directory_;
   YAML::Node document_;
-  std::string name_, description_;
+  std::string name_, description_, aircraft_, aircraft_path_;
   double period_ = 0;
   bool period_unknown_ = false;
   int elements_ = 0;

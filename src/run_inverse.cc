@@ -114,9 +114,10 @@ std::string NotConverged(const InverseReport& r, double tolerance) {
 
 }  // namespace
 
-int RunInverse(const RunOptions& options) {
+int RunInverse(const RunOptions& given) {
   // --compare, --method: the marching baselines (src/baselines/), which
   // take the C++ maneuvers only.
+  RunOptions options = given;
   if ((options.compare || options.method != "time_elements") &&
       !options.maneuver_file.empty()) {
     return Fail(kExitBadInput,
@@ -133,6 +134,11 @@ int RunInverse(const RunOptions& options) {
   if (!ParseInverse(options, &setup, &error)) {
     return Fail(kExitBadInput, error);
   }
+  // Without --aircraft, a maneuver file that names its aircraft flies it.
+  if (options.aircraft_default && setup.file &&
+      !setup.file->aircraft_path().empty()) {
+    options.aircraft = setup.file->aircraft_path();
+  }
   // Output folder: checked and staged before any work.
   OutputFolder output;
   if (!output.Open(options.output_dir, options.overwrite,
@@ -145,7 +151,8 @@ int RunInverse(const RunOptions& options) {
   std::unique_ptr<Maneuver> maneuver =
       setup.file ? setup.file->Make(*model, setup.period, &error)
                  : setup.maneuver->make(*model, setup.period);
-  if (maneuver == nullptr || !CheckManeuverSpeeds(*maneuver, &error)) {
+  if (maneuver == nullptr ||
+      !CheckManeuverSpeeds(*maneuver, &error, model->trim_profile().hover)) {
     return Fail(kExitBadInput, error);
   }
   // Constraints on one node need it in the grid (--elements may change n).

@@ -31,14 +31,16 @@ DEFINE_bool(compare, false,
             "inverse: the time elements, differentiation and integration "
             "methods side by side, their controls overlaid (compare_*.png)");
 DEFINE_string(maneuver, "",
-              "inverse: straight_roll | helicoidal_roll; trim: level | turn | "
-              "steady_roll | straight_roll | helicoidal_roll");
+              "inverse: straight_roll | helicoidal_roll | a file of "
+              "data/maneuvers; trim: level | hover | turn | steady_roll | "
+              "straight_roll | helicoidal_roll");
 DEFINE_string(maneuver_file, "",
               "inverse: a maneuver described in a YAML file "
               "(docs/maneuvers.md); --maneuver=NAME also finds "
               "data/maneuvers/NAME.yaml");
 DEFINE_string(aircraft, ifd::DefaultAircraftPath().c_str(),
-              "aircraft data file (YAML)");
+              "aircraft data file (YAML); default: a maneuver file's "
+              "aircraft: key, else the A-4D");
 DEFINE_string(output_dir, "", "directory for the output files");
 DEFINE_int32(elements, 0, "number of time elements (odd); 0: default");
 DEFINE_double(period, 0, "maneuver period T [s]; 0: the maneuver's default");
@@ -181,6 +183,10 @@ void PrintHelp() {
   }
 }
 
+// Whether --aircraft was on the command line (a maneuver file's aircraft:
+// key applies otherwise).
+bool aircraft_given = false;
+
 int BadFlag(const std::string& message) {
   std::fprintf(stderr, "ifd: error: %s (see ifd --help)\n", message.c_str());
   return kExitBadInput;
@@ -236,6 +242,7 @@ int ParseFlags(int argc, char** argv) {
         return BadFlag("--" + name + " needs a value (" + info.type + ")");
       }
     }
+    if (name == "aircraft") aircraft_given = true;
     if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
       return BadFlag("--" + name + "=" + value + ": not a valid " + info.type +
                      (info.type == "int32" ? " (a 32-bit integer)" : ""));
@@ -259,6 +266,7 @@ int main(int argc, char** argv) {
   options.maneuver = FLAGS_maneuver;
   options.maneuver_file = FLAGS_maneuver_file;
   options.aircraft = FLAGS_aircraft;
+  options.aircraft_default = !aircraft_given;
   options.output_dir = FLAGS_output_dir;
   options.elements = FLAGS_elements;
   options.period = FLAGS_period;
