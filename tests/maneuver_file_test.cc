@@ -513,55 +513,56 @@ TEST(ManeuverFileRefusal, UnknownPeriodNeedsItsGuessAndItsPhaseCondition) {
                          "  - {type: sideslip, speed_m_s: 3}\n"),
                  "test.yaml:12: constraints[0].speed_m_s: is not a parameter "
                  "of sideslip (its parameters: beta_deg)");
-  // The optional aircraft: key names a shipped aircraft file
-  // (data/aircraft/<name>.yaml, found as the loaders find the data); a path
-  // or an unknown name is refused with the line.
-  TEST(ManeuverFileRefusal, AircraftKey) {
-    std::string error;
-    const std::unique_ptr<ManeuverFile> file = ManeuverFile::Parse(
-        Replace(kValid, "period_s: 20\n", "period_s: 20\naircraft: bo105\n"),
-        "test.yaml", "", &error);
-    ASSERT_NE(file, nullptr) << error;
-    EXPECT_EQ(file->aircraft(), "bo105");
-    EXPECT_EQ(std::filesystem::path(file->aircraft_path()).filename(),
-              "bo105.yaml");
-    EXPECT_TRUE(std::filesystem::is_regular_file(file->aircraft_path()));
-    EXPECT_EQ(
-        ManeuverFile::Parse(kValid, "test.yaml", "", &error)->aircraft_path(),
-        "");
-    EXPECT_REFUSED(
-        Replace(kValid, "period_s: 20\n", "period_s: 20\naircraft: ../a4d\n"),
-        "test.yaml:3: aircraft: must be the name of a shipped aircraft file");
-    EXPECT_REFUSED(
-        Replace(kValid, "period_s: 20\n", "period_s: 20\naircraft: cessna\n"),
-        "test.yaml:3: aircraft: no shipped aircraft 'cessna'");
-  }
+}
 
-  // --- The offset needs nothing more of the periodic problem ----------------
+// The optional aircraft: key names a shipped aircraft file
+// (data/aircraft/<name>.yaml, found as the loaders find the data); a path
+// or an unknown name is refused with the line.
+TEST(ManeuverFileRefusal, AircraftKey) {
+  std::string error;
+  const std::unique_ptr<ManeuverFile> file = ManeuverFile::Parse(
+      Replace(kValid, "period_s: 20\n", "period_s: 20\naircraft: bo105\n"),
+      "test.yaml", "", &error);
+  ASSERT_NE(file, nullptr) << error;
+  EXPECT_EQ(file->aircraft(), "bo105");
+  EXPECT_EQ(std::filesystem::path(file->aircraft_path()).filename(),
+            "bo105.yaml");
+  EXPECT_TRUE(std::filesystem::is_regular_file(file->aircraft_path()));
+  EXPECT_EQ(
+      ManeuverFile::Parse(kValid, "test.yaml", "", &error)->aircraft_path(),
+      "");
+  EXPECT_REFUSED(
+      Replace(kValid, "period_s: 20\n", "period_s: 20\naircraft: ../a4d\n"),
+      "test.yaml:3: aircraft: must be the name of a shipped aircraft file");
+  EXPECT_REFUSED(
+      Replace(kValid, "period_s: 20\n", "period_s: 20\naircraft: cessna\n"),
+      "test.yaml:3: aircraft: no shipped aircraft 'cessna'");
+}
 
-  TEST(ManeuverFile, OffsetOverThePeriodIsTheSolutionsDisplacement) {
-    std::string error;
-    std::unique_ptr<ManeuverFile> file =
-        ManeuverFile::Parse(kValid, "popup_test", "", &error);
-    ASSERT_NE(file, nullptr) << error;
-    const std::unique_ptr<Maneuver> m = file->Make(A4D(), 0, &error);
-    ASSERT_NE(m, nullptr) << error;
-    const int n = 31;
-    InverseOptions options;
-    options.print_iterations = false;
-    InverseSolution solution;
-    ASSERT_TRUE(SolveInverse(A4D(), *m, n, options, &solution, &error))
-        << error;
-    ASSERT_TRUE(solution.converged) << solution.ceres_message;
-    const Trajectory& traj = solution.trajectory;
-    EXPECT_LE(
-        (traj.nodes[n].x - traj.nodes[0].x - Eigen::Vector3d(3864.864, 0, -100))
-            .norm(),
-        1e-8);
-    // Periodic in attitude and momenta.
-    EXPECT_NEAR(std::abs(traj.nodes[0].q.dot(traj.nodes[n].q)), 1.0, 1e-12);
-    std::printf("popup_test: %d iterations\n", solution.iterations);
-  }
+// --- The offset needs nothing more of the periodic problem ----------------
+
+TEST(ManeuverFile, OffsetOverThePeriodIsTheSolutionsDisplacement) {
+  std::string error;
+  std::unique_ptr<ManeuverFile> file =
+      ManeuverFile::Parse(kValid, "popup_test", "", &error);
+  ASSERT_NE(file, nullptr) << error;
+  const std::unique_ptr<Maneuver> m = file->Make(A4D(), 0, &error);
+  ASSERT_NE(m, nullptr) << error;
+  const int n = 31;
+  InverseOptions options;
+  options.print_iterations = false;
+  InverseSolution solution;
+  ASSERT_TRUE(SolveInverse(A4D(), *m, n, options, &solution, &error)) << error;
+  ASSERT_TRUE(solution.converged) << solution.ceres_message;
+  const Trajectory& traj = solution.trajectory;
+  EXPECT_LE(
+      (traj.nodes[n].x - traj.nodes[0].x - Eigen::Vector3d(3864.864, 0, -100))
+          .norm(),
+      1e-8);
+  // Periodic in attitude and momenta.
+  EXPECT_NEAR(std::abs(traj.nodes[0].q.dot(traj.nodes[n].q)), 1.0, 1e-12);
+  std::printf("popup_test: %d iterations\n", solution.iterations);
+}
 
 }  // namespace
 }  // namespace ifd
