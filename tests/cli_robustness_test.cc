@@ -325,7 +325,7 @@ std::vector<Case> ManeuverFileCases() {
                    EditedManeuver("type: path", "type: trajectory"),
                    {"m.yaml:13: constraints[0].type: unknown constraint type "
                     "'trajectory' (known: roll_angle, wing_axis,",
-                    "airspeed, flight_path_angle, phase)"}),
+                    "airspeed, flight_path_angle, sideslip, phase)"}),
       ManeuverFile("mfile_constraint_parameter",
                    EditedManeuver("  - type: path\n",
                                   "  - {type: path, speed_m_s: 190}\n"),
