@@ -12,11 +12,8 @@ ConstraintBuilder::ConstraintBuilder(Trajectory* trajectory,
       scales_(scales),
       problem_(problem) {
   CHECK(!t_.empty());
-  const double span = t_.back() - t_.front();
-  if (law_period > 0 && span > 0) {
-    const double t0 = t_.front();
-    for (double& t : t_) t = t0 + (t - t0) * (law_period / span);
-    t_.back() = t0 + law_period;
+  if (law_period > 0 && t_.back() > t_.front()) {
+    ScaleGridToPeriod(law_period, &t_);
   }
 }
 

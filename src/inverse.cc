@@ -118,10 +118,7 @@ void PeriodicProblem::FinishSolution() {
   const int n = traj.num_elements();
   if (period_unknown_) {
     // The grid of the period found: t_j = t_0 + s_j T.
-    const double t0 = traj.t.front();
-    const double span = traj.t.back() - t0;
-    for (double& t : traj.t) t = t0 + (t - t0) * (period_ / span);
-    traj.t.back() = t0 + period_;
+    ScaleGridToPeriod(period_, &traj.t);
   }
   traj.nodes[n].q = traj.nodes[0].q;
   traj.nodes[n].pb = traj.nodes[0].pb;
@@ -208,11 +205,8 @@ bool StartFromCoarserGrid(const AircraftModel& model, const Maneuver& maneuver,
   // An unknown period: the fine grid on the coarse grid's period.
   std::vector<double> fine_t = t;
   if (maneuver.period_unknown()) {
-    const double scale = (coarse.trajectory.t.back() - coarse.trajectory.t[0]) /
-                         (t.back() - t.front());
-    for (double& tj : fine_t) tj = t.front() + (tj - t.front()) * scale;
-    fine_t.back() =
-        t.front() + (coarse.trajectory.t.back() - coarse.trajectory.t[0]);
+    ScaleGridToPeriod(coarse.trajectory.t.back() - coarse.trajectory.t[0],
+                      &fine_t);
   }
   solution->trajectory =
       InterpolatePeriodic(coarse.trajectory, fine_t, model.body().inertia);

@@ -43,6 +43,15 @@ inline std::vector<double> UniformGrid(double period, int n) {
   return t;
 }
 
+// The grid *t scaled in time about t_0 so that it spans `period`:
+// t_j = t_0 + (t_j - t_0) period / (t_n - t_0), the last exactly
+// t_0 + period (an unknown period's grid, docs/method.md section 4.3).
+inline void ScaleGridToPeriod(double period, std::vector<double>* t) {
+  const double t0 = t->front(), span = t->back() - t0;
+  for (double& tj : *t) tj = t0 + (tj - t0) * (period / span);
+  t->back() = t0 + period;
+}
+
 }  // namespace ifd
 
 #endif  // IFD_SRC_TRAJECTORY_H_
