@@ -10,14 +10,17 @@
 //   geometry: {wing_area_m2: , span_m: , chord_m: }
 //   thrust: {max_thrust_N: }
 //   coefficients: {CL0: , CLa: , ... the 23 LinearAeroCoefficients}
+//   control_limits: {aileron_deg: [lower, upper], ..., throttle: [0, 1]}
 //
-// Every key is required and no other key is accepted. All problems found in
+// Every key but control_limits (and any of its entries) is required and no
+// other key is accepted. All problems found in
 // a file are reported together, one per line, each as
 //   <source>:<line>: <full.key.path>: <problem>
 // (src/yaml_reader.h). Numbers must be finite and inside the range where
 // the computation is meaningful (bounds below, stated in the messages).
 #include "src/aircraft.h"
 
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -113,7 +116,8 @@ bool ReadLinearDocument(const YAML::Node& document, YamlReader* reader,
 
 const std::vector<std::string>& AircraftBodyKeys() {
   static const std::vector<std::string> keys = {
-      "name", "mass_kg", "inertia_kg_m2", "flight_condition", "law"};
+      "name", "mass_kg",       "inertia_kg_m2", "flight_condition",
+      "law",  "control_limits"};
   return keys;
 }
 
@@ -200,6 +204,60 @@ void ReadFlightCondition(const YamlEntries& root, YamlReader* reader,
   }
 }
 
+// control_limits (optional): <control key>: [lower, upper] in display units,
+// lower < upper, both finite. The keys are resolved against the force law's
+// controls when the model is made (ApplyControlLimits).
+void ReadControlLimits(const YamlEntries& root, YamlReader* reader,
+                       AircraftBodyData* body) {
+  const auto it = root.find("control_limits");
+  if (it == root.end()) return;
+  const YAML::Node& node = it->second.value;
+  const YAML::Mark mark = it->second.key_mark;
+  if (!node.IsMap() || node.size() == 0) {
+    reader->Fail(mark, "control_limits",
+                 "must be a mapping of controls to [lower, upper] (e.g. "
+                 "throttle: [0, 1], aileron_deg: [-30, 30])");
+    return;
+  }
+  for (const auto& entry : node) {
+    const std::string key =
+        entry.first.IsScalar() ? entry.first.Scalar() : std::string("?");
+    const std::string path = "control_limits." + key;
+    const YAML::Mark key_mark = entry.first.Mark();
+    const YAML::Node& value = entry.second;
+    double bounds[2] = {0, 0};
+    bool ok = value.IsSequence() && value.size() == 2;
+    for (int k = 0; ok && k < 2; ++k) {
+      const YAML::Node item = value[k];
+      ok = item.IsScalar() && item.Tag() != "!" &&
+           ParseYamlDouble(item.Scalar(), &bounds[k]).empty() &&
+           std::abs(bounds[k]) <= kMaxCoefficient;
+    }
+    if (!ok) {
+      reader->Fail(key_mark, path,
+                   "must be [lower, upper], two finite plain numbers in the "
+                   "control's display unit (deg for angles, a fraction for "
+                   "the throttle)");
+      continue;
+    }
+    if (!(bounds[0] < bounds[1])) {
+      reader->Fail(key_mark, path,
+                   "lower " + FormatNumber(bounds[0]) + " >= upper " +
+                       FormatNumber(bounds[1]) +
+                       ": a limit needs lower < upper");
+      continue;
+    }
+    for (const ControlLimitEntry& seen : body->control_limits) {
+      if (seen.key == key) {
+        reader->Fail(key_mark, path, "is given twice");
+        ok = false;
+      }
+    }
+    if (ok)
+      body->control_limits.push_back({key, bounds[0], bounds[1], key_mark});
+  }
+}
+
 }  // namespace
 
 void ReadAircraftBody(const YamlEntries& root, YamlReader* reader,
@@ -212,6 +270,7 @@ void ReadAircraftBody(const YamlEntries& root, YamlReader* reader,
 
   ReadInertia(root, reader, body);
   ReadFlightCondition(root, reader, body);
+  ReadControlLimits(root, reader, body);
 }
 
 const std::vector<std::string>& LinearDerivativesKeys() {

@@ -15,6 +15,17 @@
 
 namespace ifd {
 
+// One entry of the optional control_limits section: a control's key
+// (ControlInfo::LimitKey, e.g. aileron_deg) and its [lower, upper] in the
+// control's display unit, lower < upper (checked on reading), with where it
+// is written. The force-law table resolves the keys against the law's
+// controls (src/force_laws.cc).
+struct ControlLimitEntry {
+  std::string key;
+  double lower = 0, upper = 0;  // display units (deg, or a fraction)
+  YAML::Mark mark;
+};
+
 // The keys every aircraft file has, whatever its force law.
 struct AircraftBodyData {
   std::string name;
@@ -24,9 +35,12 @@ struct AircraftBodyData {
   double altitude = 0;                                // flight condition [m]
   double airspeed = 0;                                // reference speed V [m/s]
   double density = 0;  // rho, held constant [kg/m^3]
+  // control_limits (optional): the limits of some or all controls.
+  std::vector<ControlLimitEntry> control_limits;
 };
 
-// The top-level keys of AircraftBodyData, in the order messages list them.
+// The top-level keys of AircraftBodyData, in the order messages list them
+// (control_limits is the one optional key).
 const std::vector<std::string>& AircraftBodyKeys();
 
 // Reads the AircraftBodyData keys of the top-level mapping `root`; problems

@@ -6,6 +6,7 @@
 #ifndef IFD_SRC_AIRCRAFT_MODEL_H_
 #define IFD_SRC_AIRCRAFT_MODEL_H_
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,21 @@ struct ControlInfo {
   std::string unit;          // SI unit of the stored value: "rad" or "-"
   std::string display_unit;  // "deg" or "" (a fraction)
   double display_scale = 1;  // kDegree for angles
+  // The control's limits [SI] from the aircraft file's control_limits
+  // (docs/method.md section 10); infinite where the file gives none. The
+  // inverse problem applies them only when asked (--limits).
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool limited() const {
+    return lower > -std::numeric_limits<double>::infinity() ||
+           upper < std::numeric_limits<double>::infinity();
+  }
+  // The key of control_limits: "<name>_<display unit>" ("aileron_deg"), or
+  // the name alone for a fraction ("throttle"); its value is in display
+  // units.
+  std::string LimitKey() const {
+    return display_unit.empty() ? name : name + "_" + display_unit;
+  }
 };
 
 // The controls of a fixed-wing aircraft: aileron, elevator, rudder [rad],
@@ -49,6 +65,11 @@ class AircraftModel {
   double reference_length() const { return reference_length_; }  // [m]
   // kNumControls entries, in the order of the element block's delta.
   const std::vector<ControlInfo>& controls() const { return controls_; }
+  // Sets the limits of control k [SI], lower < upper (the loader checks).
+  void SetControlLimits(int k, double lower, double upper) {
+    controls_.at(k).lower = lower;
+    controls_.at(k).upper = upper;
+  }
 
   // Body force A_bar [N] and moment G_bar [N m] (no gravity), in doubles.
   virtual bool BodyForces(const Eigen::Vector3d& v_b,

@@ -111,6 +111,9 @@ bool ParseAircraftModel(const std::string& yaml_text, const std::string& source,
     ReadAircraftBody(root, &reader, &body);
     std::unique_ptr<AircraftModel> made;
     if (law != nullptr) made = law->read(body, root, &reader);
+    if (made != nullptr) {
+      ApplyControlLimits(body.control_limits, &reader, made.get());
+    }
     if (!reader.ok() || made == nullptr) {
       *error = reader.ErrorText();
       return false;
@@ -129,6 +132,27 @@ bool LoadAircraftModel(const std::string& path,
   std::string text;
   if (!ReadTextFile(path, "aircraft file", &text, error)) return false;
   return ParseAircraftModel(text, path, model, error);
+}
+
+void ApplyControlLimits(const std::vector<ControlLimitEntry>& limits,
+                        YamlReader* reader, AircraftModel* model) {
+  for (const ControlLimitEntry& entry : limits) {
+    int found = -1;
+    std::string known;
+    for (int k = 0; k < static_cast<int>(model->controls().size()); ++k) {
+      const ControlInfo& control = model->controls()[k];
+      known += (known.empty() ? "" : ", ") + control.LimitKey();
+      if (control.LimitKey() == entry.key) found = k;
+    }
+    if (found < 0) {
+      reader->Fail(
+          entry.mark, "control_limits." + entry.key,
+          "unknown control of " + model->name() + " (known: " + known + ")");
+      continue;
+    }
+    const double scale = model->controls()[found].display_scale;
+    model->SetControlLimits(found, entry.lower * scale, entry.upper * scale);
+  }
 }
 
 std::unique_ptr<AircraftModel> MakeLinearAircraftModel(

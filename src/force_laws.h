@@ -43,6 +43,12 @@ bool ParseAircraftModel(const std::string& yaml_text, const std::string& source,
                         std::unique_ptr<AircraftModel>* model,
                         std::string* error);
 
+// Resolves the file's control_limits against the model's controls (keys
+// ControlInfo::LimitKey) and sets them on the model [SI]; an unknown key is
+// reported to *reader with its line.
+void ApplyControlLimits(const std::vector<ControlLimitEntry>& limits,
+                        YamlReader* reader, AircraftModel* model);
+
 // The linear-derivatives model of `aircraft` (law: linear_derivatives);
 // reference speed and length are its airspeed and mean chord.
 std::unique_ptr<AircraftModel> MakeLinearAircraftModel(

@@ -49,6 +49,13 @@
 #   Controls [rad]: da aileron (da_right - da_left; da > 0 rolls right wing
 #   down), de elevator (trailing edge down positive), dr rudder (positive
 #   gives +Y force and nose-left yaw).
+#   control_limits       OPTIONAL: [lower, upper] per control, lower < upper,
+#                        in the control's display unit: aileron_deg,
+#                        elevator_deg, rudder_deg [deg], throttle [-]. A
+#                        control without an entry is unlimited. Applied by
+#                        the inverse problem only when asked (--limits or
+#                        the maneuver file's limits key; docs/method.md
+#                        section 10).
 #
 # ---------------------------------------------------------------------------
 # PROVENANCE (see also docs/aircraft.md)
@@ -88,6 +95,13 @@
 #     centre of mass gives Cndr = -CYdr * 5.3 / b = about -0.11) and would need
 #     rudder deflections near 170 deg in the straight roll. We use -0.11 and
 #     say so wherever the data is shown.
+#   - CONTROL LIMITS (control_limits below) are our choice, not data of the
+#     source: throttle [0, 1] (the thrust fraction's definition); aileron
+#     +-30 deg of differential deflection (+-15 deg per surface), elevator
+#     -25 deg (trailing edge up) .. +20 deg, rudder +-30 deg, round figures
+#     of the class. The paper's maneuvers ask for more rudder (straight roll
+#     36.4 deg, helicoidal roll 64.6 deg) and throttle (helicoidal roll 1.69)
+#     than these allow.
 # Checks (docs/aircraft.md): level trim at 193.2432 m/s gives alpha = theta =
 # 3.656 deg, elevator = -1.230 deg, throttle = 0.2642, aileron = rudder = 0.
 
@@ -143,3 +157,9 @@ coefficients:
   Cnr: -0.348
   Cnda: 0.0107
   Cndr: -0.11  # our estimate, corrected from -0.0105 (see CORRECTION)
+
+control_limits:  # our choice (see CONTROL LIMITS)
+  aileron_deg: [-30, 30]
+  elevator_deg: [-25, 20]
+  rudder_deg: [-30, 30]
+  throttle: [0, 1]
