@@ -10,5 +10,6 @@ add_library(ifd_maneuvers
   straight_roll.cc
   helicoidal_roll.cc
   registry.cc
+  specification.cc
 )
 target_link_libraries(ifd_maneuvers PUBLIC ifd_core PRIVATE muparser)

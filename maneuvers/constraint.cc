@@ -1,6 +1,7 @@
 #include "maneuvers/constraint.h"
 
 #include "glog/logging.h"
+#include "residuals/weighted_residual.h"
 
 namespace ifd {
 
@@ -33,7 +34,8 @@ void ConstraintBuilder::Add(ceres::CostFunction* cost,
                             const std::vector<double*>& blocks) {
   CHECK(cost != nullptr);
   equations_ += cost->num_residuals();
-  problem_->AddResidualBlock(cost, nullptr, blocks);
+  if (weight_ != 1.0) cost = new WeightedResidual(cost, weight_);
+  blocks_.push_back(problem_->AddResidualBlock(cost, nullptr, blocks));
 }
 
 void ConstraintBuilder::AddOnElement(int i, ceres::CostFunction* cost) {

@@ -50,11 +50,20 @@ class ConstraintBuilder {
 
   int equations() const { return equations_; }
 
+  // The soft form (docs/method.md section 10): residuals added from now on
+  // are multiplied by `weight` (a WeightedResidual); 1 adds them as they
+  // are (the nominal form).
+  void set_weight(double weight) { weight_ = weight; }
+  // Every residual block added, in order.
+  const std::vector<ceres::ResidualBlockId>& blocks() const { return blocks_; }
+
  private:
   Trajectory* trajectory_;
   Scales scales_;
   ceres::Problem* problem_;
   int equations_ = 0;
+  double weight_ = 1.0;
+  std::vector<ceres::ResidualBlockId> blocks_;
 };
 
 class Constraint {

@@ -17,6 +17,7 @@
 #include "ceres/cost_function.h"
 #include "maneuvers/constraint.h"
 #include "maneuvers/reference_motion.h"
+#include "maneuvers/specification.h"
 #include "src/rigid_body.h"
 
 namespace ifd {
@@ -36,6 +37,10 @@ class Maneuver {
     return constraints_;
   }
 
+  // Limits and the soft form (maneuver files; default: nominal, no limits).
+  const Specification& specification() const { return specification_; }
+  void set_specification(const Specification& s) { specification_ = s; }
+
   // The trim's piloting condition at time t: the residual of the (first)
   // constraint that gives one, or nullptr if none does.
   ceres::CostFunction* CreatePilotingResidual(double t,
@@ -46,6 +51,7 @@ class Maneuver {
   double period_;
   std::unique_ptr<ReferenceMotion> reference_;
   std::vector<std::unique_ptr<Constraint>> constraints_;
+  Specification specification_;
 };
 
 }  // namespace ifd

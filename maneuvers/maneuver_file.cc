@@ -1,5 +1,6 @@
 #include "maneuvers/maneuver_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -15,6 +16,7 @@
 #include "maneuvers/constraints.h"
 #include "maneuvers/motion_terms.h"
 #include "maneuvers/reference_motion.h"
+#include "maneuvers/specification.h"
 #include "src/data_paths.h"
 #include "src/input_limits.h"
 #include "src/io.h"
@@ -26,8 +28,10 @@ namespace ifd {
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "name",      "description", "period_s", "elements",
-    "speed_m_s", "offset_m",    "motion",   "constraints"};
+    "name", "description", "period_s", "elements", "speed_m_s", "offset_m",
+    "motion", "constraints",
+    // Issue 11 (docs/maneuvers.md, "Limits and the soft form").
+    "limits", "form", "regularization"};
 const std::vector<std::string> kMotionKeys = {
     "position", "roll_deg", "heading_deg", "angular_velocity"};
 // Periodicity is checked to this relative tolerance (the expressions'
@@ -405,6 +409,81 @@ class Builder {
   std::string directory_;
 };
 
+// The keys of issue 11 (docs/maneuvers.md): limits (all, none, or a list of
+// control names), form (nominal | soft) and regularization (<control limit
+// key>: reference in display units). *regularized counts the regularized
+// controls.
+void ReadSpecification(const AircraftModel& aircraft, const YamlEntries& top,
+                       const YAML::Mark& top_mark, YamlReader* reader,
+                       Specification* spec, int* regularized) {
+  YamlReader& r = *reader;
+  std::vector<std::string> names, keys;
+  for (const ControlInfo& c : aircraft.controls()) {
+    names.push_back(c.name);
+    keys.push_back(c.LimitKey());
+  }
+  if (top.count("limits")) {
+    const YamlEntry& entry = top.at("limits");
+    const YAML::Node& node = entry.value;
+    if (node.IsScalar() &&
+        (node.Scalar() == "all" || node.Scalar() == "none")) {
+      spec->limits.fill(node.Scalar() == "all");
+    } else if (node.IsSequence() && node.size() > 0) {
+      for (const YAML::Node& item : node) {
+        const std::string name = item.IsScalar() ? item.Scalar() : "?";
+        const auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) {
+          r.Fail(item.Mark(), "limits",
+                 "unknown control '" + name + "' of " + aircraft.name() +
+                     " (known: " + Join(names) + ")");
+        } else {
+          spec->limits[it - names.begin()] = true;
+        }
+      }
+    } else {
+      r.Fail(entry.key_mark, "limits",
+             "must be all, none or a list of controls (" + Join(names) + ")");
+    }
+    for (int k = 0; k < kNumControls; ++k) {
+      if (spec->limits[k] && !aircraft.controls()[k].limited()) {
+        r.Fail(entry.key_mark, "limits",
+               "the aircraft file of " + aircraft.name() +
+                   " gives no control_limits for " + names[k]);
+        break;
+      }
+    }
+  }
+  if (top.count("form")) {
+    std::string form;
+    if (r.ReadString(top, top_mark, "", "form", &form)) {
+      if (form == "soft") {
+        spec->form = SpecificationForm::kSoft;
+      } else if (form != "nominal") {
+        r.Fail(top.at("form").key_mark, "form",
+               "must be nominal or soft, got '" + form + "'");
+      }
+    }
+  }
+  *regularized = 0;
+  if (top.count("regularization")) {
+    YamlEntries e;
+    YAML::Mark mark;
+    if (r.ReadSection(top, top_mark, "", "regularization", keys, &e, &mark)) {
+      for (int k = 0; k < kNumControls; ++k) {
+        if (!e.count(keys[k])) continue;
+        double ref = 0;
+        r.ReadBounded(e, mark, "regularization", keys[k], 0.0, true, &ref, 1e6);
+        spec->regularization[k] = ref * aircraft.controls()[k].display_scale;
+        ++*regularized;
+      }
+    }
+    if (spec->form != SpecificationForm::kSoft) {
+      r.Fail(top.at("regularization").key_mark, "regularization",
+             "is a term of the soft form only (form: soft)");
+    }
+  }
+}
+
 // The equations a constraint adds per element and node (counted on a
 // grid of 3 elements through the real ConstraintBuilder).
 int EquationsPerElement(const Constraint& constraint, const Scales& scales) {
@@ -535,6 +614,10 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
     Eigen::Vector3d d;
     if (b.ReadVector3(top, top_mark, "", "offset_m", &d)) offset = d;
   }
+  // Limits and the form (issue 11).
+  Specification spec;
+  int regularized = 0;
+  ReadSpecification(aircraft, top, top_mark, &r, &spec, &regularized);
   // Constraints, each a type of the library with its parameters.
   std::vector<std::unique_ptr<Constraint>> constraints;
   std::vector<std::string> names;
@@ -553,8 +636,8 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
         const YAML::Node item = list[k];
         YamlEntries e;
         std::string type;
-        if (!r.ReadMap(item, item.Mark(), p, {"type", "control", "value"},
-                       &e) ||
+        if (!r.ReadMap(item, item.Mark(), p,
+                       {"type", "control", "value", "reference"}, &e) ||
             !r.ReadString(e, item.Mark(), p, "type", &type)) {
           continue;
         }
@@ -629,6 +712,28 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
           }
         }
         if (!c.scalar && !c.vector) continue;
+        // The soft form's reference, in the output's display unit.
+        double reference = 0;
+        if (e.count("reference")) {
+          const SoftOutputKind* soft = FindSoftOutputKind(type);
+          YAML::Mark reference_mark;
+          if (soft == nullptr) {
+            r.Fail(e.at("reference").key_mark, p + ".reference",
+                   type + " has no soft form");
+          } else if (r.ReadNumber(e, item.Mark(), p, "reference", &reference,
+                                  &reference_mark)) {
+            if (!(reference > 0.0 && reference <= 1e9)) {
+              r.Fail(reference_mark, p + ".reference",
+                     "must be a positive number (in " +
+                         std::string(*soft->display_unit ? soft->display_unit
+                                                         : "the control's SI "
+                                                           "unit") +
+                         "), got " + Format(reference));
+            }
+            reference *= soft->display_scale;
+          }
+        }
+        spec.references.push_back(reference);
         constraints.push_back(kind->make(c));
         names.push_back(type);
       }
@@ -647,7 +752,16 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
           constraints[k]->CreatePilotingResidual(0.0, aircraft.scales()));
       piloting |= pilot != nullptr;
     }
-    if (total != kNumControls) {
+    const bool soft = spec.form == SpecificationForm::kSoft;
+    if (soft && total + regularized < kNumControls) {
+      r.Fail(list_mark, "constraints",
+             "the constraints give " + counts + " = " + std::to_string(total) +
+                 " equations per element and node and the regularization " +
+                 std::to_string(regularized) +
+                 "; the soft form needs at least " +
+                 std::to_string(kNumControls) +
+                 " (fewer outputs than controls: regularize the others)");
+    } else if (!soft && total != kNumControls) {
       std::vector<std::string> controls;
       for (const ControlInfo& c : aircraft.controls())
         controls.push_back(c.name);
@@ -655,7 +769,9 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
              "the constraints give " + counts + " = " + std::to_string(total) +
                  " equations per element and node; a periodic problem needs " +
                  std::to_string(kNumControls) + ", one per control (" +
-                 Join(controls) + ")");
+                 Join(controls) +
+                 "); or form: soft for a redundant "
+                 "specification");
     } else if (!piloting) {
       r.Fail(list_mark, "constraints",
              "no constraint gives the trims a piloting condition on the "
@@ -735,6 +851,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
   for (std::unique_ptr<Constraint>& c : constraints) {
     maneuver->AddConstraint(std::move(c));
   }
+  maneuver->set_specification(spec);
   return maneuver;
 }
 

@@ -42,7 +42,9 @@ add_library(ifd_solver
   baselines/integration.cc
   baselines/marching.cc
   baselines/run_baseline.cc
+  constrained_gauss_newton.cc
   inverse.cc
+  least_squares.cc
   report.cc
   run.cc
   run_common.cc

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -13,6 +15,7 @@
 #include "ceres/problem.h"
 #include "ceres/solver.h"
 #include "maneuvers/constraint.h"
+#include "src/constrained_gauss_newton.h"
 #include "src/newton_block.h"
 #include "src/periodic_scales.h"
 #include "src/rotation.h"
@@ -55,7 +58,7 @@ PeriodicProblem::PeriodicProblem(Trajectory* trajectory)
 
 std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
     const AircraftModel& model, const Maneuver& maneuver,
-    Trajectory* trajectory, std::string* error) {
+    Trajectory* trajectory, std::string* error, bool soft) {
   std::unique_ptr<PeriodicProblem> periodic(new PeriodicProblem(trajectory));
   const int n = trajectory->num_elements();
   CHECK_EQ(static_cast<int>(trajectory->nodes.size()), n + 1);
@@ -68,11 +71,22 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
 
   ConstraintBuilder builder(trajectory, model.scales(), &problem);
   std::string names;
+  std::vector<const Constraint*> constraints;
   for (const std::unique_ptr<Constraint>& constraint : maneuver.constraints()) {
-    constraint->AddTo(&builder);
+    constraints.push_back(constraint.get());
     names += (names.empty() ? "" : ", ") + constraint->name();
   }
-  if (builder.equations() != kNumControls * n) {
+  // Issue 11: the constraints as equations or weighted residuals and the
+  // regularization (src/least_squares.h).
+  const Specification& spec = maneuver.specification();
+  if (!AddSpecifiedConstraints(constraints, soft ? &spec : nullptr,
+                               model.scales(), maneuver.period() / n, &builder,
+                               &periodic->outputs_, error)) {
+    return nullptr;
+  }
+  if (soft) AddControlRegularization(spec, *trajectory, &builder);
+  periodic->soft_blocks_ = builder.blocks();
+  if (!soft && builder.equations() != kNumControls * n) {
     std::ostringstream message;
     message << "maneuver " << maneuver.name() << " adds " << builder.equations()
             << " constraint equations for " << n << " elements ("
@@ -89,6 +103,21 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
 std::shared_ptr<ceres::ParameterBlockOrdering> PeriodicProblem::MakeOrdering()
     const {
   return MakeSchurOrdering(*trajectory_, problem_);
+}
+
+std::vector<ceres::ResidualBlockId> PeriodicProblem::HardBlocks() const {
+  std::vector<ceres::ResidualBlockId> ids;
+  for (const ElementEquationIds& e : element_equations_) {
+    for (ceres::ResidualBlockId id :
+         {e.momentum, e.position, e.rotation, e.angular}) {
+      if (id != nullptr) ids.push_back(id);
+    }
+  }
+  return ids;
+}
+
+double PeriodicProblem::DynamicsResidualMaxNorm() const {
+  return ifd::DynamicsResidualMaxNorm(problem_, HardBlocks());
 }
 
 void PeriodicProblem::FinishSolution() {
@@ -225,27 +254,96 @@ void RecordSolve(const ResidualMaxNormMonitor& monitor,
 
 }  // namespace
 
-bool SolvePeriodicFrom(const AircraftModel& model, const Maneuver& maneuver,
-                       const InverseOptions& options, InverseSolution* solution,
-                       std::string* error) {
+namespace {
+
+// The soft form's solve (issue 11): constrained Gauss-Newton on the
+// assembled problem, the element equations hard, the weighted constraints
+// (and regularization) the least-squares objective; with holds, the
+// Lagrangian's gradient on the controls for the active set.
+bool SolveSoft(const AircraftModel& model, const Maneuver& maneuver,
+               const InverseOptions& options, const ControlHolds* holds,
+               const std::vector<BlockScales>& scales,
+               PeriodicProblem* periodic, InverseSolution* solution,
+               std::chrono::steady_clock::time_point solve_start,
+               std::string* error) {
+  Trajectory& traj = *periodic->trajectory();
+  ConstrainedGaussNewtonOptions cgn;
+  cgn.max_iterations = std::max(options.max_iterations, 200);
+  cgn.hard_tolerance = options.tolerance;
+  cgn.step_tolerance = options.soft_step_tolerance;
+  cgn.print_iterations = options.print_iterations;
+  ConstrainedGaussNewtonResult result;
+  SolveConstrainedGaussNewton(cgn, periodic->HardBlocks(),
+                              periodic->soft_blocks(), scales,
+                              &periodic->problem(), &result);
+  solution->soft = true;
+  solution->converged = result.converged;
+  solution->iterations = result.iterations;
+  solution->final_residual_max_norm = result.hard_max_norm;
+  solution->ceres_message = result.message;
+  solution->history.clear();
+  solution->dynamics_residual_max_norm = periodic->DynamicsResidualMaxNorm();
+  solution->outputs =
+      EvaluateOutputDeviations(periodic->problem(), traj, periodic->outputs());
+  solution->control_gradient.assign(traj.num_elements(),
+                                    Eigen::Vector4d::Zero());
+  if (holds != nullptr && result.converged) {
+    // The same problem without the holds: the multipliers of the held
+    // controls are the Lagrangian's gradient there.
+    std::unique_ptr<PeriodicProblem> free =
+        PeriodicProblem::Create(model, maneuver, &traj, error, true);
+    if (free == nullptr) return false;
+    std::vector<double*> blocks;
+    for (ElementVector& e : traj.elements) blocks.push_back(e.data());
+    const std::vector<double> g =
+        LagrangianGradient(&free->problem(), free->HardBlocks(),
+                           free->soft_blocks(), result.multipliers, blocks);
+    for (int i = 0; i < traj.num_elements(); ++i) {
+      for (int k = 0; k < kNumControls; ++k) {
+        solution->control_gradient[i][k] =
+            g[i * ElementLayout::kSize + ElementLayout::kDelta + k];
+      }
+    }
+  }
+  periodic->FinishSolution();
+  solution->solve_seconds = SecondsSince(solve_start);
+  return true;
+}
+
+// The continuation stages from a nominal solution outside the limits.
+constexpr int kLimitStages = 4;
+
+// One periodic solve from solution->trajectory, in the nominal or the soft
+// form (issue 11: the soft form stops on the step test alone).
+bool SolveOnce(const AircraftModel& model, const Maneuver& maneuver,
+               const InverseOptions& options, bool soft,
+               const ControlHolds* holds, InverseSolution* solution,
+               std::string* error) {
   const auto solve_start = std::chrono::steady_clock::now();
   Trajectory& traj = solution->trajectory;
   std::unique_ptr<PeriodicProblem> periodic =
-      PeriodicProblem::Create(model, maneuver, &traj, error);
+      PeriodicProblem::Create(model, maneuver, &traj, error, soft);
   if (periodic == nullptr) return false;
   ceres::Solver::Options solver_options;
   if (!MakeSolverOptions(options, *periodic, &solver_options, error)) {
     return false;
   }
   ceres::Problem& problem = periodic->problem();
-  ResidualMaxNormMonitor monitor(problem, options.tolerance,
+  // The soft form has no zero residual: the monitor only records (its
+  // residual test never passes) and Ceres stops on its own tests.
+  ResidualMaxNormMonitor monitor(problem, soft ? -1.0 : options.tolerance,
                                  options.print_iterations);
-  if (options.step_tolerance > 0.0) {
-    monitor.EnableStepTest(PeriodicStepScales(traj, model),
-                           options.step_tolerance);
+  std::vector<BlockScales> scales = PeriodicStepScales(traj, model);
+  if (holds != nullptr) HoldControls(*holds, &traj, &problem, &scales);
+  if (!soft && options.step_tolerance > 0.0) {
+    monitor.EnableStepTest(scales, options.step_tolerance);
   }
   solver_options.callbacks.push_back(&monitor);
   ceres::Solver::Summary summary;
+  if (soft) {
+    return SolveSoft(model, maneuver, options, holds, scales, periodic.get(),
+                     solution, solve_start, error);
+  }
   if (options.solver != NonlinearSolver::kCeres) {
     NewtonLuOptions lu_options;
     lu_options.max_iterations = options.max_iterations;
@@ -275,9 +373,129 @@ bool SolvePeriodicFrom(const AircraftModel& model, const Maneuver& maneuver,
   } else {
     ceres::Solve(solver_options, &problem, &summary);
   }
+  solution->soft = false;
+  solution->dynamics_residual_max_norm = periodic->DynamicsResidualMaxNorm();
+  solution->outputs =
+      EvaluateOutputDeviations(problem, traj, periodic->outputs());
   periodic->FinishSolution();
   RecordSolve(monitor, summary, solution);
   solution->solve_seconds = SecondsSince(solve_start);
+  return true;
+}
+
+}  // namespace
+
+bool SolvePeriodicFrom(const AircraftModel& model, const Maneuver& maneuver,
+                       const InverseOptions& options, InverseSolution* solution,
+                       std::string* error) {
+  const Specification& spec = maneuver.specification();
+  const bool soft = spec.form == SpecificationForm::kSoft;
+  if ((soft || spec.any_limits()) &&
+      options.solver != NonlinearSolver::kCeres) {
+    *error =
+        "control limits and the soft form need the Ceres solver "
+        "(--solver=ceres): the Newton solvers of --solver solve the square "
+        "nominal system only";
+    return false;
+  }
+  if (!spec.any_limits()) {
+    return SolveOnce(model, maneuver, options, soft, nullptr, solution, error);
+  }
+  // Nominal form: the unlimited solve; if its controls stay inside the
+  // limits, that is the answer.
+  const Trajectory start = solution->trajectory;
+  if (!soft) {
+    if (!SolveOnce(model, maneuver, options, false, nullptr, solution, error)) {
+      return false;
+    }
+    ControlHolds probe(solution->trajectory.num_elements(),
+                       std::array<int, kNumControls>{});
+    Trajectory clamped = solution->trajectory;
+    if (solution->converged &&
+        HoldViolations(BoundsOf(model, spec.limits), &clamped, &probe) == 0) {
+      return true;
+    }
+    std::ostringstream note;
+    note << "the nominal solution "
+         << (solution->converged ? "leaves the control limits"
+                                 : "did not converge")
+         << ": solved in the soft form within the limits";
+    solution->note = note.str();
+    solution->nominal_iterations = solution->iterations;
+    if (options.print_iterations) std::printf("%s\n", note.str().c_str());
+  }
+  // The soft form within the limits: an active-set loop around the solve
+  // (docs/method.md section 10). The start's controls outside the limits
+  // are moved onto them and held; after each solve the free controls that
+  // left the limits are held on them, then the held ones whose multiplier
+  // has the wrong sign are released, until neither happens. From a
+  // converged nominal solution the limits are reached in kStages steps
+  // (continuation: each stage's limits move a fraction of the nominal
+  // excess), since clamping the whole excess at once leaves the dynamics
+  // far from feasible.
+  const ControlBounds bounds = BoundsOf(model, spec.limits);
+  ControlBounds excess;  // by how much the nominal solution leaves them
+  const bool from_nominal = !soft && solution->converged;
+  if (from_nominal) {
+    for (int k = 0; k < kNumControls; ++k) {
+      if (!bounds.on[k]) continue;
+      for (int i = 0; i < solution->trajectory.num_elements(); ++i) {
+        const double value = solution->trajectory.controls(i)[k];
+        excess.lower[k] = std::max(excess.lower[k], bounds.lower[k] - value);
+        excess.upper[k] = std::max(excess.upper[k], value - bounds.upper[k]);
+      }
+    }
+  } else {
+    solution->trajectory = start;
+  }
+  ControlHolds holds(start.num_elements(), std::array<int, kNumControls>{});
+  const std::string note = solution->note;
+  const int nominal_iterations = solution->nominal_iterations;
+  int total_iterations = 0, rounds = 0;
+  constexpr int kMaxActiveSetRounds = 50;
+  const int stages = from_nominal ? kLimitStages : 1;
+  for (int stage = 1; stage <= stages; ++stage) {
+    ControlBounds stage_bounds = bounds;
+    const double relax = 1.0 - static_cast<double>(stage) / stages;
+    for (int k = 0; k < kNumControls; ++k) {
+      stage_bounds.lower[k] -= relax * excess.lower[k];
+      stage_bounds.upper[k] += relax * excess.upper[k];
+    }
+    const int clamped =
+        HoldViolations(stage_bounds, &solution->trajectory, &holds);
+    if (stage == 1) solution->clamped_start_entries = clamped;
+    for (int round = 0;; ++round) {
+      if (!SolveOnce(model, maneuver, options, true, &holds, solution, error)) {
+        return false;
+      }
+      total_iterations += solution->iterations;
+      solution->active_set_rounds = ++rounds;
+      if (!solution->converged) break;
+      int changed = HoldViolations(stage_bounds, &solution->trajectory, &holds);
+      if (changed == 0) {
+        changed = ReleaseHolds(solution->control_gradient, &holds);
+      }
+      if (options.print_iterations) {
+        std::printf(
+            "limits stage %d/%d, active set round %d: %d iterations, %d "
+            "controls changed\n",
+            stage, stages, round + 1, solution->iterations, changed);
+      }
+      if (changed == 0) break;
+      if (round + 1 == kMaxActiveSetRounds) {
+        solution->converged = false;
+        solution->ceres_message =
+            "the active set of the control limits did "
+            "not settle in " +
+            std::to_string(kMaxActiveSetRounds) + " rounds";
+        break;
+      }
+    }
+    if (!solution->converged) break;
+  }
+  solution->iterations = total_iterations;
+  solution->note = note;
+  solution->nominal_iterations = nominal_iterations;
   return true;
 }
 

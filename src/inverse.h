@@ -16,6 +16,7 @@
 #include "ceres/types.h"
 #include "maneuvers/maneuver.h"
 #include "src/aircraft_model.h"
+#include "src/least_squares.h"
 #include "src/newton_lu.h"
 #include "src/solver_util.h"
 #include "src/tentative.h"
@@ -53,6 +54,9 @@ struct InverseOptions {
   // (src/newton_block.h; sparse_lu where the problem does not fit it).
   NonlinearSolver solver = NonlinearSolver::kCeres;
   SparseLu sparse_lu = SparseLu::kKlu;
+  // Issue 11: the soft form's constrained Gauss-Newton stops when the
+  // element equations are below `tolerance` and the scaled step below this.
+  double soft_step_tolerance = 1e-9;
 };
 
 struct InverseSolution {
@@ -78,6 +82,22 @@ struct InverseSolution {
   int num_residuals = 0;
   int num_parameters = 0;
   std::string ceres_message;
+  // Issue 11 (docs/method.md section 10). Solved in the soft form (the
+  // maneuver asks for it, or its limits made the nominal problem
+  // infeasible: then `note` says so and nominal_iterations counts the
+  // nominal attempt).
+  bool soft = false;
+  std::string note;
+  int nominal_iterations = 0;
+  int clamped_start_entries = 0;  // start controls moved inside the limits
+  // Max-norm of the scaled element equations (a)-(e) at the solution (the
+  // soft form keeps them by a weight, not exactly).
+  double dynamics_residual_max_norm = 0;
+  std::vector<OutputDeviation> outputs;  // per constraint
+  // With limits: the rounds of the active set, and the cost's gradient
+  // with respect to each element's controls at the solution.
+  int active_set_rounds = 0;
+  std::vector<Eigen::Vector4d> control_gradient;
 };
 
 // The assembled periodic problem over a trajectory (n elements, n+1 nodes)
@@ -89,16 +109,30 @@ class PeriodicProblem {
   // closed, x_1 held, and the maneuver's constraints added through a
   // ConstraintBuilder. Returns nullptr with *error if the constraints do not
   // add exactly kNumControls equations per element and node.
+  // soft: the maneuver's constraints as weighted residuals (its
+  // specification's references and regularization; any count); the
+  // specification's control limits are bounds in both forms.
   static std::unique_ptr<PeriodicProblem> Create(const AircraftModel& model,
                                                  const Maneuver& maneuver,
                                                  Trajectory* trajectory,
-                                                 std::string* error);
+                                                 std::string* error,
+                                                 bool soft = false);
 
   ceres::Problem& problem() { return problem_; }
   Trajectory* trajectory() { return trajectory_; }
   // The residual blocks of (a)-(e), by element.
   const std::vector<ElementEquationIds>& element_equations() const {
     return element_equations_;
+  }
+  // The constraints' residual blocks, per constraint.
+  const std::vector<OutputBlocks>& outputs() const { return outputs_; }
+  // Max-norm of (a)-(e) at the current values.
+  double DynamicsResidualMaxNorm() const;
+  // The residual blocks of (a)-(e), element by element; those of the
+  // constraints (and the soft form's regularization), as added.
+  std::vector<ceres::ResidualBlockId> HardBlocks() const;
+  const std::vector<ceres::ResidualBlockId>& soft_blocks() const {
+    return soft_blocks_;
   }
   // MakeSchurOrdering: group 0 all element blocks, group 1 the rest.
   std::shared_ptr<ceres::ParameterBlockOrdering> MakeOrdering() const;
@@ -110,6 +144,8 @@ class PeriodicProblem {
   Trajectory* trajectory_;
   ceres::Problem problem_;
   std::vector<ElementEquationIds> element_equations_;
+  std::vector<OutputBlocks> outputs_;
+  std::vector<ceres::ResidualBlockId> soft_blocks_;
 };
 
 // Checks a periodic problem's inputs: n >= 3 and odd, period > 0. With

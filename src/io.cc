@@ -399,9 +399,11 @@ bool WriteFiles(const std::string& dir,
 }
 
 bool IsRunOutputName(const std::string& name) {
-  static const char* const kNames[] = {"nodes.csv",      "elements.csv",
+  static const char* const kNames[] = {"nodes.csv", "elements.csv",
                                        "trim_nodes.csv", "trim_elements.csv",
-                                       "summary.json",   "plots.gp"};
+                                       "summary.json", "plots.gp",
+                                       // issue 11
+                                       "outputs.csv", "limits.csv"};
   for (const char* known : kNames) {
     if (name == known) return true;
   }

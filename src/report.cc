@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "src/io.h"
 #include "src/notation.h"
@@ -39,7 +40,96 @@ Json HistoryJson(const std::vector<IterationRecord>& history) {
 
 std::string Dump(const Json& json) { return json.dump(1) + "\n"; }
 
+// The output's value in its display unit.
+double Displayed(const OutputDeviation& d, double si) {
+  return si / d.display_scale;
+}
+
+// Issue 11: the form, the prescribed outputs' deviations and the limits.
+void PrintSpecificationSummary(const InverseReport& r) {
+  const InverseSolution& s = *r.solution;
+  if (!s.note.empty()) std::printf("%s\n", s.note.c_str());
+  if (s.soft) {
+    std::printf(
+        "soft form: element equations kept to a scaled residual max-norm of "
+        "%.3e\n",
+        s.dynamics_residual_max_norm);
+    std::printf("  %-18s %12s %12s %12s  %s\n", "prescribed output",
+                "reference", "max dev", "RMS dev", "unit");
+    for (const OutputDeviation& d : s.outputs) {
+      std::printf("  %-18s %12.4g %12.4g %12.4g  %s\n", d.name.c_str(),
+                  Displayed(d, d.reference), Displayed(d, d.max),
+                  Displayed(d, d.rms),
+                  d.display_unit.empty() ? "-" : d.display_unit.c_str());
+    }
+  }
+  for (size_t k = 0; k < r.limit_use.size(); ++k) {
+    const ControlLimitUse& u = r.limit_use[k];
+    if (!u.applied) continue;
+    const ControlInfo& c = r.model->controls()[k];
+    std::printf(
+        "  limit %-12s [%g, %g] %s: %.4g s on the lower, %.4g s on the "
+        "upper limit\n",
+        c.name.c_str(), u.lower / c.display_scale, u.upper / c.display_scale,
+        c.display_unit.empty() ? "-" : c.display_unit.c_str(),
+        u.seconds_on_lower, u.seconds_on_upper);
+  }
+}
+
+// A limit for JSON: infinite ones as null.
+Json LimitJson(double value, double scale) {
+  return std::isfinite(value) ? Json(value / scale) : Json(nullptr);
+}
+
 }  // namespace
+
+Json SpecificationJson(const InverseReport& r) {
+  const InverseSolution& s = *r.solution;
+  Json j = {{"form", s.soft ? "soft" : "nominal"},
+            {"note", s.note},
+            {"nominal_iterations", s.nominal_iterations},
+            {"start_controls_clamped", s.clamped_start_entries},
+            {"active_set_rounds", s.active_set_rounds},
+            {"dynamics_residual_max_norm", s.dynamics_residual_max_norm}};
+  Json outputs = Json::array();
+  for (const OutputDeviation& d : s.outputs) {
+    outputs.push_back({{"name", d.name},
+                       {"unit", d.display_unit},
+                       {"reference", Displayed(d, d.reference)},
+                       {"max_deviation", Displayed(d, d.max)},
+                       {"rms_deviation", Displayed(d, d.rms)}});
+  }
+  j["outputs"] = outputs;
+  Json limits = Json::object();
+  for (size_t k = 0; k < r.limit_use.size(); ++k) {
+    const ControlLimitUse& u = r.limit_use[k];
+    const ControlInfo& c = r.model->controls()[k];
+    limits[c.name] = {
+        {"applied", u.applied},
+        {"unit", c.display_unit},
+        {"lower", LimitJson(u.lower, c.display_scale)},
+        {"upper", LimitJson(u.upper, c.display_scale)},
+        {"seconds_on_lower", u.seconds_on_lower},
+        {"seconds_on_upper", u.seconds_on_upper},
+        {"seconds_on_limit", u.seconds_on_lower + u.seconds_on_upper}};
+  }
+  j["control_limits"] = limits;
+  return j;
+}
+
+std::string OutputsCsv(const InverseReport& r) {
+  const InverseSolution& s = *r.solution;
+  std::string csv = "output,unit,t,deviation\n";
+  char line[256];
+  for (const OutputDeviation& d : s.outputs) {
+    for (size_t k = 0; k < d.t.size(); ++k) {
+      std::snprintf(line, sizeof(line), "%s,%s,%.17g,%.17g\n", d.name.c_str(),
+                    d.display_unit.c_str(), d.t[k], Displayed(d, d.value[k]));
+      csv += line;
+    }
+  }
+  return csv;
+}
 
 void PrintTrim(const AircraftModel& model, const SteadyCondition& condition,
                const TrimResult& trim) {
@@ -116,6 +206,7 @@ void PrintInverseSummary(const InverseReport& r) {
         "mesh sequencing: %s%d elements (%.4f s on the coarse levels)\n",
         levels.c_str(), r.elements, s.sequencing_seconds);
   }
+  PrintSpecificationSummary(r);
   if (r.validation != nullptr) {
     const ValidationReport& v = *r.validation;
     std::printf(
@@ -175,9 +266,88 @@ Json InverseSummaryJson(const InverseReport& r, double total_seconds) {
     extremes[c.name + "_max" + suffix] = r.extremes.max[k] / c.display_scale;
   }
   summary["control_extremes"] = extremes;
+  summary["specification"] = SpecificationJson(r);
   summary["total_seconds"] = total_seconds;
   return summary;
 }
+
+namespace {
+
+// limits.csv: per element its mid-time and, per control with limits
+// applied, the control value where it is on a limit (else empty), in
+// display units.
+std::string LimitsCsv(const InverseReport& r) {
+  const Trajectory& traj = r.solution->trajectory;
+  const std::vector<ControlInfo>& controls = r.model->controls();
+  std::string csv = "t";
+  for (size_t k = 0; k < r.limit_use.size(); ++k) {
+    if (r.limit_use[k].applied) csv += "," + controls[k].name;
+  }
+  csv += "\n";
+  char cell[64];
+  for (int i = 0; i < traj.num_elements(); ++i) {
+    std::snprintf(cell, sizeof(cell), "%.17g",
+                  0.5 * (traj.t[i] + traj.t[i + 1]));
+    csv += cell;
+    for (size_t k = 0; k < r.limit_use.size(); ++k) {
+      if (!r.limit_use[k].applied) continue;
+      csv += ",";
+      if (r.limit_use[k].on_limit[i]) {
+        std::snprintf(cell, sizeof(cell), "%.17g",
+                      traj.controls(i)[k] / controls[k].display_scale);
+        csv += cell;
+      }
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+// Issue 11 plots: each limited control with its limits and the elements
+// on them marked (<control>_limits.png); each prescribed output's deviation
+// against time in the soft form (deviation_<output>.png).
+std::string LimitPlotScript(const InverseReport& r) {
+  const std::vector<ControlInfo>& controls = r.model->controls();
+  const std::string title = r.maneuver->name();
+  std::ostringstream s;
+  for (size_t k = 0; k < r.limit_use.size(); ++k) {
+    const ControlLimitUse& u = r.limit_use[k];
+    if (!u.applied) continue;
+    const ControlInfo& c = controls[k];
+    const std::string unit = c.display_unit.empty() ? "-" : c.display_unit;
+    char scale[32];
+    std::snprintf(scale, sizeof(scale), "%.17g", 1.0 / c.display_scale);
+    s << "set output '" << c.name << "_limits.png'\n"
+      << "set title '" << title << ": " << c.name << " and its limits'\n"
+      << "set ylabel '" << c.name << " [" << unit << "]'\n"
+      << "plot 'elements.csv' using (($2+$3)/2):(column('" << c.name << "')*"
+      << scale << ") with lines lw 3 lc rgb '#1f4e9c' title 'solution'";
+    for (double limit : {u.lower, u.upper}) {
+      if (std::isfinite(limit)) {
+        s << ", \\\n     " << limit / c.display_scale
+          << " with lines dt 2 lw 2 lc rgb '#7f7f7f' notitle";
+      }
+    }
+    s << ", \\\n     'limits.csv' using 1:(column('" << c.name
+      << "')) with points pt 7 ps 1 lc rgb '#c0392b' title 'on a limit'\n";
+  }
+  if (r.solution->soft) {
+    for (const OutputDeviation& d : r.solution->outputs) {
+      const std::string unit = d.display_unit.empty() ? "-" : d.display_unit;
+      s << "set output 'deviation_" << d.name << ".png'\n"
+        << "set title '" << title << ": " << d.name
+        << ", achieved - prescribed'\n"
+        << "set ylabel '|deviation| [" << unit << "]'\n"
+        << "plot 'outputs.csv' using 3:(strcol(1) eq '" << d.name
+        << "' ? $4 : NaN) with linespoints lw 2 lc rgb '#1f4e9c' title '"
+        << d.name << "'\n";
+    }
+  }
+  s << "unset output\n";
+  return s.str();
+}
+
+}  // namespace
 
 OutputFiles InverseFiles(const InverseReport& r, const Json& summary) {
   const RigidBody& body = r.model->body();
@@ -189,9 +359,14 @@ OutputFiles InverseFiles(const InverseReport& r, const Json& summary) {
   files["trim_elements.csv"] =
       ElementsCsv(r.solution->tentative.trajectory, controls);
   files["summary.json"] = Dump(summary);
+  files["outputs.csv"] = OutputsCsv(r);
   if (r.options->plots) {
-    files["plots.gp"] = PlotScript(r.maneuver->name(), controls);
+    files["plots.gp"] =
+        PlotScript(r.maneuver->name(), controls) + LimitPlotScript(r);
   }
+  bool any_limits = false;
+  for (const ControlLimitUse& u : r.limit_use) any_limits |= u.applied;
+  if (any_limits) files["limits.csv"] = LimitsCsv(r);
   return files;
 }
 

@@ -45,6 +45,8 @@ struct InverseReport {
   const InverseSolution* solution = nullptr;
   const ValidationReport* validation = nullptr;  // nullptr: not validated
   ControlExtremes extremes;
+  // Issue 11: per control its limits and the time on them.
+  std::vector<ControlLimitUse> limit_use;
 };
 
 // Warns on stderr where a fraction control (the throttle) leaves [0, 1].
@@ -53,8 +55,15 @@ void WarnControlExtremes(const InverseReport& report);
 void PrintInverseStart(const InverseReport& report);
 void PrintInverseSummary(const InverseReport& report);
 Json InverseSummaryJson(const InverseReport& report, double total_seconds);
+// summary.json's "specification" (issue 11): the form, the prescribed
+// outputs' max and RMS deviations, per control its limits and the seconds
+// on each.
+Json SpecificationJson(const InverseReport& report);
+// outputs.csv: per prescribed output and residual block, its time and the
+// norm of its deviation in the output's display unit.
+std::string OutputsCsv(const InverseReport& report);
 // nodes.csv, elements.csv, trim_nodes.csv, trim_elements.csv,
-// summary.json and, with --plots, plots.gp.
+// summary.json, outputs.csv and, with --plots, plots.gp.
 OutputFiles InverseFiles(const InverseReport& report, const Json& summary);
 
 // The direct problem's report.

@@ -25,7 +25,12 @@ struct RunOptions {
   // the sparse LU of newton_lu: klu | umfpack.
   std::string solver = "ceres";
   std::string sparse_lu = "klu";
-  int threads = 0;              // 0: automatic (InverseOptions::threads)
+  int threads = 0;  // 0: automatic (InverseOptions::threads)
+  // Issue 11: control limits applied (all | none | control,control,...;
+  // empty: the maneuver's) and the form (nominal | soft; empty: the
+  // maneuver's).
+  std::string limits;
+  std::string form;
   int sequencing_above = 1001;  // mesh sequencing above this n; 0: off
   bool validate = true;
   bool plots = true;

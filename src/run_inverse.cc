@@ -94,6 +94,54 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
          ParseSparseLu(options.sparse_lu, &s.sparse_lu, error);
 }
 
+// --limits and --form over the maneuver's specification (issue 11).
+bool ApplySpecificationFlags(const RunOptions& options,
+                             const AircraftModel& model, Specification* spec,
+                             std::string* error) {
+  const std::vector<ControlInfo>& controls = model.controls();
+  std::string names;
+  for (const ControlInfo& c : controls) {
+    names += (names.empty() ? "" : ", ") + c.name;
+  }
+  if (options.limits == "all" || options.limits == "none") {
+    spec->limits.fill(options.limits == "all");
+  } else if (!options.limits.empty()) {
+    spec->limits.fill(false);
+    std::stringstream list(options.limits);
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      int found = -1;
+      for (int k = 0; k < kNumControls; ++k) {
+        if (controls[k].name == name) found = k;
+      }
+      if (found < 0) {
+        *error = "--limits=" + options.limits + ": unknown control '" + name +
+                 "' of " + model.name() +
+                 " (all, none, or a comma list of: " + names + ")";
+        return false;
+      }
+      spec->limits[found] = true;
+    }
+  }
+  for (int k = 0; k < kNumControls; ++k) {
+    if (spec->limits[k] && !controls[k].limited()) {
+      *error = "limits on " + controls[k].name + ": the aircraft file of " +
+               model.name() + " gives no control_limits for it (key " +
+               controls[k].LimitKey() + ")";
+      return false;
+    }
+  }
+  if (options.form == "soft") {
+    spec->form = SpecificationForm::kSoft;
+  } else if (options.form == "nominal") {
+    spec->form = SpecificationForm::kNominal;
+  } else if (!options.form.empty()) {
+    *error = "--form=" + options.form + ": must be nominal or soft";
+    return false;
+  }
+  return true;
+}
+
 std::string NotConverged(const InverseReport& r, double tolerance) {
   std::ostringstream message;
   message << "the periodic solve of " << r.maneuver->name()
@@ -147,6 +195,13 @@ int RunInverse(const RunOptions& options) {
   if (maneuver == nullptr || !CheckManeuverSpeeds(*maneuver, &error)) {
     return Fail(kExitBadInput, error);
   }
+  {
+    Specification spec = maneuver->specification();
+    if (!ApplySpecificationFlags(options, *model, &spec, &error)) {
+      return Fail(kExitBadInput, error);
+    }
+    maneuver->set_specification(spec);
+  }
   InverseReport report;
   report.options = &options;
   report.model = model.get();
@@ -174,6 +229,8 @@ int RunInverse(const RunOptions& options) {
   }
   // Report.
   report.extremes = FindControlExtremes(solution.trajectory);
+  report.limit_use = FindControlLimitUse(
+      *model, maneuver->specification().limits, solution.trajectory);
   WarnControlExtremes(report);
   PrintInverseSummary(report);
   Json summary = InverseSummaryJson(report, SecondsSince(start));

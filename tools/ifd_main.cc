@@ -54,6 +54,14 @@ DEFINE_string(sparse_library, "suite_sparse",
 DEFINE_string(solver, "ceres",
               "nonlinear solver: ceres | newton_lu | newton_block");
 DEFINE_string(sparse_lu, "klu", "newton_lu's sparse LU: klu | umfpack");
+DEFINE_string(limits, "",
+              "inverse: apply the aircraft file's control_limits as bounds: "
+              "all, none, or a comma list of controls (e.g. throttle); "
+              "empty: the maneuver file's limits key");
+DEFINE_string(form, "",
+              "inverse: nominal (constraints as equations; soft where limits "
+              "make it infeasible) | soft (weighted least squares); empty: "
+              "the maneuver file's form key");
 DEFINE_int32(threads, 0,
              "threads for Jacobian evaluation and Schur elimination; 0: "
              "automatic (2, or 1 on a single core)");
@@ -122,7 +130,7 @@ const std::vector<FlagGroup>& FlagGroups() {
       {"inverse (--problem=inverse, the default)",
        {"maneuver_file", "elements", "period", "trust_region", "linear_solver",
         "sparse_library", "threads", "sequencing_above", "validate", "plots",
-        "method", "compare", "solver", "sparse_lu"}},
+        "method", "compare", "solver", "sparse_lu", "limits", "form"}},
       {"trim (--problem=trim)",
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},
@@ -264,6 +272,8 @@ int main(int argc, char** argv) {
   options.sparse_library = FLAGS_sparse_library;
   options.solver = FLAGS_solver;
   options.sparse_lu = FLAGS_sparse_lu;
+  options.limits = FLAGS_limits;
+  options.form = FLAGS_form;
   options.threads = FLAGS_threads;
   options.sequencing_above = FLAGS_sequencing_above;
   options.validate = FLAGS_validate;

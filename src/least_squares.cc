@@ -1,0 +1,260 @@
+#include "src/least_squares.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "ceres/manifold.h"
+#include "glog/logging.h"
+#include "residuals/fixed_control_residual.h"
+#include "residuals/weighted_residual.h"
+
+namespace ifd {
+namespace {
+
+std::string Format(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+bool AddSpecifiedConstraints(const std::vector<const Constraint*>& constraints,
+                             const Specification* soft, const Scales& scales,
+                             double dt, ConstraintBuilder* builder,
+                             std::vector<OutputBlocks>* outputs,
+                             std::string* error) {
+  outputs->clear();
+  for (size_t c = 0; c < constraints.size(); ++c) {
+    OutputBlocks out;
+    out.name = constraints[c]->name();
+    out.kind = FindSoftOutputKind(out.name);
+    if (soft != nullptr && out.kind == nullptr) {
+      *error = "constraint " + out.name +
+               " has no soft form (no reference unit for its output); the "
+               "soft form takes: path, altitude, element_velocity, "
+               "roll_angle, heading, wing_axis, symmetric_flight, "
+               "fixed_control";
+      return false;
+    }
+    const double unit =
+        out.kind != nullptr ? out.kind->residual_unit(scales, dt) : 1.0;
+    out.reference = out.kind != nullptr ? out.kind->default_reference : 1.0;
+    if (soft != nullptr && c < soft->references.size() &&
+        soft->references[c] != 0.0) {
+      out.reference = soft->references[c];
+    }
+    if (!(out.reference > 0.0) || !std::isfinite(out.reference)) {
+      *error = "constraint " + out.name + ": the reference " +
+               Format(out.reference) + " must be positive";
+      return false;
+    }
+    double weight = 1.0;
+    if (soft != nullptr) {
+      weight = unit / out.reference;
+      out.si_per_residual = out.reference;
+    } else {
+      out.si_per_residual = unit;
+    }
+    const size_t first = builder->blocks().size();
+    builder->set_weight(weight);
+    constraints[c]->AddTo(builder);
+    builder->set_weight(1.0);
+    out.blocks.assign(builder->blocks().begin() + first,
+                      builder->blocks().end());
+    outputs->push_back(std::move(out));
+  }
+  return true;
+}
+
+void AddControlRegularization(const Specification& soft,
+                              const Trajectory& start,
+                              ConstraintBuilder* builder) {
+  for (int k = 0; k < kNumControls; ++k) {
+    const double ref = soft.regularization[k];
+    if (!(ref > 0.0)) continue;
+    builder->set_weight(1.0 / ref);
+    for (int i = 0; i < builder->num_elements(); ++i) {
+      builder->AddOnElement(
+          i, FixedControlResidual::Create(k, start.controls(i)[k]));
+    }
+    builder->set_weight(1.0);
+  }
+}
+
+void HoldControls(const ControlHolds& holds, Trajectory* trajectory,
+                  ceres::Problem* problem, std::vector<BlockScales>* scales) {
+  std::map<const double*, BlockScales*> by_block;
+  for (BlockScales& b : *scales) by_block[b.block] = &b;
+  for (int i = 0; i < trajectory->num_elements(); ++i) {
+    std::vector<int> constant;
+    for (int k = 0; k < kNumControls; ++k) {
+      if (holds[i][k] != 0) constant.push_back(ElementLayout::kDelta + k);
+    }
+    if (constant.empty()) continue;
+    double* block = trajectory->elements[i].data();
+    problem->SetManifold(
+        block, new ceres::SubsetManifold(ElementLayout::kSize, constant));
+    const auto it = by_block.find(block);
+    if (it == by_block.end()) continue;
+    std::vector<double>& tangent = it->second->tangent;
+    for (auto k = constant.rbegin(); k != constant.rend(); ++k) {
+      tangent.erase(tangent.begin() + *k);
+    }
+  }
+}
+
+ControlBounds BoundsOf(const AircraftModel& model,
+                       const std::array<bool, kNumControls>& limits) {
+  ControlBounds b;
+  for (int k = 0; k < kNumControls; ++k) {
+    b.on[k] = limits[k];
+    b.lower[k] = model.controls()[k].lower;
+    b.upper[k] = model.controls()[k].upper;
+  }
+  return b;
+}
+
+int HoldViolations(const ControlBounds& bounds, Trajectory* trajectory,
+                   ControlHolds* holds) {
+  int held = 0;
+  for (int i = 0; i < trajectory->num_elements(); ++i) {
+    for (int k = 0; k < kNumControls; ++k) {
+      if (!bounds.on[k]) continue;
+      double& value = trajectory->elements[i][ElementLayout::kDelta + k];
+      int& side = (*holds)[i][k];
+      if (side != 0) {
+        value = side > 0 ? bounds.upper[k] : bounds.lower[k];
+      } else if (value > bounds.upper[k]) {
+        value = bounds.upper[k];
+        side = 1;
+        ++held;
+      } else if (value < bounds.lower[k]) {
+        value = bounds.lower[k];
+        side = -1;
+        ++held;
+      }
+    }
+  }
+  return held;
+}
+
+int ReleaseHolds(const std::vector<Eigen::Vector4d>& gradient,
+                 ControlHolds* holds) {
+  int released = 0;
+  for (size_t i = 0; i < holds->size(); ++i) {
+    for (int k = 0; k < kNumControls; ++k) {
+      const int side = (*holds)[i][k];
+      if (side != 0 && side * gradient[i][k] > 0.0) {
+        (*holds)[i][k] = 0;
+        ++released;
+      }
+    }
+  }
+  return released;
+}
+
+std::vector<OutputDeviation> EvaluateOutputDeviations(
+    const ceres::Problem& problem, const Trajectory& trajectory,
+    const std::vector<OutputBlocks>& outputs) {
+  // The time of a residual block from its first parameter block: an element
+  // (its mid-time) or a node's attitude or position.
+  std::map<const double*, double> times;
+  const int n = trajectory.num_elements();
+  for (int i = 0; i < n; ++i) {
+    times[trajectory.elements[i].data()] =
+        0.5 * (trajectory.t[i] + trajectory.t[i + 1]);
+  }
+  for (int j = n; j >= 0; --j) {  // node n shares node 0's attitude
+    times[trajectory.nodes[j].q.data()] = trajectory.t[j];
+    times[trajectory.nodes[j].x.data()] = trajectory.t[j];
+  }
+  std::vector<OutputDeviation> result;
+  std::vector<double> r;
+  for (const OutputBlocks& out : outputs) {
+    OutputDeviation d;
+    d.name = out.name;
+    if (out.kind != nullptr) {
+      d.display_unit = out.kind->display_unit;
+      d.display_scale = out.kind->display_scale;
+    }
+    d.reference = out.reference;
+    double sum2 = 0;
+    for (ceres::ResidualBlockId id : out.blocks) {
+      const ceres::CostFunction* cost =
+          problem.GetCostFunctionForResidualBlock(id);
+      std::vector<double*> parameters;
+      problem.GetParameterBlocksForResidualBlock(id, &parameters);
+      r.assign(cost->num_residuals(), 0.0);
+      double norm = std::numeric_limits<double>::infinity();
+      if (cost->Evaluate(parameters.data(), r.data(), nullptr)) {
+        double s = 0;
+        for (double v : r) s += v * v;
+        norm = std::sqrt(s) * out.si_per_residual;
+      }
+      const auto it = times.find(parameters.empty() ? nullptr : parameters[0]);
+      d.t.push_back(it != times.end() ? it->second : 0.0);
+      d.value.push_back(norm);
+      d.max = std::max(d.max, norm);
+      sum2 += norm * norm;
+    }
+    if (!d.value.empty()) d.rms = std::sqrt(sum2 / d.value.size());
+    result.push_back(std::move(d));
+  }
+  return result;
+}
+
+std::vector<ControlLimitUse> FindControlLimitUse(
+    const AircraftModel& model, const std::array<bool, kNumControls>& limits,
+    const Trajectory& trajectory) {
+  std::vector<ControlLimitUse> use(kNumControls);
+  const int n = trajectory.num_elements();
+  for (int k = 0; k < kNumControls; ++k) {
+    const ControlInfo& c = model.controls()[k];
+    ControlLimitUse& u = use[k];
+    u.applied = limits[k] && c.limited();
+    u.lower = c.lower;
+    u.upper = c.upper;
+    u.on_limit.assign(n, false);
+    if (!u.applied) continue;
+    const double span =
+        std::isfinite(c.upper - c.lower) ? c.upper - c.lower : 1.0;
+    const double tolerance = 1e-9 * span;
+    for (int i = 0; i < n; ++i) {
+      const double value = trajectory.controls(i)[k];
+      if (value <= c.lower + tolerance) {
+        u.seconds_on_lower += trajectory.dt(i);
+        u.on_limit[i] = true;
+      } else if (value >= c.upper - tolerance) {
+        u.seconds_on_upper += trajectory.dt(i);
+        u.on_limit[i] = true;
+      }
+    }
+  }
+  return use;
+}
+
+double DynamicsResidualMaxNorm(
+    const ceres::Problem& problem,
+    const std::vector<ceres::ResidualBlockId>& element_blocks) {
+  double max_norm = 0;
+  std::vector<double> r;
+  for (ceres::ResidualBlockId id : element_blocks) {
+    const ceres::CostFunction* cost =
+        problem.GetCostFunctionForResidualBlock(id);
+    std::vector<double*> parameters;
+    problem.GetParameterBlocksForResidualBlock(id, &parameters);
+    r.assign(cost->num_residuals(), 0.0);
+    if (!cost->Evaluate(parameters.data(), r.data(), nullptr)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    for (double v : r) max_norm = std::max(max_norm, std::abs(v));
+  }
+  return max_norm;
+}
+
+}  // namespace ifd
