@@ -139,6 +139,13 @@ bool ApplySpecificationFlags(const RunOptions& options,
     *error = "--form=" + options.form + ": must be nominal or soft";
     return false;
   }
+  if ((spec->any_limits() || spec->form == SpecificationForm::kSoft) &&
+      options.solver != "ceres") {
+    *error = "--solver=" + options.solver +
+             ": control limits and the soft form need --solver=ceres (the "
+             "Newton solvers solve the square nominal system only)";
+    return false;
+  }
   return true;
 }
 
