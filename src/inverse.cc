@@ -58,7 +58,8 @@ PeriodicProblem::PeriodicProblem(Trajectory* trajectory)
 
 std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
     const AircraftModel& model, const Maneuver& maneuver,
-    Trajectory* trajectory, std::string* error, bool soft) {
+    Trajectory* trajectory, std::string* error, bool soft,
+    const Trajectory* regularization_start) {
   std::unique_ptr<PeriodicProblem> periodic(new PeriodicProblem(trajectory));
   const int n = trajectory->num_elements();
   CHECK_EQ(static_cast<int>(trajectory->nodes.size()), n + 1);
@@ -84,7 +85,14 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
                                &periodic->outputs_, error)) {
     return nullptr;
   }
-  if (soft) AddControlRegularization(spec, *trajectory, &builder);
+  if (soft) {
+    const Trajectory* reference =
+        regularization_start != nullptr &&
+                regularization_start->num_elements() == n
+            ? regularization_start
+            : trajectory;
+    AddControlRegularization(spec, *reference, &builder);
+  }
   periodic->soft_blocks_ = builder.blocks();
   if (!soft && builder.equations() != kNumControls * n) {
     std::ostringstream message;
@@ -290,8 +298,8 @@ bool SolveSoft(const AircraftModel& model, const Maneuver& maneuver,
   if (holds != nullptr && result.converged) {
     // The same problem without the holds: the multipliers of the held
     // controls are the Lagrangian's gradient there.
-    std::unique_ptr<PeriodicProblem> free =
-        PeriodicProblem::Create(model, maneuver, &traj, error, true);
+    std::unique_ptr<PeriodicProblem> free = PeriodicProblem::Create(
+        model, maneuver, &traj, error, true, &solution->tentative.trajectory);
     if (free == nullptr) return false;
     std::vector<double*> blocks;
     for (ElementVector& e : traj.elements) blocks.push_back(e.data());
@@ -321,8 +329,8 @@ bool SolveOnce(const AircraftModel& model, const Maneuver& maneuver,
                std::string* error) {
   const auto solve_start = std::chrono::steady_clock::now();
   Trajectory& traj = solution->trajectory;
-  std::unique_ptr<PeriodicProblem> periodic =
-      PeriodicProblem::Create(model, maneuver, &traj, error, soft);
+  std::unique_ptr<PeriodicProblem> periodic = PeriodicProblem::Create(
+      model, maneuver, &traj, error, soft, &solution->tentative.trajectory);
   if (periodic == nullptr) return false;
   ceres::Solver::Options solver_options;
   if (!MakeSolverOptions(options, *periodic, &solver_options, error)) {

@@ -110,13 +110,13 @@ class PeriodicProblem {
   // ConstraintBuilder. Returns nullptr with *error if the constraints do not
   // add exactly kNumControls equations per element and node.
   // soft: the maneuver's constraints as weighted residuals (its
-  // specification's references and regularization; any count); the
-  // specification's control limits are bounds in both forms.
-  static std::unique_ptr<PeriodicProblem> Create(const AircraftModel& model,
-                                                 const Maneuver& maneuver,
-                                                 Trajectory* trajectory,
-                                                 std::string* error,
-                                                 bool soft = false);
+  // specification's references and any count), and its regularization
+  // towards the controls of `regularization_start` (the trims; nullptr:
+  // the trajectory's own).
+  static std::unique_ptr<PeriodicProblem> Create(
+      const AircraftModel& model, const Maneuver& maneuver,
+      Trajectory* trajectory, std::string* error, bool soft = false,
+      const Trajectory* regularization_start = nullptr);
 
   ceres::Problem& problem() { return problem_; }
   Trajectory* trajectory() { return trajectory_; }
