@@ -359,7 +359,7 @@ OutputFiles InverseFiles(const InverseReport& r, const Json& summary) {
   files["trim_elements.csv"] =
       ElementsCsv(r.solution->tentative.trajectory, controls);
   files["summary.json"] = Dump(summary);
-  files["outputs.csv"] = OutputsCsv(r);
+  if (r.solution->soft) files["outputs.csv"] = OutputsCsv(r);
   if (r.options->plots) {
     files["plots.gp"] =
         PlotScript(r.maneuver->name(), controls) + LimitPlotScript(r);

@@ -63,7 +63,8 @@ Json SpecificationJson(const InverseReport& report);
 // norm of its deviation in the output's display unit.
 std::string OutputsCsv(const InverseReport& report);
 // nodes.csv, elements.csv, trim_nodes.csv, trim_elements.csv,
-// summary.json, outputs.csv and, with --plots, plots.gp.
+// summary.json, in the soft form outputs.csv, with limits applied
+// limits.csv and, with --plots, plots.gp.
 OutputFiles InverseFiles(const InverseReport& report, const Json& summary);
 
 // The direct problem's report.
