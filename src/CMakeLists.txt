@@ -43,7 +43,9 @@ add_library(ifd_solver
   baselines/marching.cc
   baselines/run_baseline.cc
   continuation.cc
+  constrained_gauss_newton.cc
   inverse.cc
+  least_squares.cc
   report.cc
   run.cc
   run_common.cc

@@ -49,6 +49,8 @@ struct InverseReport {
   // The amplitude continuation's steps (nullptr or empty: none).
   const std::vector<ContinuationStep>* continuation = nullptr;
   ControlExtremes extremes;
+  // Issue 11: per control its limits and the time on them.
+  std::vector<ControlLimitUse> limit_use;
 };
 
 // Warns on stderr where a fraction control (the throttle) leaves [0, 1].
@@ -57,8 +59,16 @@ void WarnControlExtremes(const InverseReport& report);
 void PrintInverseStart(const InverseReport& report);
 void PrintInverseSummary(const InverseReport& report);
 Json InverseSummaryJson(const InverseReport& report, double total_seconds);
+// summary.json's "specification" (issue 11): the form, the prescribed
+// outputs' max and RMS deviations, per control its limits and the seconds
+// on each.
+Json SpecificationJson(const InverseReport& report);
+// outputs.csv: per prescribed output and residual block, its time and the
+// norm of its deviation in the output's display unit.
+std::string OutputsCsv(const InverseReport& report);
 // nodes.csv, elements.csv, trim_nodes.csv, trim_elements.csv, path.csv,
-// summary.json and, with --plots, plots.gp (the control plots and the path
+// summary.json, in the soft form outputs.csv, with limits applied
+// limits.csv and, with --plots, plots.gp (the control plots and the path
 // picture path.png).
 OutputFiles InverseFiles(const InverseReport& report, const Json& summary);
 

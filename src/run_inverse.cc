@@ -95,6 +95,61 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
          ParseSparseLu(options.sparse_lu, &s.sparse_lu, error);
 }
 
+// --limits and --form over the maneuver's specification (issue 11).
+bool ApplySpecificationFlags(const RunOptions& options,
+                             const AircraftModel& model, Specification* spec,
+                             std::string* error) {
+  const std::vector<ControlInfo>& controls = model.controls();
+  std::string names;
+  for (const ControlInfo& c : controls) {
+    names += (names.empty() ? "" : ", ") + c.name;
+  }
+  if (options.limits == "all" || options.limits == "none") {
+    spec->limits.fill(options.limits == "all");
+  } else if (!options.limits.empty()) {
+    spec->limits.fill(false);
+    std::stringstream list(options.limits);
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      int found = -1;
+      for (int k = 0; k < kNumControls; ++k) {
+        if (controls[k].name == name) found = k;
+      }
+      if (found < 0) {
+        *error = "--limits=" + options.limits + ": unknown control '" + name +
+                 "' of " + model.name() +
+                 " (all, none, or a comma list of: " + names + ")";
+        return false;
+      }
+      spec->limits[found] = true;
+    }
+  }
+  for (int k = 0; k < kNumControls; ++k) {
+    if (spec->limits[k] && !controls[k].limited()) {
+      *error = "limits on " + controls[k].name + ": the aircraft file of " +
+               model.name() + " gives no control_limits for it (key " +
+               controls[k].LimitKey() + ")";
+      return false;
+    }
+  }
+  if (options.form == "soft") {
+    spec->form = SpecificationForm::kSoft;
+  } else if (options.form == "nominal") {
+    spec->form = SpecificationForm::kNominal;
+  } else if (!options.form.empty()) {
+    *error = "--form=" + options.form + ": must be nominal or soft";
+    return false;
+  }
+  if ((spec->any_limits() || spec->form == SpecificationForm::kSoft) &&
+      options.solver != "ceres") {
+    *error = "--solver=" + options.solver +
+             ": control limits and the soft form need --solver=ceres (the "
+             "Newton solvers solve the square nominal system only)";
+    return false;
+  }
+  return true;
+}
+
 std::string NotConverged(const InverseReport& r, double tolerance) {
   std::ostringstream message;
   message << "the periodic solve of " << r.maneuver->name()
@@ -160,6 +215,13 @@ int RunInverse(const RunOptions& given) {
     const std::string problem = c->CheckGrid(setup.elements);
     if (!problem.empty()) return Fail(kExitBadInput, problem);
   }
+  {
+    Specification spec = maneuver->specification();
+    if (!ApplySpecificationFlags(options, *model, &spec, &error)) {
+      return Fail(kExitBadInput, error);
+    }
+    maneuver->set_specification(spec);
+  }
   InverseReport report;
   report.options = &options;
   report.model = model.get();
@@ -216,6 +278,8 @@ int RunInverse(const RunOptions& given) {
   }
   // Report.
   report.extremes = FindControlExtremes(solution.trajectory);
+  report.limit_use = FindControlLimitUse(
+      *model, maneuver->specification().limits, solution.trajectory);
   WarnControlExtremes(report);
   PrintInverseSummary(report);
   Json summary = InverseSummaryJson(report, SecondsSince(start));
