@@ -31,7 +31,7 @@ const std::vector<std::string> kTopKeys = {
     "name", "description", "aircraft", "period_s", "period_guess_s", "elements",
     "speed_m_s", "offset_m", "motion", "constraints",
     // Issue 11 (docs/maneuvers.md, "Limits and the soft form").
-    "limits", "form", "regularization"};
+    "limits", "form", "regularization", "regularization_rate"};
 const std::vector<std::string> kMotionKeys = {
     "position", "roll_deg", "heading_deg", "angular_velocity"};
 // Periodicity is checked to this relative tolerance (the expressions'
@@ -494,13 +494,39 @@ void ReadSpecification(const AircraftModel& aircraft, const YamlEntries& top,
         double ref = 0;
         r.ReadBounded(e, mark, "regularization", keys[k], 0.0, true, &ref, 1e6);
         spec->regularization[k] = ref * aircraft.controls()[k].display_scale;
-        ++*regularized;
       }
     }
-    if (spec->form != SpecificationForm::kSoft) {
+    if (spec->form != SpecificationForm::kSoft && !spec->any_limits()) {
       r.Fail(top.at("regularization").key_mark, "regularization",
-             "is a term of the soft form only (form: soft)");
+             "is a term of the soft form only (form: soft, or limits)");
     }
+  }
+  // regularization_rate: <control limit key>_s: reference rate in display
+  // units per second.
+  if (top.count("regularization_rate")) {
+    std::vector<std::string> rate_keys;
+    for (const std::string& key : keys) rate_keys.push_back(key + "_s");
+    YamlEntries e;
+    YAML::Mark mark;
+    if (r.ReadSection(top, top_mark, "", "regularization_rate", rate_keys, &e,
+                      &mark)) {
+      for (int k = 0; k < kNumControls; ++k) {
+        if (!e.count(rate_keys[k])) continue;
+        double ref = 0;
+        r.ReadBounded(e, mark, "regularization_rate", rate_keys[k], 0.0, true,
+                      &ref, 1e6);
+        spec->rate_regularization[k] =
+            ref * aircraft.controls()[k].display_scale;
+      }
+    }
+    if (spec->form != SpecificationForm::kSoft && !spec->any_limits()) {
+      r.Fail(top.at("regularization_rate").key_mark, "regularization_rate",
+             "is a term of the soft form only (form: soft, or limits)");
+    }
+  }
+  for (int k = 0; k < kNumControls; ++k) {
+    *regularized +=
+        spec->regularization[k] > 0.0 || spec->rate_regularization[k] > 0.0;
   }
 }
 

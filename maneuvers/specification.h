@@ -36,6 +36,9 @@ struct Specification {
   // The soft form's regularization: per control the reference [SI] of its
   // deviation from the trimmed tentative controls; 0: none.
   std::array<double, kNumControls> regularization{};
+  // The rate regularization: per control the reference rate [SI/s] of its
+  // change from each element to the next (ControlRateResidual); 0: none.
+  std::array<double, kNumControls> rate_regularization{};
 
   bool any_limits() const {
     for (bool on : limits) {

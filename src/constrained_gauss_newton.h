@@ -15,7 +15,11 @@
 // reference scales), by a sparse LU (Eigen::SparseLU). F = 0 is kept to
 // Newton accuracy at every iterate once reached (no penalty weight, no
 // ill-conditioning from one), and mu are the Lagrange multipliers of the
-// element equations.
+// element equations. Globalization: backtracking on the exact-penalty merit
+// 1/2 |r_s|^2 + rho |F|_1, a second-order correction of a rejected full
+// step (the Maratos effect), and a Levenberg-Marquardt damping lambda I of
+// J_s^T J_s that grows while steps need halving and shrinks when full ones
+// are taken (docs/method.md section 10).
 #ifndef IFD_SRC_CONSTRAINED_GAUSS_NEWTON_H_
 #define IFD_SRC_CONSTRAINED_GAUSS_NEWTON_H_
 
@@ -34,6 +38,9 @@ struct ConstrainedGaussNewtonOptions {
   double hard_tolerance = 1e-10;
   double step_tolerance = 1e-9;
   bool print_iterations = false;
+  // Newton's Hessian of the Lagrangian (by differences of its gradient)
+  // near the solution instead of Gauss-Newton's J_s^T J_s: SQP.
+  bool newton_hessian = true;
 };
 
 struct ConstrainedGaussNewtonResult {

@@ -8,6 +8,7 @@
 
 #include "ceres/manifold.h"
 #include "glog/logging.h"
+#include "residuals/control_rate_residual.h"
 #include "residuals/fixed_control_residual.h"
 #include "residuals/weighted_residual.h"
 
@@ -82,6 +83,21 @@ void AddControlRegularization(const Specification& soft,
           i, FixedControlResidual::Create(k, start.controls(i)[k]));
     }
     builder->set_weight(1.0);
+  }
+  const int n = builder->num_elements();
+  for (int k = 0; k < kNumControls; ++k) {
+    const double rate = soft.rate_regularization[k];
+    if (!(rate > 0.0)) continue;
+    for (int i = 0; i < n; ++i) {
+      const int next = (i + 1) % n;
+      // Mid-times dt apart; across the period's end the same by
+      // periodicity.
+      const double t = builder->t()[i], t1 = builder->t()[i + 1];
+      const double t2 = next > i ? builder->t()[next + 1] : t1 + (t1 - t);
+      const double dt = 0.5 * (t2 - t);
+      builder->Add(ControlRateResidual::Create(k, dt, rate),
+                   {builder->element(i), builder->element(next)});
+    }
   }
 }
 

@@ -43,7 +43,10 @@ bool AddSpecifiedConstraints(const std::vector<const Constraint*>& constraints,
 
 // The soft form's regularization: on every element, for each control with
 // a reference, (delta_i,k - start_i,k) / ref_k with the start's
-// controls (the trims). Adds to *builder (counted as its equations).
+// controls (the trims); and for each control with a reference rate, on
+// every pair of consecutive elements (the last and the first too: the
+// grid is periodic) ControlRateResidual. Adds to *builder (counted as its
+// equations).
 void AddControlRegularization(const Specification& soft,
                               const Trajectory& start,
                               ConstraintBuilder* builder);

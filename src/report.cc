@@ -490,9 +490,10 @@ OutputFiles InverseFiles(const InverseReport& r, const Json& summary) {
       InversePathCsv(*r.maneuver, r.solution->trajectory, r.validation, &box);
   if (r.solution->soft) files["outputs.csv"] = OutputsCsv(r);
   if (r.options->plots) {
+    // The path picture last: it sets its own terminal, labels and ranges.
     files["plots.gp"] = PlotScript(r.maneuver->name(), controls) +
-                        PathPlotScript(r.maneuver->name(), box) +
-                        LimitPlotScript(r);
+                        LimitPlotScript(r) +
+                        PathPlotScript(r.maneuver->name(), box);
   }
   bool any_limits = false;
   for (const ControlLimitUse& u : r.limit_use) any_limits |= u.applied;

@@ -31,6 +31,12 @@ struct RunOptions {
   // maneuver's).
   std::string limits;
   std::string form;
+  // The soft form's regularization of every control (0: the maneuver's):
+  // its deviation from the trims [deg; the throttle in deg x pi / 180] and
+  // its rate [deg/s; likewise], the references of docs/method.md
+  // section 10.
+  double regularization = 0;
+  double regularization_rate = 0;
   int sequencing_above = 1001;  // mesh sequencing above this n; 0: off
   // Amplitude continuation of a maneuver file (src/continuation.h): N > 0
   // steps always; 0: 4 steps when the solve from the trims fails; -1: never.

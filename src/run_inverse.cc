@@ -1,4 +1,5 @@
 // --problem=inverse: parse -> load -> solve -> validate -> report.
+#include <array>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -140,6 +141,31 @@ bool ApplySpecificationFlags(const RunOptions& options,
     *error = "--form=" + options.form + ": must be nominal or soft";
     return false;
   }
+  struct Reference {
+    const char* flag;
+    double value;
+    std::array<double, kNumControls>* target;
+  };
+  const Reference references[] = {
+      {"--regularization", options.regularization, &spec->regularization},
+      {"--regularization_rate", options.regularization_rate,
+       &spec->rate_regularization}};
+  for (const auto& [flag, value, target] : references) {
+    if (value == 0) continue;
+    if (!(value > 0 && value <= 1e6)) {
+      *error = std::string(flag) + "=" + FormatNumber(value) +
+               ": a reference must be a positive number (deg, or deg/s) "
+               "up to 1e6";
+      return false;
+    }
+    if (spec->form != SpecificationForm::kSoft && !spec->any_limits()) {
+      *error = std::string(flag) +
+               ": a regularization is a term of the soft form only "
+               "(--form=soft or --limits)";
+      return false;
+    }
+    target->fill(value * kDegree);
+  }
   if ((spec->any_limits() || spec->form == SpecificationForm::kSoft) &&
       options.solver != "ceres") {
     *error = "--solver=" + options.solver +
@@ -254,8 +280,13 @@ int RunInverse(const RunOptions& given) {
     const ManeuverFile& file = *setup.file;
     const AircraftModel& aircraft = *model;
     const double period = setup.period;
+    // Each step's maneuver with the specification of the run (the file's
+    // and the flags').
+    const Specification spec = maneuver->specification();
     ManeuverAtAmplitude make = [&](double a, std::string* e) {
-      return file.Make(aircraft, period, e, a);
+      std::unique_ptr<Maneuver> scaled = file.Make(aircraft, period, e, a);
+      if (scaled != nullptr) scaled->set_specification(spec);
+      return scaled;
     };
     if (!SolveByContinuation(*model, make, setup.elements, setup.solver, steps,
                              &solution, &maneuver, &continuation, &error)) {

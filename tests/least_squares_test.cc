@@ -16,6 +16,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "maneuvers/constraints.h"
+#include "maneuvers/helicoidal_roll.h"
 #include "maneuvers/maneuver_file.h"
 #include "maneuvers/straight_roll.h"
 #include "src/force_laws.h"
@@ -137,6 +138,46 @@ TEST(SoftFormTest, AControlThatWouldExceedItsLimitEndsOnIt) {
   EXPECT_LE(report.direct.max_position, 1e-6);
 }
 
+// The helicoidal roll needs 1.69 of throttle; limited to 1 (the A-4D
+// file's limit) it flies the closest feasible helix: the throttle ends on
+// its limit (and never above it), the path gives way by metres, the
+// element equations hold and the direct problem flies the controls back
+// onto the solution. A rate regularization (100 deg/s) removes the
+// element-to-element alternation of the controls that the outputs at the
+// nodes do not see (docs/method.md section 10).
+TEST(SoftFormTest, TheHelicoidalRollWithinTheThrottleLimit) {
+  const AircraftModel& model = test::A4DModelFromFile();
+  std::unique_ptr<Maneuver> m = MakeHelicoidalRoll(
+      HelicoidalRollMotion::kDefaultRadius, HelicoidalRollMotion::kDefaultPitch,
+      HelicoidalRollMotion::kDefaultPeriod);
+  Specification spec;
+  spec.limits[3] = true;
+  spec.rate_regularization.fill(100 * kDegree);
+  m->set_specification(spec);
+  InverseSolution s;
+  std::string error;
+  ASSERT_TRUE(SolveInverse(model, *m, 51, Quiet(), &s, &error)) << error;
+  ASSERT_TRUE(s.converged) << s.ceres_message;
+  EXPECT_TRUE(s.soft);
+  double max_throttle = -1e300;
+  for (int i = 0; i < s.trajectory.num_elements(); ++i) {
+    max_throttle = std::max(max_throttle, s.trajectory.controls(i)[3]);
+  }
+  EXPECT_NEAR(max_throttle, 1.0, 1e-12);
+  const std::vector<ControlLimitUse> use =
+      FindControlLimitUse(model, spec.limits, s.trajectory);
+  EXPECT_GT(use[3].seconds_on_upper, 3.0);
+  EXPECT_EQ(use[3].seconds_on_lower, 0.0);
+  ASSERT_EQ(s.outputs.size(), 2u);
+  EXPECT_EQ(s.outputs[0].name, "path");
+  EXPECT_GT(s.outputs[0].max, 1.0);  // [m]: the path gives way
+  EXPECT_LT(s.outputs[0].max, 10.0);
+  EXPECT_LE(s.dynamics_residual_max_norm, 1e-10);
+  ValidationReport report;
+  ASSERT_TRUE(ValidateByFlying(model, s.trajectory, &report, &error)) << error;
+  EXPECT_LE(report.direct.max_position, 1e-6);
+}
+
 // The straight roll with a second, conflicting roll prescription phi + c
 // (reference r2) besides phi (reference r1): the least-squares roll is the
 // weighted mean phi + c r1^2 / (r1^2 + r2^2) at every node, and it is
@@ -220,6 +261,65 @@ TEST(SoftFormTest, ManeuverFileKeys) {
   EXPECT_THAT(error, HasSubstr("form: must be nominal or soft"));
   EXPECT_EQ(make("regularization: {rudder_deg: 5}\n"), nullptr);
   EXPECT_THAT(error, HasSubstr("regularization: is a term of the soft form"));
+  m = make(
+      "form: soft\nregularization: {rudder_deg: 5}\n"
+      "regularization_rate: {aileron_deg_s: 20, throttle_s: 0.5}\n");
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_DOUBLE_EQ(m->specification().regularization[2], 5 * kDegree);
+  EXPECT_DOUBLE_EQ(m->specification().rate_regularization[0], 20 * kDegree);
+  EXPECT_DOUBLE_EQ(m->specification().rate_regularization[3], 0.5);
+  EXPECT_EQ(m->specification().rate_regularization[1], 0.0);
+  EXPECT_EQ(make("regularization_rate: {throttle_s: 0.5}\n"), nullptr);
+  EXPECT_THAT(error,
+              HasSubstr("regularization_rate: is a term of the soft form"));
+  EXPECT_EQ(make("form: soft\nregularization_rate: {throttle: 0.5}\n"),
+            nullptr);
+  EXPECT_THAT(error, HasSubstr("regularization_rate.throttle: unknown key"));
+}
+
+// The regularization terms between their limits, each against what it
+// must tend to: a weak one (reference 1e8) leaves the nominal solution; a
+// strong rate regularization (1 deg/s) of the throttle makes it constant
+// over the cycle (the minimizer of the sum of its squared differences; the
+// nominal throttle varies by more than 0.1); the dynamics hold throughout.
+TEST(SoftFormTest, RegularizationTendsToItsLimits) {
+  const AircraftModel& model = test::A4DModelFromFile();
+  const int n = 31;
+  InverseSolution nominal;
+  std::string error;
+  ASSERT_TRUE(SolveInverse(model, *StraightRoll(model, Specification()), n,
+                           Quiet(), &nominal, &error))
+      << error;
+  const auto solve = [&](const Specification& spec, InverseSolution* s) {
+    ASSERT_TRUE(
+        SolveInverse(model, *StraightRoll(model, spec), n, Quiet(), s, &error))
+        << error;
+    ASSERT_TRUE(s->converged) << s->ceres_message;
+    EXPECT_LE(s->dynamics_residual_max_norm, 1e-10);
+  };
+  Specification weak;
+  weak.form = SpecificationForm::kSoft;
+  weak.regularization.fill(1e8 * kDegree);
+  weak.rate_regularization.fill(1e8 * kDegree);
+  InverseSolution a;
+  solve(weak, &a);
+  EXPECT_LE(MaxControlDifference(a.trajectory, nominal.trajectory), 1e-8);
+
+  Specification rate;
+  rate.form = SpecificationForm::kSoft;
+  rate.rate_regularization[3] = 1.0 * kDegree;
+  InverseSolution b;
+  solve(rate, &b);
+  double lo = 1e300, hi = -1e300, nominal_lo = 1e300, nominal_hi = -1e300;
+  for (int i = 0; i < n; ++i) {
+    lo = std::min(lo, b.trajectory.controls(i)[3]);
+    hi = std::max(hi, b.trajectory.controls(i)[3]);
+    nominal_lo = std::min(nominal_lo, nominal.trajectory.controls(i)[3]);
+    nominal_hi = std::max(nominal_hi, nominal.trajectory.controls(i)[3]);
+  }
+  EXPECT_GT(nominal_hi - nominal_lo, 0.1);
+  EXPECT_LE(hi - lo, 1e-3 * (nominal_hi - nominal_lo))
+      << hi - lo << " " << nominal_hi - nominal_lo;
 }
 
 }  // namespace

@@ -60,6 +60,16 @@ DEFINE_string(limits, "",
               "inverse: apply the aircraft file's control_limits as bounds: "
               "all, none, or a comma list of controls (e.g. throttle); "
               "empty: the maneuver file's limits key");
+DEFINE_double(
+    regularization, 0,
+    "inverse, soft form or limits: every control's deviation from its trim "
+    "counts 1 per this many deg (the throttle per deg x pi/180); "
+    "0: the maneuver's");
+DEFINE_double(
+    regularization_rate, 0,
+    "inverse, soft form or limits: every control's rate from element to "
+    "element counts 1 per this many deg/s (the throttle per "
+    "deg/s x pi/180); 0: the maneuver's");
 DEFINE_string(form, "",
               "inverse: nominal (constraints as equations; soft where limits "
               "make it infeasible) | soft (weighted least squares); empty: "
@@ -138,7 +148,7 @@ const std::vector<FlagGroup>& FlagGroups() {
        {"maneuver_file", "elements", "period", "trust_region", "linear_solver",
         "sparse_library", "threads", "sequencing_above", "amplitude_steps",
         "validate", "plots", "method", "compare", "solver", "sparse_lu",
-        "limits", "form"}},
+        "limits", "form", "regularization", "regularization_rate"}},
       {"trim (--problem=trim)",
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},
@@ -288,6 +298,8 @@ int main(int argc, char** argv) {
   options.sparse_lu = FLAGS_sparse_lu;
   options.limits = FLAGS_limits;
   options.form = FLAGS_form;
+  options.regularization = FLAGS_regularization;
+  options.regularization_rate = FLAGS_regularization_rate;
   options.threads = FLAGS_threads;
   options.sequencing_above = FLAGS_sequencing_above;
   options.amplitude_steps = FLAGS_amplitude_steps;
