@@ -6,6 +6,7 @@ add_library(ifd_maneuvers
   constraints.cc
   maneuver.cc
   maneuver_file.cc
+  flight_record.cc
   motion_terms.cc
   straight_roll.cc
   helicoidal_roll.cc

@@ -27,6 +27,7 @@ const SoftOutputKind kKinds[] = {
     {"flight_path_angle", "deg", kDegree, kDegree, &AngleUnit},
     {"sideslip", "deg", kDegree, kDegree, &One},
     {"phase", "deg", kDegree, kDegree, &AngleUnit},
+    {"pitch_angle", "deg", kDegree, kDegree, &AngleUnit},
 };
 
 }  // namespace

@@ -61,7 +61,7 @@ struct SoftOutputKind {
 };
 // The table (path, altitude, element_velocity, roll_angle, heading,
 // wing_axis, symmetric_flight, fixed_control, airspeed, flight_path_angle,
-// sideslip, phase); nullptr for a type without a soft form.
+// sideslip, phase, pitch_angle); nullptr for a type without a soft form.
 const SoftOutputKind* FindSoftOutputKind(const std::string& type);
 // The types of the table, comma-separated (for messages).
 std::string SoftOutputTypes();

@@ -11,6 +11,7 @@ struct RunOptions {
   std::string problem = "inverse";  // inverse | trim | direct
   std::string maneuver;             // see --help
   std::string maneuver_file;        // inverse: a maneuver file (YAML)
+  std::string trajectory;           // inverse: a recorded trajectory (CSV)
   std::string aircraft;             // YAML file
   std::string output_dir;           // where the files go (inverse, direct)
   int elements = 0;                 // 0: the maneuver's default

@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "maneuvers/flight_record.h"
 #include "maneuvers/maneuver_file.h"
 #include "maneuvers/registry.h"
 #include "src/baselines/compare.h"
@@ -22,11 +23,62 @@ namespace {
 // What the flags ask for, checked before any work.
 struct InverseSetup {
   const ManeuverInfo* maneuver = nullptr;  // a C++ maneuver, or
-  std::unique_ptr<ManeuverFile> file;      // one read from a file
+  std::unique_ptr<ManeuverFile> file;      // one read from a file, or
+  std::unique_ptr<FlightRecord> record;    // a recorded trajectory
   double period = 0;
   int elements = 0;
   InverseOptions solver;
 };
+
+bool ParseGridAndSolver(const RunOptions& options, InverseSetup* setup,
+                        std::string* error);
+
+// --trajectory: the record read and checked, its span the period; n from
+// --elements, else the record's intervals (odd, at most 1001).
+bool ParseRecord(const RunOptions& options, InverseSetup* setup,
+                 std::string* error) {
+  if (!options.maneuver_file.empty() || !options.maneuver.empty()) {
+    *error =
+        "--trajectory: the record is the maneuver; give no "
+        "--maneuver or --maneuver_file with it";
+    return false;
+  }
+  if (options.period != 0) {
+    *error =
+        "--period: a recorded trajectory's period is its span (t of "
+        "the last row - t of the first); give no --period with "
+        "--trajectory";
+    return false;
+  }
+  setup->record = std::make_unique<FlightRecord>();
+  if (!ReadFlightRecord(options.trajectory, setup->record.get(), error)) {
+    return false;
+  }
+  const FlightRecord& record = *setup->record;
+  setup->period = record.period();
+  int n = options.elements;
+  if (n == 0) {
+    n = std::min(record.rows() - 1, 1001);
+    if (n % 2 == 0) --n;
+  }
+  setup->elements = n;
+  if (!CheckPeriodicGrid(n, setup->period, error)) {
+    *error = "--elements=" + std::to_string(n) +
+             ", --trajectory=" + options.trajectory +
+             " (T = " + FormatNumber(setup->period) + " s): " + *error;
+    return false;
+  }
+  if (!CheckRecordForGrid(record, n, error)) return false;
+  const double dt = setup->period / n;
+  if (!(dt >= limits::kMinStep && dt <= limits::kMaxStep)) {
+    *error = "--trajectory=" + options.trajectory + ": the element length " +
+             FormatNumber(dt) + " s is outside [" +
+             FormatNumber(limits::kMinStep) + ", " +
+             FormatNumber(limits::kMaxStep) + "] s";
+    return false;
+  }
+  return ParseGridAndSolver(options, setup, error);
+}
 
 bool ParseInverse(const RunOptions& options, InverseSetup* setup,
                   std::string* error) {
@@ -34,6 +86,7 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
     *error = "--output_dir is required";
     return false;
   }
+  if (!options.trajectory.empty()) return ParseRecord(options, setup, error);
   // --maneuver_file, else a C++ maneuver, else data/maneuvers/NAME.yaml.
   std::string file = options.maneuver_file;
   if (file.empty()) setup->maneuver = FindManeuver(options.maneuver);
@@ -74,6 +127,12 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
              FormatNumber(limits::kMaxStep) + "] s";
     return false;
   }
+  return ParseGridAndSolver(options, setup, error);
+}
+
+// The checks of the grid and the solver options, any maneuver.
+bool ParseGridAndSolver(const RunOptions& options, InverseSetup* setup,
+                        std::string* error) {
   if (!CheckProblemSize(setup->elements, error)) return false;
   if (!(options.tolerance > 0)) {
     *error = "--tolerance must be positive";
@@ -161,7 +220,7 @@ bool ApplySpecificationFlags(const RunOptions& options,
     if (spec->form != SpecificationForm::kSoft && !spec->any_limits()) {
       *error = std::string(flag) +
                ": a regularization is a term of the soft form only "
-               "(--form=soft or --limits)";
+               "(--form=soft, --limits, or a recorded --trajectory)";
       return false;
     }
     target->fill(value * kDegree);
@@ -200,6 +259,13 @@ int RunInverse(const RunOptions& given) {
   // take the C++ maneuvers only.
   RunOptions options = given;
   if ((options.compare || options.method != "time_elements") &&
+      !options.trajectory.empty()) {
+    return Fail(kExitBadInput,
+                "--trajectory: the marching baselines (--compare, --method) "
+                "take only the C++ maneuvers (" +
+                    ManeuverNames() + ")");
+  }
+  if ((options.compare || options.method != "time_elements") &&
       !options.maneuver_file.empty()) {
     return Fail(kExitBadInput,
                 "--maneuver_file: the marching baselines (--compare, "
@@ -222,16 +288,19 @@ int RunInverse(const RunOptions& given) {
   }
   // Output folder: checked and staged before any work.
   OutputFolder output;
-  if (!output.Open(options.output_dir, options.overwrite,
-                   {options.aircraft, options.maneuver_file}, &error)) {
+  if (!output.Open(
+          options.output_dir, options.overwrite,
+          {options.aircraft, options.maneuver_file, options.trajectory},
+          &error)) {
     return Fail(kExitBadInput, error);
   }
   // Load.
   std::unique_ptr<AircraftModel> model;
   if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
   std::unique_ptr<Maneuver> maneuver =
-      setup.file ? setup.file->Make(*model, setup.period, &error)
-                 : setup.maneuver->make(*model, setup.period);
+      setup.record ? MakeRecordedManeuver(*model, *setup.record, &error)
+      : setup.file ? setup.file->Make(*model, setup.period, &error)
+                   : setup.maneuver->make(*model, setup.period);
   if (maneuver == nullptr ||
       !CheckManeuverSpeeds(*maneuver, &error, model->trim_profile().hover)) {
     return Fail(kExitBadInput, error);

@@ -402,6 +402,65 @@ std::vector<Case> ManeuverFileCases() {
   };
 }
 
+// A recorded trajectory (--trajectory): level flight at 193.24 m/s, 8 rows
+// over 7 s (7 elements by default).
+std::string LevelRecord(int rows = 8) {
+  std::string text = "t,x,y,z,roll\n";
+  for (int i = 0; i < rows; ++i) {
+    text +=
+        std::to_string(i) + "," + std::to_string(193.24 * i) + ",0,-1000,0\n";
+  }
+  return text;
+}
+
+Case Record(const std::string& name, const std::string& csv,
+            const std::vector<std::string>& messages,
+            const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {"--trajectory={dir}/r.csv", kFast,
+                                   kNoValidate, kOut};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return {name, args, 2, messages, {{"r.csv", csv}}};
+}
+
+std::vector<Case> RecordCases() {
+  std::string backwards = LevelRecord();
+  backwards.replace(backwards.find("\n3,"), 3, "\n1,");
+  return {
+      Record("traj_missing", LevelRecord(),
+             {"{dir}/missing.csv: cannot read the trajectory file"},
+             {"--trajectory={dir}/missing.csv"}),
+      Record("traj_missing_column", "t,x,y,roll\n0,0,0,0\n1,1,0,0\n",
+             {"r.csv: line 1: missing column(s) z"}),
+      Record("traj_unknown_column", "t,x,y,z,roll,alpha\n0,0,0,0,0,0\n",
+             {"r.csv: line 1: unknown column 'alpha'"}),
+      Record("traj_times_not_increasing", backwards,
+             {"r.csv: line 5: t = 1 s does not increase"}),
+      Record("traj_too_few_rows", LevelRecord(),
+             {"r.csv: 8 data rows are too few for a grid of 31 elements"},
+             {"--elements=31"}),
+      Record("traj_even_elements", LevelRecord(), {"--elements=6"},
+             {"--elements=6"}),
+      Record("traj_with_maneuver", LevelRecord(),
+             {"--trajectory", "no --maneuver or --maneuver_file"},
+             {"--maneuver=straight_roll"}),
+      Record("traj_with_period", LevelRecord(), {"--period"}, {"--period=6"}),
+      Record("traj_regularization_nominal", LevelRecord(),
+             {"--regularization", "soft form only"},
+             {"--form=nominal", "--regularization=1"}),
+      Record("traj_regularization_negative", LevelRecord(),
+             {"--regularization_rate=-1"}, {"--regularization_rate=-1"}),
+      Record("traj_with_compare", LevelRecord(),
+             {"--trajectory", "marching baselines"}, {"--compare"}),
+      // The record solves (soft form) and writes its run.
+      {"traj_valid",
+       {"--trajectory={dir}/r.csv", kFast, kNoValidate, "--quiet", kOut},
+       0,
+       {},
+       {{"r.csv", LevelRecord()}},
+       {"out/summary.json", "out/outputs.csv", "out/path.csv"}},
+  };
+}
+
 const char kControlsHeader[] =
     "element,t0,t1,aileron,elevator,rudder,throttle\n";
 
@@ -637,6 +696,12 @@ std::vector<Case> Cases() {
 
 INSTANTIATE_TEST_SUITE_P(ManeuverFile, CliRobustnessTest,
                          ::testing::ValuesIn(ManeuverFileCases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name;
+                         });
+
+INSTANTIATE_TEST_SUITE_P(Record, CliRobustnessTest,
+                         ::testing::ValuesIn(RecordCases()),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return info.param.name;
                          });

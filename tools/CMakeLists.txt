@@ -27,3 +27,7 @@ target_link_libraries(ifd_sweep_benchmark PRIVATE ifd_solver gflags)
 target_compile_definitions(ifd_sweep_benchmark PRIVATE
   IFD_BINARY="$<TARGET_FILE:ifd>")
 add_dependencies(ifd_sweep_benchmark ifd)
+# The round trip of a recorded trajectory with noise (README, Trajectories
+# from data).
+add_executable(ifd_round_trip trajectory_round_trip.cc)
+target_link_libraries(ifd_round_trip PRIVATE ifd_solver gflags)

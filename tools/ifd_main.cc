@@ -38,6 +38,10 @@ DEFINE_string(maneuver_file, "",
               "inverse: a maneuver described in a YAML file "
               "(docs/maneuvers.md); --maneuver=NAME also finds "
               "data/maneuvers/NAME.yaml");
+DEFINE_string(trajectory, "",
+              "inverse: a recorded trajectory (CSV: t, x, y, z and any of "
+              "roll, pitch, heading, airspeed; docs/maneuvers.md) as the "
+              "prescribed motion, in the soft form");
 DEFINE_string(aircraft, ifd::DefaultAircraftPath().c_str(),
               "aircraft data file (YAML); default: a maneuver file's "
               "aircraft: key, else the A-4D");
@@ -145,10 +149,16 @@ const std::vector<FlagGroup>& FlagGroups() {
        {"problem", "maneuver", "aircraft", "output_dir", "overwrite",
         "tolerance", "max_iterations", "speed", "quiet"}},
       {"inverse (--problem=inverse, the default)",
-       {"maneuver_file", "elements", "period", "trust_region", "linear_solver",
-        "sparse_library", "threads", "sequencing_above", "amplitude_steps",
-        "validate", "plots", "method", "compare", "solver", "sparse_lu",
-        "limits", "form", "regularization", "regularization_rate"}},
+       {"maneuver_file",    "trajectory",
+        "elements",         "period",
+        "trust_region",     "linear_solver",
+        "sparse_library",   "threads",
+        "sequencing_above", "amplitude_steps",
+        "validate",         "plots",
+        "method",           "compare",
+        "solver",           "sparse_lu",
+        "limits",           "form",
+        "regularization",   "regularization_rate"}},
       {"trim (--problem=trim)",
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},
@@ -284,6 +294,7 @@ int main(int argc, char** argv) {
   options.compare = FLAGS_compare;
   options.maneuver = FLAGS_maneuver;
   options.maneuver_file = FLAGS_maneuver_file;
+  options.trajectory = FLAGS_trajectory;
   options.aircraft = FLAGS_aircraft;
   options.aircraft_default = !aircraft_given;
   options.output_dir = FLAGS_output_dir;
