@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "Eigen/Dense"
@@ -55,8 +56,8 @@ class RecordMotion final : public ReferenceMotion {
             2 * kPi *
             std::round((r.value[c].back() - r.value[c].front()) / (2 * kPi));
       }
-      fit_[c] =
-          PeriodicFit(r.t, r.value[c], r.period(), k, fixed ? &drift : nullptr);
+      fit_[c] = PeriodicFit::ByCrossValidation(r.t, r.value[c], r.period(), k,
+                                               fixed ? &drift : nullptr);
     }
   }
 
@@ -83,12 +84,8 @@ class RecordMotion final : public ReferenceMotion {
              fit_[kPitch].Rate(t) * (r3 * Eigen::Vector3d::UnitY()) +
              fit_[kRoll].Rate(t) * (r3 * r2 * Eigen::Vector3d::UnitX());
     }
-    const Eigen::Vector3d v = Velocity(t);
-    const double v2 = v.squaredNorm();
-    if (!(v2 > 0.0)) return Eigen::Vector3d::Zero();
-    Eigen::Vector3d omega = v.cross(Acceleration(t)) / v2;
-    if (r.has[kRoll]) omega += fit_[kRoll].Rate(t) * v / std::sqrt(v2);
-    return omega;
+    return PathAngularVelocity(Velocity(t), Acceleration(t),
+                               r.has[kRoll] ? fit_[kRoll].Rate(t) : 0.0);
   }
   // The record itself, interpolated (exact at its rows): node 1 is held
   // there.
@@ -100,12 +97,7 @@ class RecordMotion final : public ReferenceMotion {
   }
   double RollGuess(double t) const override {
     if (record_->has[kRoll]) return fit_[kRoll].Value(t);
-    const Eigen::Vector3d v = Velocity(t);
-    const double psi = std::atan2(v[1], v[0]);
-    const Eigen::Vector3d h(-std::sin(psi), std::cos(psi), 0.0);
-    const Eigen::Vector3d f =
-        gravity_ * Eigen::Vector3d::UnitZ() - Acceleration(t);
-    return std::atan2(-f.dot(h), f[2]);
+    return CoordinatedRollGuess(Velocity(t), Acceleration(t), gravity_);
   }
   std::optional<double> HeadingGuess(double t) const override {
     if (!record_->has[kHeading]) return std::nullopt;
@@ -317,6 +309,33 @@ PeriodicFit::PeriodicFit(const std::vector<double>& t,
     a_.push_back(c[col++]);
     b_.push_back(c[col++]);
   }
+}
+
+PeriodicFit PeriodicFit::ByCrossValidation(const std::vector<double>& t,
+                                           const std::vector<double>& y,
+                                           double period, int max_harmonics,
+                                           const double* fixed_drift) {
+  const int rows = static_cast<int>(t.size());
+  PeriodicFit best;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (int k = 1; k <= max_harmonics; ++k) {
+    const int p = 1 + (fixed_drift == nullptr ? 1 : 0) + 2 * k;
+    if (k > 1 && p >= rows) break;  // k = 1 fits 4 rows exactly
+    PeriodicFit fit(t, y, period, k, fixed_drift);
+    double rss = 0;
+    for (int i = 0; i < rows; ++i) {
+      const double e = y[i] - fit.Value(t[i]);
+      rss += e * e;
+    }
+    const double score =
+        p < rows ? rows * rss / ((rows - p) * static_cast<double>(rows - p))
+                 : std::numeric_limits<double>::infinity();
+    if (k == 1 || score < best_score) {
+      best_score = score;
+      best = std::move(fit);
+    }
+  }
+  return best;
 }
 
 double PeriodicFit::Evaluate(double t, int derivative) const {

@@ -21,11 +21,11 @@
 //   constraint (roll_angle, pitch_angle, heading), airspeed;
 // - seeds the trims from a least-squares periodic Fourier fit of the
 //   columns (a mean, a drift over the period: the offset, or 360 deg times
-//   the turns of roll or heading; and K harmonics, K = min(16, (N - 3) / 4)
-//   for N records), whose analytic rates give the trims' velocity and
-//   angular velocity (as a maneuver file's: the path's turn rate plus the
-//   roll rate about the velocity) and which filters measurement noise out
-//   of them;
+//   the turns of roll or heading; and K harmonics, K chosen by generalized
+//   cross-validation up to min(16, (N - 3) / 4) for N records), whose
+//   analytic rates give the trims' velocity and angular velocity (as a
+//   maneuver file's: the path's turn rate plus the roll rate about the
+//   velocity) and which filters measurement noise out of them;
 // - is posed in the soft form by default (six outputs or more per node for
 //   four controls: a redundant specification; docs/method.md section 10).
 #ifndef IFD_MANEUVERS_FLIGHT_RECORD_H_
@@ -97,6 +97,16 @@ class PeriodicFit {
   double Rate(double t) const { return Evaluate(t, 1); }
   double Acceleration(double t) const { return Evaluate(t, 2); }
   double drift() const { return drift_; }
+  int harmonics() const { return static_cast<int>(a_.size()); }
+
+  // The fit whose number of harmonics K in [1, max_harmonics] minimizes
+  // the generalized cross-validation score N RSS / (N - p)^2 (p the
+  // coefficients fitted; Craven & Wahba 1979): the harmonics the data
+  // support above their noise.
+  static PeriodicFit ByCrossValidation(const std::vector<double>& t,
+                                       const std::vector<double>& y,
+                                       double period, int max_harmonics,
+                                       const double* fixed_drift);
 
  private:
   double Evaluate(double t, int derivative) const;
@@ -105,7 +115,8 @@ class PeriodicFit {
   std::vector<double> a_, b_;
 };
 
-// The harmonics of the fits for N records: min(16, (N - 3) / 4), at least 1.
+// The most harmonics of the fits for N records: min(16, (N - 3) / 4), at
+// least 1.
 int RecordHarmonics(int rows);
 
 // The maneuver that prescribes the record (see above). The specification's

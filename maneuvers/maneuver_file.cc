@@ -80,29 +80,20 @@ class FileMotion final : public ReferenceMotion {
   Eigen::Vector3d AngularVelocity(double t) const override {
     if (laws_->omega) return laws_->omega->At(t).value;
     const VectorSample x = laws_->position.At(t);
-    const double v2 = x.rate.squaredNorm();
-    if (!(v2 > 0.0)) return Eigen::Vector3d::Zero();
-    Eigen::Vector3d omega = x.rate.cross(x.acceleration) / v2;
-    if (laws_->roll_deg) {
-      omega += laws_->roll_deg->At(t).rate * kDegree * x.rate / std::sqrt(v2);
-    }
-    return omega;
+    return PathAngularVelocity(
+        x.rate, x.acceleration,
+        laws_->roll_deg ? laws_->roll_deg->At(t).rate * kDegree : 0.0);
   }
   std::optional<Eigen::Vector3d> Position(double t) const override {
     if (!path_prescribed_) return std::nullopt;
     return laws_->position.At(t).value;
   }
   // The roll law, or the bank that tilts the lift onto the required
-  // specific force g i_3 - a: phi = atan2(-f . h, f . i_3), h the horizontal
-  // right of the velocity.
+  // specific force (CoordinatedRollGuess).
   double RollGuess(double t) const override {
     if (laws_->roll_deg) return laws_->roll_deg->At(t).value * kDegree;
     const VectorSample x = laws_->position.At(t);
-    const double psi = std::atan2(x.rate[1], x.rate[0]);
-    const Eigen::Vector3d h(-std::sin(psi), std::cos(psi), 0.0);
-    const Eigen::Vector3d f =
-        gravity_ * Eigen::Vector3d::UnitZ() - x.acceleration;
-    return std::atan2(-f.dot(h), f[2]);
+    return CoordinatedRollGuess(x.rate, x.acceleration, gravity_);
   }
   std::optional<double> HeadingGuess(double t) const override {
     if (!laws_->heading_deg) return std::nullopt;

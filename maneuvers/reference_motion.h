@@ -6,9 +6,11 @@
 #ifndef IFD_MANEUVERS_REFERENCE_MOTION_H_
 #define IFD_MANEUVERS_REFERENCE_MOTION_H_
 
+#include <cmath>
 #include <optional>
 
 #include "Eigen/Core"
+#include "Eigen/Geometry"
 
 namespace ifd {
 
@@ -31,6 +33,29 @@ class ReferenceMotion {
     return std::nullopt;
   }
 };
+
+// The trim reference derived from a path (maneuver files, recorded
+// trajectories): the turn rate of the velocity v plus the roll rate
+// phi_dot about it,
+//   omega = v x a / |v|^2 + phi_dot v / |v|   (zero where v = 0).
+inline Eigen::Vector3d PathAngularVelocity(const Eigen::Vector3d& v,
+                                           const Eigen::Vector3d& a,
+                                           double roll_rate) {
+  const double v2 = v.squaredNorm();
+  if (!(v2 > 0.0)) return Eigen::Vector3d::Zero();
+  return v.cross(a) / v2 + roll_rate * v / std::sqrt(v2);
+}
+
+// The bank that tilts the lift onto the specific force the path needs,
+// f = g i_3 - a: phi = atan2(-f . h, f . i_3), h the horizontal right of the
+// velocity v (g [m/s^2] down).
+inline double CoordinatedRollGuess(const Eigen::Vector3d& v,
+                                   const Eigen::Vector3d& a, double gravity) {
+  const double psi = std::atan2(v[1], v[0]);
+  const Eigen::Vector3d h(-std::sin(psi), std::cos(psi), 0.0);
+  const Eigen::Vector3d f = gravity * Eigen::Vector3d::UnitZ() - a;
+  return std::atan2(-f.dot(h), f[2]);
+}
 
 }  // namespace ifd
 

@@ -122,6 +122,20 @@ Json SpecificationJson(const InverseReport& r) {
         {"seconds_on_limit", u.seconds_on_lower + u.seconds_on_upper}};
   }
   j["control_limits"] = limits;
+  // The regularization's references per control, in its display unit (and
+  // per second): null where none.
+  const Specification& spec = r.maneuver->specification();
+  Json regularization = Json::object();
+  for (int k = 0; k < kNumControls; ++k) {
+    const ControlInfo& c = r.model->controls()[k];
+    const auto shown = [&](double ref) {
+      return ref > 0.0 ? Json(ref / c.display_scale) : Json(nullptr);
+    };
+    regularization[c.name] = {
+        {"deviation", shown(spec.regularization[k])},
+        {"rate_per_s", shown(spec.rate_regularization[k])}};
+  }
+  j["regularization"] = regularization;
   return j;
 }
 

@@ -8,7 +8,9 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -144,6 +146,24 @@ TEST(PeriodicFitTest, RecoversATrigonometricPolynomialWithDrift) {
   const double fixed = 3.0;
   EXPECT_NEAR(PeriodicFit(t, y, T, 4, &fixed).Value(2.0), fit.Value(2.0),
               1e-12);
+  // Generalized cross-validation: two harmonics under noise of 1 % of
+  // their amplitude on 200 rows are found among 16 (and the fit is within
+  // the noise of the noise-free law).
+  std::mt19937 rng(1700);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<double> tn, yn;
+  for (int i = 0; i <= 200; ++i) {
+    tn.push_back(T * i / 200.0);
+    const double s = tn.back();
+    yn.push_back(1 + 3 * s / T + 0.5 * std::cos(w * s) -
+                 2 * std::sin(2 * w * s) + noise(rng));
+  }
+  const PeriodicFit cv = PeriodicFit::ByCrossValidation(tn, yn, T, 16, nullptr);
+  EXPECT_EQ(cv.harmonics(), 2);
+  EXPECT_NEAR(
+      cv.Value(2.0),
+      1 + 3 * 2.0 / T + 0.5 * std::cos(w * 2.0) - 2 * std::sin(2 * w * 2.0),
+      0.01);
   EXPECT_EQ(RecordHarmonics(62), 14);
   EXPECT_EQ(RecordHarmonics(1000), 16);
   EXPECT_EQ(RecordHarmonics(5), 1);

@@ -2,10 +2,8 @@
 # Builds the libFuzzer targets of fuzz/ with clang (ASan + UBSan) in their
 # own build folder, build-fuzz/, and runs each for a bounded time.
 #   tools/fuzz.sh [SECONDS [TARGET...]]   (default 60 s per target; targets
-#                                          aircraft_yaml csv, the CI set)
-# fuzz/maneuver_file_fuzzer.cc (the maneuver-file loader) is in the tree but
-# not yet in the CI set: it has not had its first long run yet
-# (tools/fuzz.sh 600 maneuver_file).
+#                                          aircraft_yaml csv flight_record
+#                                          maneuver_file, the CI set)
 # Each target starts from its seed corpus fuzz/corpus/<target>/ (read only;
 # new inputs go to build-fuzz/corpus/<target>/) with its dictionary. Prints
 # the executions and the result per target; exits non-zero if any target
@@ -13,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
-targets=(aircraft_yaml csv)
+targets=(aircraft_yaml csv flight_record maneuver_file)
 if (($# > 1)); then targets=("${@:2}"); fi
 cxx="${IFD_FUZZ_CXX:-$(command -v clang++-14 || command -v clang++)}"
 

@@ -16,8 +16,8 @@
 // deviation of the solution's path and attitude from the noisy record (what
 // the least squares leaves) and from the noise-free flight (what it
 // recovers), and the iterations (medians over the converged seeds; those
-// that did not converge are counted). --write_dir writes each record
-// (record_<sigma>_<seed>.csv), for `ifd --trajectory=...`.
+// that did not converge, or whose trims failed, are counted). --write_dir
+// writes each record (record_<sigma>_<seed>.csv), for `ifd --trajectory=...`.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -193,9 +193,9 @@ int Main() {
         spec.rate_regularization.fill(rate * kDegree);
         maneuver->set_specification(spec);
         if (!SolveInverse(*model, *maneuver, n, options, &back, &error)) {
-          std::fprintf(stderr, "sigma %g seed %d: %s\n", sigma, seed,
-                       error.c_str());
-          return 1;
+          std::fprintf(stderr, "sigma %g, rate %g, seed %d: failed (%s)\n",
+                       sigma, rate, seed, error.c_str());
+          continue;
         }
         if (!back.converged) {
           std::fprintf(stderr,
@@ -235,7 +235,8 @@ int Main() {
       std::printf("| %g | %g |", sigma, rate);
       if (iterations.empty()) {
         for (int k = 0; k < kNumControls; ++k) std::printf(" - | - |");
-        std::printf(" - | - | not converged (%d of %d) |\n", seeds, seeds);
+        std::printf(" - | - | not converged or failed (%d of %d) |\n", seeds,
+                    seeds);
         continue;
       }
       for (int k = 0; k < kNumControls; ++k) {
@@ -244,7 +245,8 @@ int Main() {
       std::printf(" %.3g, %.3g | %.3g, %.3g | %g", Median(rec_p), Median(rec_a),
                   Median(true_p), Median(true_a), Median(iterations));
       const int failed = seeds - static_cast<int>(iterations.size());
-      if (failed > 0) std::printf(" (%d of %d not converged)", failed, seeds);
+      if (failed > 0)
+        std::printf(" (%d of %d not converged or failed)", failed, seeds);
       std::printf(" |\n");
       std::fflush(stdout);
     }
