@@ -102,9 +102,10 @@ void Restore(const std::vector<std::vector<double>>& saved,
   }
 }
 
-// The gradient of the Lagrangian in scaled tangent coordinates,
-// J_s^T r_s + J_F^T mu, at the current values; false where a residual
-// cannot be evaluated.
+// The gradient of the Lagrangian in scaled tangent coordinates (no scaling
+// where s is empty), J_s^T r_s + J_F^T mu (without the second term when mu
+// does not match the rows of F), at the current values; false where a
+// residual cannot be evaluated.
 bool LagrangianGradientAt(ceres::Problem* problem,
                           const std::vector<ceres::ResidualBlockId>& hard,
                           const std::vector<ceres::ResidualBlockId>& soft,
@@ -117,7 +118,8 @@ bool LagrangianGradientAt(ceres::Problem* problem,
       !EvaluateBlocks(problem, soft, parameters, s, &rs, &js)) {
     return false;
   }
-  *g = js.transpose() * rs + jf.transpose() * mu;
+  *g = js.transpose() * rs;
+  if (mu.size() == jf.rows()) *g += jf.transpose() * mu;
   return g->allFinite();
 }
 
@@ -430,16 +432,11 @@ std::vector<double> LagrangianGradient(
     const std::vector<ceres::ResidualBlockId>& soft,
     const std::vector<double>& multipliers,
     const std::vector<double*>& blocks) {
-  Eigen::VectorXd f, rs;
-  SparseMatrix jf, js;
-  const Eigen::VectorXd none;
-  CHECK(EvaluateBlocks(problem, hard, blocks, none, &f, &jf));
-  CHECK(EvaluateBlocks(problem, soft, blocks, none, &rs, &js));
-  Eigen::VectorXd g = js.transpose() * rs;
-  if (static_cast<int>(multipliers.size()) == jf.rows()) {
-    g += jf.transpose() * Eigen::Map<const Eigen::VectorXd>(multipliers.data(),
-                                                            multipliers.size());
-  }
+  Eigen::VectorXd g;
+  CHECK(LagrangianGradientAt(
+      problem, hard, soft, blocks, Eigen::VectorXd(),
+      Eigen::Map<const Eigen::VectorXd>(multipliers.data(), multipliers.size()),
+      &g));
   return std::vector<double>(g.data(), g.data() + g.size());
 }
 

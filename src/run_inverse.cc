@@ -30,8 +30,8 @@ struct InverseSetup {
   InverseOptions solver;
 };
 
-bool ParseGridAndSolver(const RunOptions& options, InverseSetup* setup,
-                        std::string* error);
+bool ParseGridAndSolver(const RunOptions& options, const std::string& grid,
+                        InverseSetup* setup, std::string* error);
 
 // --trajectory: the record read and checked, its span the period; n from
 // --elements, else the record's intervals (odd, at most 1001).
@@ -62,22 +62,12 @@ bool ParseRecord(const RunOptions& options, InverseSetup* setup,
     if (n % 2 == 0) --n;
   }
   setup->elements = n;
-  if (!CheckPeriodicGrid(n, setup->period, error)) {
-    *error = "--elements=" + std::to_string(n) +
-             ", --trajectory=" + options.trajectory +
-             " (T = " + FormatNumber(setup->period) + " s): " + *error;
-    return false;
-  }
-  if (!CheckRecordForGrid(record, n, error)) return false;
-  const double dt = setup->period / n;
-  if (!(dt >= limits::kMinStep && dt <= limits::kMaxStep)) {
-    *error = "--trajectory=" + options.trajectory + ": the element length " +
-             FormatNumber(dt) + " s is outside [" +
-             FormatNumber(limits::kMinStep) + ", " +
-             FormatNumber(limits::kMaxStep) + "] s";
-    return false;
-  }
-  return ParseGridAndSolver(options, setup, error);
+  return ParseGridAndSolver(options,
+                            "--elements=" + std::to_string(n) +
+                                ", --trajectory=" + options.trajectory +
+                                " (T = " + FormatNumber(setup->period) + " s)",
+                            setup, error) &&
+         CheckRecordForGrid(record, n, error);
 }
 
 bool ParseInverse(const RunOptions& options, InverseSetup* setup,
@@ -113,26 +103,28 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
   setup->elements = options.elements != 0 ? options.elements
                     : setup->file         ? setup->file->elements()
                                           : setup->maneuver->default_elements;
+  return ParseGridAndSolver(options,
+                            "--elements=" + std::to_string(setup->elements) +
+                                ", --period=" + FormatNumber(setup->period),
+                            setup, error);
+}
+
+// The checks of the grid (n odd and >= 3, T > 0, the element length in
+// range; `grid` names where they came from) and of the solver options, any
+// maneuver.
+bool ParseGridAndSolver(const RunOptions& options, const std::string& grid,
+                        InverseSetup* setup, std::string* error) {
   if (!CheckPeriodicGrid(setup->elements, setup->period, error)) {
-    *error = "--elements=" + std::to_string(setup->elements) +
-             ", --period=" + FormatNumber(setup->period) + ": " + *error;
+    *error = grid + ": " + *error;
     return false;
   }
   const double dt = setup->period / setup->elements;
   if (!(dt >= limits::kMinStep && dt <= limits::kMaxStep)) {
-    *error = "--elements=" + std::to_string(setup->elements) +
-             ", --period=" + FormatNumber(setup->period) +
-             ": the element length " + FormatNumber(dt) + " s is outside [" +
-             FormatNumber(limits::kMinStep) + ", " +
+    *error = grid + ": the element length " + FormatNumber(dt) +
+             " s is outside [" + FormatNumber(limits::kMinStep) + ", " +
              FormatNumber(limits::kMaxStep) + "] s";
     return false;
   }
-  return ParseGridAndSolver(options, setup, error);
-}
-
-// The checks of the grid and the solver options, any maneuver.
-bool ParseGridAndSolver(const RunOptions& options, InverseSetup* setup,
-                        std::string* error) {
   if (!CheckProblemSize(setup->elements, error)) return false;
   if (!(options.tolerance > 0)) {
     *error = "--tolerance must be positive";

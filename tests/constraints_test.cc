@@ -50,10 +50,7 @@ Scales TestScales() {
 }
 
 Eigen::Vector4d Attitude(double phi, double theta, double psi) {
-  return test::ToWxyz(
-      Eigen::Quaterniond(Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ())) *
-      Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY())) *
-      Eigen::Quaterniond(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX())));
+  return test::Euler321Wxyz(phi, theta, psi);
 }
 
 TEST(ConstraintKinds, NamesAreUniqueAndFoundWithTheirSummaries) {

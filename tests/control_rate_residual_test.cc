@@ -18,15 +18,12 @@ using test::CheckJacobians;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
-using test::MakeElement;
-using test::RandomVector3;
 
 const std::vector<const ceres::Manifold*> kManifolds = {Euclidean(),
                                                         Euclidean()};
 
 ElementBlock Element(const Eigen::Vector4d& delta, std::mt19937* rng) {
-  return MakeElement(RandomVector3(250.0, rng), RandomVector3(1.0, rng),
-                     RandomVector3(3e4, rng), delta);
+  return test::ElementWithControls(delta, rng);
 }
 
 // 1. The finite-difference rate of control k in units of the reference;

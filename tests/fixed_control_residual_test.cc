@@ -17,14 +17,11 @@ using test::CheckJacobians;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
-using test::MakeElement;
-using test::RandomVector3;
 
 const std::vector<const ceres::Manifold*> kManifolds = {Euclidean()};
 
 ElementBlock Element(const Eigen::Vector4d& delta, std::mt19937* rng) {
-  return MakeElement(RandomVector3(250.0, rng), RandomVector3(1.0, rng),
-                     RandomVector3(3e4, rng), delta);
+  return test::ElementWithControls(delta, rng);
 }
 
 // 1. Zero when the control has the value, whatever the rest of the block;

@@ -24,10 +24,7 @@ using test::RandomUnitQuaternion;
 const std::vector<const ceres::Manifold*> kManifolds = {Quaternion()};
 
 Eigen::Vector4d Attitude(double phi, double theta, double psi) {
-  return test::ToWxyz(
-      Eigen::Quaterniond(Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ())) *
-      Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY())) *
-      Eigen::Quaterniond(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX())));
+  return test::Euler321Wxyz(phi, theta, psi);
 }
 
 double Residual(double psi_ref, const Eigen::Vector4d& q) {

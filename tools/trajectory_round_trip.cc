@@ -77,29 +77,15 @@ std::vector<double> ParseList(const std::string& text) {
 std::string NoisyRecord(const Trajectory& flown, double sigma, int seed) {
   std::mt19937 rng(1000 + seed);
   std::normal_distribution<double> noise(0.0, 1.0);
-  std::string csv = "t,x,y,z,roll,pitch,heading\n";
-  char cell[48];
-  for (size_t j = 0; j < flown.nodes.size(); ++j) {
-    const NodeState& node = flown.nodes[j];
-    Eigen::Vector3d e = QuaternionToEuler321(node.q.data()) / kDegree;
-    Eigen::Vector3d x = node.x;
-    if (j > 0 && j + 1 < flown.nodes.size() && sigma > 0) {
-      for (int k = 0; k < 3; ++k) x[k] += sigma * noise(rng);
-      for (int k = 0; k < 3; ++k) e[k] += sigma * noise(rng);
-    }
-    std::snprintf(cell, sizeof(cell), "%.17g", flown.t[j]);
-    csv += cell;
-    for (int k = 0; k < 3; ++k) {
-      std::snprintf(cell, sizeof(cell), ",%.17g", x[k]);
-      csv += cell;
-    }
-    for (int k = 0; k < 3; ++k) {
-      std::snprintf(cell, sizeof(cell), ",%.17g", e[k]);
-      csv += cell;
-    }
-    csv += "\n";
+  Trajectory noisy = flown;
+  for (size_t j = 1; sigma > 0 && j + 1 < noisy.nodes.size(); ++j) {
+    NodeState& node = noisy.nodes[j];
+    Eigen::Vector3d e = QuaternionToEuler321(node.q.data());
+    for (int k = 0; k < 3; ++k) node.x[k] += sigma * noise(rng);
+    for (int k = 0; k < 3; ++k) e[k] += sigma * kDegree * noise(rng);
+    Euler321ToQuaternion(e[0], e[1], e[2], node.q.data());
   }
-  return csv;
+  return FlightRecordCsv(noisy);
 }
 
 // RMS over the distinct nodes of the position [m] and attitude [deg]

@@ -66,6 +66,14 @@ inline Eigen::Vector4d AngleAxisWxyz(double angle,
                                      const Eigen::Vector3d& axis) {
   return ToWxyz(Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)));
 }
+// Attitude of 3-2-1 Euler angles built with Eigen alone (an independent
+// route to src/rotation.h): R3(psi) R2(theta) R1(phi), [w, x, y, z].
+inline Eigen::Vector4d Euler321Wxyz(double phi, double theta, double psi) {
+  return ToWxyz(
+      Eigen::Quaterniond(Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ())) *
+      Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY())) *
+      Eigen::Quaterniond(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX())));
+}
 // Quaternion of a rotation vector psi built with Eigen alone.
 inline Eigen::Vector4d RotationVectorWxyz(const Eigen::Vector3d& psi) {
   const double angle = psi.norm();
@@ -100,6 +108,14 @@ inline ElementBlock MakeElement(const Eigen::Vector3d& v,
   e.segment<3>(ElementLayout::kH) = h;
   e.segment<4>(ElementLayout::kDelta) = delta;
   return e;
+}
+
+// An element block with the controls `delta` and random v, omega, h of
+// A-4D-like magnitudes (for functors of the controls alone).
+inline ElementBlock ElementWithControls(const Eigen::Vector4d& delta,
+                                        std::mt19937* rng) {
+  return MakeElement(RandomVector3(250.0, rng), RandomVector3(1.0, rng),
+                     RandomVector3(3e4, rng), delta);
 }
 
 inline MomentumBlock MakeMomenta(const Eigen::Vector3d& lb,
