@@ -1,8 +1,10 @@
 #include "src/trim.h"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
+#include "Eigen/LU"
 #include "ceres/manifold.h"
 #include "ceres/problem.h"
 #include "ceres/solver.h"
@@ -28,6 +30,92 @@ void GuessFromProfile(const TrimProfile& profile,
   *delta = profile.controls;
 }
 
+// The trim by plain Newton on its square system (the equilibrium's 6 rows
+// and the piloting condition's 1 against the attitude's 3 tangent and the
+// 4 controls' unknowns), with backtracking on the residual norm: the
+// same residuals and the same stop (scaled max-norm <= tolerance) as the
+// Ceres solve below, without its per-problem set-up, which was 80 % of a
+// trim (30 us each, 1.3 ms of the 61 trims of the straight roll at
+// n = 61). False, with *q and *delta unchanged, where it does not converge
+// (the system is not 7 x 7, singular, no decrease, too many iterations):
+// the caller then solves by Ceres from the same start.
+bool SolveTrimByNewton(const ceres::CostFunction& equilibrium,
+                       const ceres::CostFunction& piloting,
+                       const TrimOptions& options, Eigen::Vector4d* q,
+                       Eigen::Vector4d* delta, int* iterations,
+                       double* max_norm) {
+  constexpr int kN = 7;
+  if (equilibrium.num_residuals() + piloting.num_residuals() != kN ||
+      piloting.num_residuals() != 1 ||
+      equilibrium.parameter_block_sizes() != std::vector<int32_t>{4, 4} ||
+      piloting.parameter_block_sizes() != std::vector<int32_t>{4}) {
+    return false;
+  }
+  using Vector7 = Eigen::Matrix<double, kN, 1>;
+  using Matrix7 = Eigen::Matrix<double, kN, kN>;
+  const ceres::QuaternionManifold manifold;
+  Eigen::Vector4d x_q = *q, x_d = *delta;
+  // r (and, with j, the tangent Jacobian [d/d(dq) | d/d(delta)]).
+  auto evaluate = [&](const Eigen::Vector4d& qv, const Eigen::Vector4d& dv,
+                      Vector7* r, Matrix7* j) {
+    const double* parameters[2] = {qv.data(), dv.data()};
+    Eigen::Matrix<double, 6, 4, Eigen::RowMajor> e_q, e_d;
+    Eigen::Matrix<double, 1, 4, Eigen::RowMajor> p_q;
+    double* e_jacobians[2] = {e_q.data(), e_d.data()};
+    double* p_jacobians[1] = {p_q.data()};
+    if (!equilibrium.Evaluate(parameters, r->data(),
+                              j ? e_jacobians : nullptr) ||
+        !piloting.Evaluate(parameters, r->data() + 6,
+                           j ? p_jacobians : nullptr)) {
+      return false;
+    }
+    if (j != nullptr) {
+      Eigen::Matrix<double, 4, 3, Eigen::RowMajor> plus;
+      manifold.PlusJacobian(qv.data(), plus.data());
+      j->block<6, 3>(0, 0) = e_q * plus;
+      j->block<6, 4>(0, 3) = e_d;
+      j->block<1, 3>(6, 0) = p_q * plus;
+      j->block<1, 4>(6, 3).setZero();
+    }
+    return r->allFinite();
+  };
+  Vector7 r;
+  Matrix7 j;
+  if (!evaluate(x_q, x_d, &r, nullptr)) return false;
+  for (int k = 0;; ++k) {
+    if (r.lpNorm<Eigen::Infinity>() <= options.tolerance) {
+      *q = x_q.normalized();
+      *delta = x_d;
+      *iterations = k;
+      *max_norm = r.lpNorm<Eigen::Infinity>();
+      return true;
+    }
+    if (k == options.max_iterations || !evaluate(x_q, x_d, &r, &j)) {
+      return false;
+    }
+    const Eigen::PartialPivLU<Matrix7> lu(j);
+    const Vector7 dx = lu.solve(-r);
+    if (!dx.allFinite()) return false;
+    const double norm = r.norm();
+    bool accepted = false;
+    for (double alpha = 1.0; alpha > 1e-3; alpha *= 0.5) {
+      Eigen::Vector4d trial_q;
+      const Eigen::Vector3d dq = alpha * dx.head<3>();
+      if (!manifold.Plus(x_q.data(), dq.data(), trial_q.data())) break;
+      const Eigen::Vector4d trial_d = x_d + alpha * dx.tail<4>();
+      Vector7 trial_r;
+      if (evaluate(trial_q, trial_d, &trial_r, nullptr) &&
+          (trial_r.norm() <= (1.0 - 1e-4 * alpha) * norm ||
+           trial_r.lpNorm<Eigen::Infinity>() <= options.tolerance)) {
+        x_q = trial_q, x_d = trial_d, r = trial_r;
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) return false;
+  }
+}
+
 }  // namespace
 
 void DefaultTrimGuess(const SteadyCondition& condition, Eigen::Vector4d* q,
@@ -45,23 +133,39 @@ bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
                const TrimOptions& options, TrimResult* result,
                std::string* error) {
   CHECK(condition.make_piloting) << "steady condition without piloting";
-  ceres::Problem problem;
-  problem.AddParameterBlock(result->q.data(), 4, new ceres::QuaternionManifold);
-  problem.AddParameterBlock(result->delta.data(), 4);
-  problem.AddResidualBlock(
-      model.CreateTrimEquilibrium(condition.v_i, condition.omega_i), nullptr,
-      result->q.data(), result->delta.data());
-  problem.AddResidualBlock(condition.make_piloting(model.scales()), nullptr,
-                           result->q.data());
+  std::unique_ptr<ceres::CostFunction> equilibrium(
+      model.CreateTrimEquilibrium(condition.v_i, condition.omega_i));
+  std::unique_ptr<ceres::CostFunction> piloting(
+      condition.make_piloting(model.scales()));
+  std::string ceres_message;
+  if (SolveTrimByNewton(*equilibrium, *piloting, options, &result->q,
+                        &result->delta, &result->iterations,
+                        &result->residual_max_norm)) {
+    result->converged = true;
+  } else {
+    ceres::Problem problem;
+    problem.AddParameterBlock(result->q.data(), 4,
+                              new ceres::QuaternionManifold);
+    problem.AddParameterBlock(result->delta.data(), 4);
+    problem.AddResidualBlock(equilibrium.release(), nullptr, result->q.data(),
+                             result->delta.data());
+    problem.AddResidualBlock(piloting.release(), nullptr, result->q.data());
 
-  ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
-  const std::string ceres_message =
-      SolveSmallProblem(options.max_iterations, &problem, &monitor);
+    ResidualMaxNormMonitor monitor(problem, options.tolerance, false);
+    ceres_message =
+        SolveSmallProblem(options.max_iterations, &problem, &monitor);
 
-  result->q.normalize();
-  result->iterations = monitor.iterations();
-  result->residual_max_norm = monitor.last_max_norm();
-  result->converged = monitor.converged();
+    result->q.normalize();
+    result->iterations = monitor.iterations();
+    result->residual_max_norm = monitor.last_max_norm();
+    result->converged = monitor.converged();
+    if (!result->converged) {
+      std::ostringstream message;
+      message << "trim not found for " << condition.description << ": "
+              << monitor.DescribeStop() << " (" << ceres_message << ")";
+      *error = message.str();
+    }
+  }
 
   // Derived quantities.
   const Eigen::Matrix3d alpha = QuaternionToMatrix(result->q.data());
@@ -78,14 +182,7 @@ bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
     result->load_factor =
         force_b.norm() / (model.body().mass * kStandardGravity);
   }
-  if (!result->converged) {
-    std::ostringstream message;
-    message << "trim not found for " << condition.description << ": "
-            << monitor.DescribeStop() << " (" << ceres_message << ")";
-    *error = message.str();
-    return false;
-  }
-  return true;
+  return result->converged;
 }
 
 bool CheckEnvelope(const SteadyCondition& condition, const TrimResult& trim,

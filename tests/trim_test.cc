@@ -396,6 +396,51 @@ TEST(Trim, SteadyRollBodyRatesAreAlphaTransposeP) {
   }
 }
 
+// SolveTrim's plain Newton (7 x 7, backtracking) lands on the root that
+// Ceres's Levenberg-Marquardt finds on the same residuals from the same
+// start (the route SolveTrim used before, and still uses where Newton does
+// not converge): level flight, a 60 deg turn, steady rolls.
+TEST(Trim, NewtonTrimEqualsTheCeresSolveOfTheSameResiduals) {
+  const auto model = A4DModel();
+  const SteadyCondition conditions[] = {
+      LevelFlight(kSpeed, 0.0), LevelFlight(kSpeed, 10.0 * kDegree),
+      CoordinatedTurnFromBank(kSpeed, 60.0 * kDegree),
+      SteadyRoll(kSpeed, 30.0 * kDegree, 135.0 * kDegree),
+      SteadyRoll(kSpeed, -60.0 * kDegree, -40.0 * kDegree)};
+  for (const SteadyCondition& condition : conditions) {
+    SCOPED_TRACE(condition.description);
+    TrimResult trim;
+    std::string error;
+    ASSERT_TRUE(Trim(*model, condition, &trim, &error)) << error;
+    EXPECT_LE(trim.residual_max_norm, kTolerance);
+    EXPECT_LE(trim.iterations, 10);
+
+    Eigen::Vector4d q, delta;
+    DefaultTrimGuess(condition, &q, &delta);
+    ceres::Problem problem;
+    problem.AddParameterBlock(q.data(), 4, new ceres::QuaternionManifold);
+    problem.AddParameterBlock(delta.data(), 4);
+    problem.AddResidualBlock(
+        model->CreateTrimEquilibrium(condition.v_i, condition.omega_i), nullptr,
+        q.data(), delta.data());
+    problem.AddResidualBlock(condition.make_piloting(model->scales()), nullptr,
+                             q.data());
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.function_tolerance = 1e-16;
+    options.gradient_tolerance = 1e-16;
+    options.parameter_tolerance = 1e-16;
+    options.max_num_iterations = 100;
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+    ASSERT_LE(summary.final_cost, 1e-24) << summary.BriefReport();
+    q.normalize();
+    // The same rotation (the sign of q is free) and the same controls.
+    EXPECT_NEAR(std::abs(q.dot(trim.q)), 1.0, 1e-12);
+    EXPECT_LE((delta - trim.delta).lpNorm<Eigen::Infinity>(), 1e-9);
+  }
+}
+
 // ---------------------------------------------------------------------------
 // The tentative solution of the paper maneuvers: every node trims.
 
