@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <thread>
-#include <unordered_map>
 
 #include "Eigen/Core"
 #include "Eigen/LU"
@@ -44,7 +43,7 @@ constexpr int kMaxBlocks = 4;  // parameter blocks of a constraint term
 // system (their pivot columns are left stale: they are zero). False on a
 // zero or non-finite pivot.
 template <int kRows, int kCols, int kPivots>
-bool EliminateColumns(double* a) {
+inline __attribute__((always_inline)) bool EliminateColumns(double* a) {
   for (int c = 0; c < kPivots; ++c) {
     int p = c;
     double best = std::abs(a[c * kCols + c]);
@@ -67,6 +66,26 @@ bool EliminateColumns(double* a) {
     }
   }
   return true;
+}
+
+// The two eliminations of the solve, compiled for x86-64-v3 (AVX2, FMA) and for
+// the baseline x86-64 and chosen at load time by the CPU (GCC/Clang
+// function multiversioning): the row updates are most of a Newton
+// iteration, and the wider vectors halve them on the machines that have
+// them (measured in the README's benchmark table).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define IFD_CPU_DISPATCH \
+  __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define IFD_CPU_DISPATCH
+#endif
+
+IFD_CPU_DISPATCH bool EliminateElementColumns(double* a) {
+  return EliminateColumns<kGroupRows, kWidth, kElementSize>(a);
+}
+
+IFD_CPU_DISPATCH bool EliminateNodeColumns(double* a) {
+  return EliminateColumns<2 * kNodeSize, kChainWidth, kNodeSize>(a);
 }
 
 // x := U^{-1} (b - sum of the coupling products, already subtracted into x)
@@ -98,8 +117,8 @@ void ParallelChunks(int count, int num_threads, const F& f) {
   for (std::thread& thread : threads) thread.join();
 }
 
-// An uninitialized array of doubles for the groups' blocks (7.6 kB per
-// element: 760 MB at n = 100001), on transparent huge pages where Linux
+// An uninitialized array of doubles for the groups' factor rows (7.5 kB per
+// element: 750 MB at n = 100001), on transparent huge pages where Linux
 // offers them: measured, the first-touch page faults of 4 kB pages took 13 %
 // of a solve at n = 10001 on the reference machine.
 class LargeBuffer {
@@ -160,8 +179,20 @@ class ElementBlockSystem : public SquareNewtonSystem {
   void Restore() override;
 
  private:
-  bool EvaluateGroup(int i, bool linearize, double* residuals, double* scratch);
-  double* Group(int i) { return jacobian_.data() + i * kGroupRows * kWidth; }
+  // Group i's residuals into residuals[25 i ..]; with g, also its 25 x 38
+  // block (Jacobian columns; the right-hand side column is left alone).
+  bool EvaluateGroup(int i, double* residuals, double* g, double* scratch);
+  // The forward elimination of group i's block g (right-hand side -r
+  // already in it) into its factor rows; false with factor_error_ set.
+  bool Factor(int i, double* g);
+  double* ElementRows(int i) { return factors_.data() + i * kFactorSize; }
+  double* ChainRows(int i) { return ElementRows(i) + kElementSize * kWidth; }
+
+  // Per group: the 13 pivot rows of the element columns (kWidth wide:
+  // [e_i | z_i | z_{i+1} | rhs]) and the 12 pivot rows of node z_i in the
+  // cycle (kChainWidth wide: [z_i | z_{i+1} | z_0 | rhs]).
+  static constexpr int kFactorSize =
+      kElementSize * kWidth + kNodeSize * kChainWidth;
 
   const AircraftModel& model_;
   Trajectory* trajectory_;
@@ -170,8 +201,14 @@ class ElementBlockSystem : public SquareNewtonSystem {
   const ceres::Manifold* quaternion_manifold_ = nullptr;
   std::vector<Term> terms_;       // by group, in row order
   std::vector<int> group_begin_;  // n + 1 offsets into terms_
-  LargeBuffer jacobian_;          // n groups of kGroupRows x kWidth
-  std::vector<double> dz_;        // node steps, n x 12
+  LargeBuffer factors_;           // n groups of kFactorSize
+  // The cycle's carried rows during the forward pass, [z_i | - | z_0 | rhs].
+  std::array<double, kNodeSize * kChainWidth> carried_{};
+  Eigen::PartialPivLU<Eigen::Matrix<double, kNodeSize, kNodeSize>> closing_;
+  Eigen::Matrix<double, kNodeSize, 1> closing_rhs_;
+  std::vector<double> folded_;  // the -r folded into the factorization
+  std::string factor_error_;    // a singular pivot found by Evaluate
+  std::vector<double> dz_;      // node steps, n x 12
   std::vector<double> saved_;
 };
 
@@ -183,32 +220,50 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     *reason = "the trajectory is not a periodic grid";
     return false;
   }
-  // Where each parameter block sits: (kind, index).
-  enum Kind { kElement, kAttitude, kMomenta, kPosition };
+  // Where each parameter block sits: (kind, index), found from its address
+  // in the trajectory's arrays (no hashing: this set-up ran at 16 % of a
+  // solve at n = 10001 with hash maps).
+  enum Kind { kElement, kAttitude, kMomenta, kPosition, kNone };
   struct Where {
     Kind kind;
     int index;
   };
-  std::unordered_map<const double*, Where> where;
-  for (int i = 0; i < n; ++i) {
-    where[traj.elements[i].data()] = {kElement, i};
-    where[traj.nodes[i].q.data()] = {kAttitude, i};
-    where[traj.nodes[i].pb.data()] = {kMomenta, i};
-  }
-  for (int j = 0; j <= n; ++j) where[traj.nodes[j].x.data()] = {kPosition, j};
+  const double* element_base = traj.elements[0].data();
+  const char* node_base = reinterpret_cast<const char*>(traj.nodes.data());
+  auto locate = [&](const double* block) -> Where {
+    const std::ptrdiff_t e = block - element_base;
+    if (e >= 0 && e < static_cast<std::ptrdiff_t>(n) * kElementSize &&
+        e % kElementSize == 0) {
+      return {kElement, static_cast<int>(e / kElementSize)};
+    }
+    const std::ptrdiff_t bytes =
+        reinterpret_cast<const char*>(block) - node_base;
+    if (bytes < 0 ||
+        bytes >= static_cast<std::ptrdiff_t>((n + 1) * sizeof(NodeState))) {
+      return {kNone, -1};
+    }
+    const int j = static_cast<int>(bytes / sizeof(NodeState));
+    const NodeState& node = traj.nodes[j];
+    if (block == node.x.data()) return {kPosition, j};
+    if (j == n)
+      return {kNone, -1};  // node n's attitude and momenta are node 0's
+    if (block == node.q.data()) return {kAttitude, j};
+    if (block == node.pb.data()) return {kMomenta, j};
+    return {kNone, -1};
+  };
   std::vector<double*> blocks;
   problem.GetParameterBlocks(&blocks);
-  if (static_cast<int>(blocks.size()) != static_cast<int>(where.size())) {
+  // Every grid block once: e_i, q_i, pb_i for i < n and x_0..x_n.
+  if (static_cast<int>(blocks.size()) != 4 * n + 1) {
     *reason = "the problem has parameter blocks that are not the grid's";
     return false;
   }
   for (double* block : blocks) {
-    const auto it = where.find(block);
-    if (it == where.end()) {
+    const Where w = locate(block);
+    if (w.kind == kNone) {
       *reason = "a parameter block is not one of the grid's";
       return false;
     }
-    const Where w = it->second;
     const bool held = w.kind == kPosition && w.index == 0;
     if (problem.IsParameterBlockConstant(block) != held) {
       *reason = held ? "x_0 (the translation gauge) is not held"
@@ -233,9 +288,14 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     return false;
   }
 
-  // Terms by group: first (a)-(e), then the constraints.
-  std::vector<std::vector<Term>> groups(n);
-  std::unordered_map<ceres::ResidualBlockId, int> element_rows;
+  // Terms by group: first (a)-(e), then the constraints (flat lists,
+  // ordered by group at the end).
+  std::vector<Term> element_terms;
+  element_terms.reserve(4 * static_cast<size_t>(n));
+  std::vector<ceres::ResidualBlockId> element_ids;
+  element_ids.reserve(4 * static_cast<size_t>(n));
+  std::vector<std::pair<int, Term>> constraint_terms;
+  std::vector<double*> parameters;
   // The column of a block in group i (-1: held; -2: not in the group).
   auto column_in = [&](int i, const Where& w) {
     const int next = (i + 1) % n;
@@ -252,14 +312,13 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     return -2;
   };
   auto make_term = [&](int i, ceres::ResidualBlockId id, Term* term) {
-    std::vector<double*> parameters;
     problem.GetParameterBlocksForResidualBlock(id, &parameters);
     term->cost = problem.GetCostFunctionForResidualBlock(id);
     term->num_residuals = term->cost->num_residuals();
     if (static_cast<int>(parameters.size()) > kMaxBlocks) return false;
     term->num_parameters = static_cast<int>(parameters.size());
     for (int p = 0; p < term->num_parameters; ++p) {
-      const Where w = where.at(parameters[p]);
+      const Where w = locate(parameters[p]);
       term->parameters[p] = parameters[p];
       term->column[p] = column_in(i, w);
       term->size[p] = problem.ParameterBlockSize(parameters[p]);
@@ -277,15 +336,18 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
         *reason = "the element equations do not match the grid";
         return false;
       }
-      element_rows[id] = i;
-      groups[i].push_back(term);
+      element_ids.push_back(id);
+      element_terms.push_back(term);
     }
   }
+  std::sort(element_ids.begin(), element_ids.end());
   std::vector<ceres::ResidualBlockId> ids;
   problem.GetResidualBlocks(&ids);
+  constraint_terms.reserve(ids.size() - element_ids.size());
   for (ceres::ResidualBlockId id : ids) {
-    if (element_rows.count(id) != 0) continue;
-    std::vector<double*> parameters;
+    if (std::binary_search(element_ids.begin(), element_ids.end(), id)) {
+      continue;
+    }
     problem.GetParameterBlocksForResidualBlock(id, &parameters);
     // The group: the element's, else the node's (a position alone: the
     // group that has it as node i+1).
@@ -294,7 +356,7 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     int node = -1;
     bool one_node = true;
     for (double* p : parameters) {
-      const Where w = where.at(p);
+      const Where w = locate(p);
       if (w.kind == kElement) group = w.index;
       if (w.kind != kPosition) positions_only = false;
       if (node >= 0 && w.index != node) one_node = false;
@@ -316,18 +378,30 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
       *reason = "a constraint spans more than one element and its two nodes";
       return false;
     }
-    groups[group].push_back(term);
+    constraint_terms.emplace_back(group, term);
   }
+  std::stable_sort(
+      constraint_terms.begin(), constraint_terms.end(),
+      [](const auto& a, const auto& b) { return a.first < b.first; });
   // Rows: exactly 25 per group, and element equations of 21.
+  terms_.clear();
+  terms_.reserve(element_terms.size() + constraint_terms.size());
   group_begin_.assign(1, 0);
+  size_t next_constraint = 0;
   for (int i = 0; i < n; ++i) {
-    int row = 0;
-    for (Term& term : groups[i]) {
-      term.row = row;
-      row += term.num_residuals;
+    const size_t begin = terms_.size();
+    for (int k = 0; k < 4; ++k) terms_.push_back(element_terms[4 * i + k]);
+    while (next_constraint < constraint_terms.size() &&
+           constraint_terms[next_constraint].first == i) {
+      terms_.push_back(constraint_terms[next_constraint++].second);
     }
-    if (groups[i].size() < 4 ||
-        groups[i][3].row + groups[i][3].num_residuals != kElementEquationRows) {
+    int row = 0;
+    for (size_t k = begin; k < terms_.size(); ++k) {
+      terms_[k].row = row;
+      row += terms_[k].num_residuals;
+    }
+    if (terms_[begin + 3].row + terms_[begin + 3].num_residuals !=
+        kElementEquationRows) {
       *reason = "the element equations do not have 21 rows";
       return false;
     }
@@ -337,19 +411,20 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
                 " rows (equations and constraints), not 25";
       return false;
     }
-    terms_.insert(terms_.end(), groups[i].begin(), groups[i].end());
     group_begin_.push_back(static_cast<int>(terms_.size()));
   }
   return true;
 }
 
-bool ElementBlockSystem::EvaluateGroup(int i, bool linearize, double* residuals,
+bool ElementBlockSystem::EvaluateGroup(int i, double* residuals, double* g,
                                        double* scratch) {
   double* r = residuals + kGroupRows * i;
-  double* g = linearize ? Group(i) : nullptr;
+  const bool linearize = g != nullptr;
   if (linearize) {
     // (a)-(e) write all their columns; the constraints only theirs.
-    std::fill(g + kElementEquationRows * kWidth, g + kGroupRows * kWidth, 0.0);
+    for (int row = kElementEquationRows; row < kGroupRows; ++row) {
+      std::fill(g + row * kWidth, g + row * kWidth + C::kSize, 0.0);
+    }
     const ElementBlocks blocks = BlocksOfElement(trajectory_, i, true);
     if (!ElementEquationsJacobian(model_, trajectory_->dt(i), blocks, kWidth,
                                   g)) {
@@ -410,101 +485,130 @@ bool ElementBlockSystem::EvaluateGroup(int i, bool linearize, double* residuals,
 }
 
 bool ElementBlockSystem::Evaluate(bool linearize, double* residuals) {
-  if (linearize && jacobian_.data() == nullptr) {
-    jacobian_.Allocate(static_cast<size_t>(n_) * kGroupRows * kWidth);
-  }
-  std::vector<char> ok(std::max(1, num_threads_), 1);
-  ParallelChunks(n_, num_threads_, [&](int begin, int end, int thread) {
-    std::vector<double> scratch(kGroupRows * kElementSize * kMaxBlocks);
-    for (int i = begin; i < end; ++i) {
-      if (!EvaluateGroup(i, linearize, residuals, scratch.data())) {
-        ok[thread] = 0;
-        return;
+  if (!linearize) {
+    std::vector<char> ok(std::max(1, num_threads_), 1);
+    ParallelChunks(n_, num_threads_, [&](int begin, int end, int thread) {
+      std::vector<double> scratch(kGroupRows * kElementSize * kMaxBlocks);
+      for (int i = begin; i < end; ++i) {
+        if (!EvaluateGroup(i, residuals, nullptr, scratch.data())) {
+          ok[thread] = 0;
+          return;
+        }
       }
+    });
+    return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+  }
+  // Linearize and factor in one pass (one thread: the cycle's elimination
+  // is sequential): each group's block is evaluated into a buffer that
+  // stays in cache, -r is its right-hand side, and only its pivot rows
+  // are stored. Measured, the separate passes (Jacobian into n blocks,
+  // then the elimination over them) made the solve memory-bound beyond
+  // n = 1001 (13.6 against 8.2 us per element and iteration at 10001).
+  if (factors_.data() == nullptr) {
+    factors_.Allocate(static_cast<size_t>(n_) * kFactorSize);
+  }
+  folded_.resize(static_cast<size_t>(kGroupRows) * n_);
+  factor_error_.clear();
+  alignas(64) double g[kGroupRows * kWidth];
+  std::vector<double> scratch(kGroupRows * kElementSize * kMaxBlocks);
+  for (int i = 0; i < n_; ++i) {
+    if (!EvaluateGroup(i, residuals, g, scratch.data())) return false;
+    if (!factor_error_.empty()) continue;  // residuals only, for the caller
+    for (int row = 0; row < kGroupRows; ++row) {
+      const double b = -residuals[kGroupRows * i + row];
+      g[row * kWidth + kRhs] = b;
+      folded_[kGroupRows * i + row] = b;
     }
-  });
-  return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+    Factor(i, g);
+  }
+  if (factor_error_.empty()) {
+    // The last 12 rows: z_0 alone.
+    Eigen::Matrix<double, kNodeSize, kNodeSize> m;
+    for (int row = 0; row < kNodeSize; ++row) {
+      for (int c = 0; c < kNodeSize; ++c) {
+        m(row, c) = carried_[row * kChainWidth + 2 * kNodeSize + c];
+      }
+      closing_rhs_[row] = carried_[row * kChainWidth + kChainRhs];
+    }
+    closing_.compute(m);
+  }
+  return true;
+}
+
+bool ElementBlockSystem::Factor(int i, double* g) {
+  if (!EliminateElementColumns(g)) {
+    factor_error_ = "singular Jacobian: the element unknowns of element " +
+                    std::to_string(i);
+    return false;
+  }
+  std::copy(g, g + kElementSize * kWidth, ElementRows(i));
+  const double* reduced = g + kElementSize * kWidth;  // 12 rows
+  double* carried = carried_.data();
+  if (i == 0) {
+    std::fill(carried, carried + kNodeSize * kChainWidth, 0.0);
+    for (int row = 0; row < kNodeSize; ++row) {
+      const double* src = reduced + row * kWidth;
+      double* dst = carried + row * kChainWidth;
+      for (int c = 0; c < kNodeSize; ++c) {
+        dst[c] = src[C::kNextNode + c];              // z_1
+        dst[2 * kNodeSize + c] = src[C::kNode + c];  // z_0
+      }
+      dst[kChainRhs] = src[kRhs];
+    }
+    return true;
+  }
+  // The 24 rows that touch z_i: the carried ones and group i's reduced
+  // ones, [z_i | z_{i+1} | z_0 | rhs] (z_{i+1} is z_0 for the last group).
+  const bool last = i == n_ - 1;
+  alignas(64) double work[2 * kNodeSize * kChainWidth];
+  std::copy(carried, carried + kNodeSize * kChainWidth, work);
+  for (int row = 0; row < kNodeSize; ++row) {
+    const double* src = reduced + row * kWidth;
+    double* dst = work + (kNodeSize + row) * kChainWidth;
+    std::fill(dst, dst + kChainWidth, 0.0);
+    for (int c = 0; c < kNodeSize; ++c) {
+      dst[c] = src[C::kNode + c];
+      dst[(last ? 2 : 1) * kNodeSize + c] += src[C::kNextNode + c];
+    }
+    dst[kChainRhs] = src[kRhs];
+  }
+  if (!EliminateNodeColumns(work)) {
+    factor_error_ = "singular Jacobian: the cycle at node " + std::to_string(i);
+    return false;
+  }
+  // The pivot rows of z_i are kept; the rest is carried with z_{i+1} as
+  // the current node.
+  std::copy(work, work + kNodeSize * kChainWidth, ChainRows(i));
+  for (int row = 0; row < kNodeSize; ++row) {
+    const double* src = work + (kNodeSize + row) * kChainWidth;
+    double* dst = carried + row * kChainWidth;
+    for (int c = 0; c < kNodeSize; ++c) {
+      dst[c] = src[kNodeSize + c];
+      dst[kNodeSize + c] = 0.0;
+      dst[2 * kNodeSize + c] = src[2 * kNodeSize + c];
+    }
+    dst[kChainRhs] = src[kChainRhs];
+  }
+  return true;
 }
 
 bool ElementBlockSystem::Solve(double* b, std::string* error) {
   const int n = n_;
+  if (!factor_error_.empty()) {
+    *error = factor_error_;
+    return false;
+  }
+  // The factorization already holds the right-hand side it was given.
+  if (folded_.size() != static_cast<size_t>(kGroupRows) * n ||
+      !std::equal(folded_.begin(), folded_.end(), b)) {
+    *error =
+        "internal: Solve's right-hand side is not -r of the last "
+        "linearization";
+    return false;
+  }
   if (dz_.empty()) dz_.resize(static_cast<size_t>(n) * kNodeSize);
-  auto reduced = [&](int i, int row) {  // row of group i's reduced system
-    return Group(i) + (kElementSize + row) * kWidth;
-  };
-  // Forward, group by group (each block is read once, while in cache):
-  // the element columns, then the node z_i of the cycle. carried: the
-  // 12 rows left over, [z_i | (unused) | z_0 | rhs].
-  double carried[kNodeSize * kChainWidth];
-  double work[2 * kNodeSize * kChainWidth];
-  for (int i = 0; i < n; ++i) {
-    double* g = Group(i);
-    for (int row = 0; row < kGroupRows; ++row) {
-      g[row * kWidth + kRhs] = b[kGroupRows * i + row];
-    }
-    if (!EliminateColumns<kGroupRows, kWidth, kElementSize>(g)) {
-      *error = "singular Jacobian: the element unknowns of element " +
-               std::to_string(i);
-      return false;
-    }
-    if (i == 0) {
-      std::fill(carried, carried + kNodeSize * kChainWidth, 0.0);
-      for (int row = 0; row < kNodeSize; ++row) {
-        const double* src = reduced(0, row);
-        double* dst = carried + row * kChainWidth;
-        for (int c = 0; c < kNodeSize; ++c) {
-          dst[c] = src[C::kNextNode + c];              // z_1
-          dst[2 * kNodeSize + c] = src[C::kNode + c];  // z_0
-        }
-        dst[kChainRhs] = src[kRhs];
-      }
-      continue;
-    }
-    const bool last = i == n - 1;  // z_{i+1} is z_0
-    std::copy(carried, carried + kNodeSize * kChainWidth, work);
-    for (int row = 0; row < kNodeSize; ++row) {
-      const double* src = reduced(i, row);
-      double* dst = work + (kNodeSize + row) * kChainWidth;
-      std::fill(dst, dst + kChainWidth, 0.0);
-      for (int c = 0; c < kNodeSize; ++c) {
-        dst[c] = src[C::kNode + c];
-        dst[(last ? 2 : 1) * kNodeSize + c] = src[C::kNextNode + c];
-      }
-      dst[kChainRhs] = src[kRhs];
-    }
-    if (!EliminateColumns<2 * kNodeSize, kChainWidth, kNodeSize>(work)) {
-      *error = "singular Jacobian: the cycle at node " + std::to_string(i);
-      return false;
-    }
-    // Keep the pivot rows of z_i in group i's reduced rows.
-    for (int row = 0; row < kNodeSize; ++row) {
-      std::copy(work + row * kChainWidth, work + (row + 1) * kChainWidth,
-                reduced(i, row));
-    }
-    // Carry the rest: z_{i+1} becomes the current node.
-    for (int row = 0; row < kNodeSize; ++row) {
-      const double* src = work + (kNodeSize + row) * kChainWidth;
-      double* dst = carried + row * kChainWidth;
-      std::fill(dst, dst + kChainWidth, 0.0);
-      for (int c = 0; c < kNodeSize; ++c) {
-        dst[c] = src[kNodeSize + c];
-        dst[2 * kNodeSize + c] = src[2 * kNodeSize + c];
-      }
-      dst[kChainRhs] = src[kChainRhs];
-    }
-  }
-  // The last 12 rows: z_0 alone.
-  Eigen::Matrix<double, kNodeSize, kNodeSize> m;
-  Eigen::Matrix<double, kNodeSize, 1> rhs;
-  for (int row = 0; row < kNodeSize; ++row) {
-    for (int c = 0; c < kNodeSize; ++c) {
-      m(row, c) = carried[row * kChainWidth + 2 * kNodeSize + c];
-    }
-    rhs[row] = carried[row * kChainWidth + kChainRhs];
-  }
-  const Eigen::PartialPivLU<Eigen::Matrix<double, kNodeSize, kNodeSize>> lu(m);
   Eigen::Map<Eigen::Matrix<double, kNodeSize, 1>> z0(dz_.data());
-  z0 = lu.solve(rhs);
+  z0 = closing_.solve(closing_rhs_);
   if (!z0.allFinite()) {
     *error = "singular Jacobian: the cycle's closing block";
     return false;
@@ -512,32 +616,33 @@ bool ElementBlockSystem::Solve(double* b, std::string* error) {
   // Backward: node i, then element i (it needs z_i and z_{i+1}); element
   // 0 last. The element steps overwrite b's consumed right-hand side.
   auto element_step = [&](int i) {
-    const double* g = Group(i);
+    const double* u0 = ElementRows(i);
     const double* z = dz_.data() + kNodeSize * i;
     const double* next = dz_.data() + kNodeSize * ((i + 1) % n);
     double* e = b + kElementSize * i;
     for (int row = 0; row < kElementSize; ++row) {
-      const double* u = g + row * kWidth;
+      const double* u = u0 + row * kWidth;
       double s = u[kRhs];
       for (int c = 0; c < kNodeSize; ++c) {
         s -= u[C::kNode + c] * z[c] + u[C::kNextNode + c] * next[c];
       }
       e[row] = s;
     }
-    SolveUpper<kElementSize, kWidth>(g, e);
+    SolveUpper<kElementSize, kWidth>(u0, e);
   };
   for (int i = n - 1; i >= 1; --i) {
     const double* next = dz_.data() + kNodeSize * ((i + 1) % n);
     double* z = dz_.data() + kNodeSize * i;
+    const double* u0 = ChainRows(i);
     for (int row = 0; row < kNodeSize; ++row) {
-      const double* u = reduced(i, row);
+      const double* u = u0 + row * kChainWidth;
       double s = u[kChainRhs];
       for (int c = 0; c < kNodeSize; ++c) {
         s -= u[kNodeSize + c] * next[c] + u[2 * kNodeSize + c] * z0[c];
       }
       z[row] = s;
     }
-    SolveUpper<kNodeSize, kWidth>(reduced(i, 0), z);
+    SolveUpper<kNodeSize, kChainWidth>(u0, z);
     element_step(i);
   }
   element_step(0);

@@ -21,12 +21,16 @@
 //      24 rows that touch it (partial pivoting), carrying a fill column to
 //      z_0; the last 12 rows give z_0 (12 x 12 LU);
 //   3. back substitution: z_{n-1}, ..., z_1, then every e_i.
-// The Jacobian is evaluated straight into the per-group blocks: (a)-(e) by
-// the hand-derived ElementEquationsJacobian, the constraints from their
-// cost functions (quaternion columns through the manifold's PlusJacobian);
-// residual values from the problem's cost functions. Buffers are allocated
-// once; the factorization overwrites the Jacobian (one solve per
-// linearization). Memory: 25 x 38 doubles per element.
+// Steps 1 and 2 run inside the linearization, group by group, with -r as
+// the right-hand side: each group's 25 x 38 block is evaluated into a
+// buffer that stays in cache (the element equations (a)-(e) by the
+// hand-derived ElementEquationsJacobian, the constraints from their cost
+// functions, quaternion columns through the manifold's PlusJacobian;
+// residual values from the problem's cost functions), eliminated, and
+// only its pivot rows are stored (13 x 38 + 12 x 37 doubles, 7.5 kB per
+// element). Solve then checks that its b is that -r and back-substitutes
+// (one solve per linearization, the Newton step). The linearization is
+// sequential (one thread); residual-only evaluations use the threads.
 #ifndef IFD_SRC_NEWTON_BLOCK_H_
 #define IFD_SRC_NEWTON_BLOCK_H_
 

@@ -50,8 +50,10 @@ class SquareNewtonSystem {
   // r(x) at the current values into residuals (size()); with linearize,
   // also the Jacobian for the next Solve. False if it cannot be evaluated.
   virtual bool Evaluate(bool linearize, double* residuals) = 0;
-  // b := J^{-1} b, J of the last Evaluate(true, ...). At most one Solve per
-  // linearization (a system may factor in place). False with *error.
+  // b := J^{-1} b, J of the last Evaluate(true, r), for b = -r (the Newton
+  // step: a system may fold -r into its factorization while it linearizes,
+  // as the element-block system does, and then refuses any other b). At
+  // most one Solve per linearization. False with *error.
   virtual bool Solve(double* b, std::string* error) = 0;
   // Save: remember the current values x0; Update: x := Plus(x0, alpha dx)
   // block by block (false if a manifold refuses); Restore: x := x0.

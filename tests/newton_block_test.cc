@@ -151,6 +151,48 @@ TEST_F(NewtonBlockTest, ConvergesToTheControlsOfTheCeresPath) {
   }
 }
 
+// The system factors while it linearizes, with -r of that linearization as
+// its right-hand side: Solve takes that b and refuses any other.
+TEST_F(NewtonBlockTest, SolveTakesOnlyTheResidualItFactored) {
+  const int n = 31;
+  const std::unique_ptr<Maneuver> maneuver =
+      FindManeuver("straight_roll")->make(*model_, 6.0);
+  TentativeSolution tentative;
+  std::string error;
+  ASSERT_TRUE(BuildTentativeSolution(*model_, *maneuver, UniformGrid(6.0, n),
+                                     TrimOptions(), &tentative, &error))
+      << error;
+  Trajectory traj = tentative.trajectory;
+  ceres::Problem problem;
+  AddTrajectoryBlocks(&traj, true, nullptr, &problem);
+  problem.SetParameterBlockConstant(traj.nodes[0].x.data());
+  const std::vector<ElementEquationIds> ids =
+      AddAllElementEquations(*model_, &traj, true, &problem);
+  ConstraintBuilder builder(&traj, model_->scales(), &problem);
+  for (const std::unique_ptr<Constraint>& c : maneuver->constraints()) {
+    c->AddTo(&builder);
+  }
+  PeriodicStructure structure;
+  structure.trajectory = &traj;
+  structure.problem = &problem;
+  structure.element_equations = &ids;
+  std::string reason;
+  std::unique_ptr<SquareNewtonSystem> system =
+      MakeElementBlockSystem(*model_, structure, 1, &reason);
+  ASSERT_NE(system, nullptr) << reason;
+  std::vector<double> r(system->size());
+  ASSERT_TRUE(system->Evaluate(true, r.data()));
+  std::vector<double> b(r.size());
+  for (size_t k = 0; k < r.size(); ++k) b[k] = -r[k];
+  std::vector<double> other = b;
+  other[7] += 1e-3;
+  EXPECT_FALSE(system->Solve(other.data(), &error));
+  EXPECT_NE(error.find("not -r of the last linearization"), std::string::npos)
+      << error;
+  error.clear();
+  EXPECT_TRUE(system->Solve(b.data(), &error)) << error;
+}
+
 // r = a(q_j) + b(q_k): the sum of two attitude residuals of one row each.
 class SumOfTwo : public ceres::CostFunction {
  public:
