@@ -19,6 +19,9 @@
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace ifd {
 namespace {
@@ -186,6 +189,18 @@ class ElementBlockSystem : public SquareNewtonSystem {
   // already in it) into its factor rows; false with factor_error_ set.
   bool Factor(int i, double* g);
   double* ElementRows(int i) { return factors_.data() + i * kFactorSize; }
+  // dst[0..count) := src[0..count) (dst 16-byte aligned, count even).
+  void StoreRows(const double* src, int count, double* dst) const {
+#if defined(__SSE2__)
+    if (stream_) {
+      for (int k = 0; k < count; k += 2) {
+        _mm_stream_pd(dst + k, _mm_loadu_pd(src + k));
+      }
+      return;
+    }
+#endif
+    std::copy(src, src + count, dst);
+  }
   double* ChainRows(int i) { return ElementRows(i) + kElementSize * kWidth; }
 
   // Per group: the 13 pivot rows of the element columns (kWidth wide:
@@ -193,6 +208,10 @@ class ElementBlockSystem : public SquareNewtonSystem {
   // cycle (kChainWidth wide: [z_i | z_{i+1} | z_0 | rhs]).
   static constexpr int kFactorSize =
       kElementSize * kWidth + kNodeSize * kChainWidth;
+  static_assert(kFactorSize % 2 == 0 && (kElementSize * kWidth) % 2 == 0 &&
+                    (kNodeSize * kChainWidth) % 2 == 0,
+                "StoreRows streams pairs of doubles to 16-byte boundaries");
+  static constexpr size_t kStreamAboveBytes = size_t{32} << 20;
 
   const AircraftModel& model_;
   Trajectory* trajectory_;
@@ -208,6 +227,7 @@ class ElementBlockSystem : public SquareNewtonSystem {
   Eigen::Matrix<double, kNodeSize, 1> closing_rhs_;
   std::vector<double> folded_;  // the -r folded into the factorization
   std::string factor_error_;    // a singular pivot found by Evaluate
+  bool stream_ = false;         // StoreRows past the cache
   std::vector<double> dz_;      // node steps, n x 12
   std::vector<double> saved_;
 };
@@ -321,7 +341,7 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
       const Where w = locate(parameters[p]);
       term->parameters[p] = parameters[p];
       term->column[p] = column_in(i, w);
-      term->size[p] = problem.ParameterBlockSize(parameters[p]);
+      term->size[p] = term->cost->parameter_block_sizes()[p];
       term->quaternion[p] = w.kind == kAttitude;
       if (term->column[p] == -2) return false;
     }
@@ -506,6 +526,11 @@ bool ElementBlockSystem::Evaluate(bool linearize, double* residuals) {
   // n = 1001 (13.6 against 8.2 us per element and iteration at 10001).
   if (factors_.data() == nullptr) {
     factors_.Allocate(static_cast<size_t>(n_) * kFactorSize);
+    // Beyond the last-level cache the rows are read back only by the back
+    // substitution, long after: stream them past the cache (no read for
+    // ownership of the lines written).
+    stream_ = static_cast<size_t>(n_) * kFactorSize * sizeof(double) >
+              kStreamAboveBytes;
   }
   folded_.resize(static_cast<size_t>(kGroupRows) * n_);
   factor_error_.clear();
@@ -531,6 +556,9 @@ bool ElementBlockSystem::Evaluate(bool linearize, double* residuals) {
       closing_rhs_[row] = carried_[row * kChainWidth + kChainRhs];
     }
     closing_.compute(m);
+#if defined(__SSE2__)
+    if (stream_) _mm_sfence();  // the streamed rows, before Solve reads them
+#endif
   }
   return true;
 }
@@ -541,7 +569,7 @@ bool ElementBlockSystem::Factor(int i, double* g) {
                     std::to_string(i);
     return false;
   }
-  std::copy(g, g + kElementSize * kWidth, ElementRows(i));
+  StoreRows(g, kElementSize * kWidth, ElementRows(i));
   const double* reduced = g + kElementSize * kWidth;  // 12 rows
   double* carried = carried_.data();
   if (i == 0) {
@@ -578,7 +606,7 @@ bool ElementBlockSystem::Factor(int i, double* g) {
   }
   // The pivot rows of z_i are kept; the rest is carried with z_{i+1} as
   // the current node.
-  std::copy(work, work + kNodeSize * kChainWidth, ChainRows(i));
+  StoreRows(work, kNodeSize * kChainWidth, ChainRows(i));
   for (int row = 0; row < kNodeSize; ++row) {
     const double* src = work + (kNodeSize + row) * kChainWidth;
     double* dst = carried + row * kChainWidth;

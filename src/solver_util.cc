@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <unordered_map>
 #include <utility>
 
 #include "ceres/cost_function.h"
@@ -73,31 +72,49 @@ void ResidualMaxNormMonitor::EnableStepTest(
   CHECK_GT(step_tolerance, 0.0);
   step_tolerance_ = step_tolerance;
   scaled_blocks_.clear();
+  inverse_scales_.clear();
+  previous_.clear();
   std::vector<double*> parameter_blocks;
   problem_.GetParameterBlocks(&parameter_blocks);
-  std::unordered_map<const double*, const BlockScales*> by_block;
-  for (const BlockScales& s : scales) {
-    CHECK(problem_.HasParameterBlock(s.block))
-        << "step scales for a block that is not in the problem";
-    CHECK(by_block.emplace(s.block, &s).second) << "block scaled twice";
+  // The scales by block address, sorted (no hashing and no lookup in the
+  // problem per scale: this set-up took 7 us per element at n = 100001).
+  std::vector<std::pair<const double*, const BlockScales*>> by_block;
+  by_block.reserve(scales.size());
+  for (const BlockScales& s : scales) by_block.emplace_back(s.block, &s);
+  std::sort(by_block.begin(), by_block.end());
+  for (size_t k = 1; k < by_block.size(); ++k) {
+    CHECK(by_block[k].first != by_block[k - 1].first) << "block scaled twice";
   }
+  size_t matched = 0;
+  scaled_blocks_.reserve(parameter_blocks.size());
   for (double* values : parameter_blocks) {
+    const auto it = std::lower_bound(
+        by_block.begin(), by_block.end(),
+        std::pair<const double*, const BlockScales*>(values, nullptr));
+    const bool scaled = it != by_block.end() && it->first == values;
+    matched += scaled ? 1 : 0;
     if (problem_.IsParameterBlockConstant(values)) continue;
-    const auto it = by_block.find(values);
-    CHECK(it != by_block.end()) << "no step scales for a variable block";
-    const int tangent_size = problem_.ParameterBlockTangentSize(values);
-    CHECK_EQ(static_cast<int>(it->second->tangent.size()), tangent_size);
+    CHECK(scaled) << "no step scales for a variable block";
     ScaledBlock block;
     block.values = values;
     block.manifold = problem_.GetManifold(values);
-    block.size = problem_.ParameterBlockSize(values);
+    block.size = block.manifold != nullptr
+                     ? block.manifold->AmbientSize()
+                     : problem_.ParameterBlockSize(values);
+    block.tangent_size =
+        block.manifold != nullptr ? block.manifold->TangentSize() : block.size;
+    CHECK_EQ(static_cast<int>(it->second->tangent.size()), block.tangent_size);
+    block.inverse_scale = inverse_scales_.size();
     for (double s : it->second->tangent) {
       CHECK(s > 0.0 && std::isfinite(s)) << "scale " << s;
-      block.inverse_scale.push_back(1.0 / s);
+      inverse_scales_.push_back(1.0 / s);
     }
-    block.previous.assign(values, values + block.size);
-    scaled_blocks_.push_back(std::move(block));
+    block.previous = previous_.size();
+    previous_.insert(previous_.end(), values, values + block.size);
+    scaled_blocks_.push_back(block);
   }
+  CHECK_EQ(matched, scales.size())
+      << "step scales for a block that is not in the problem";
   last_scaled_step_ = std::numeric_limits<double>::infinity();
   error_estimate_ = std::numeric_limits<double>::infinity();
 }
@@ -105,26 +122,26 @@ void ResidualMaxNormMonitor::EnableStepTest(
 double ResidualMaxNormMonitor::TakeScaledStep() {
   double max_norm = 0.0;
   std::vector<double> delta;
-  for (ScaledBlock& block : scaled_blocks_) {
-    const int tangent_size = static_cast<int>(block.inverse_scale.size());
-    delta.resize(tangent_size);
+  for (const ScaledBlock& block : scaled_blocks_) {
+    double* previous = previous_.data() + block.previous;
+    const double* inverse_scale = inverse_scales_.data() + block.inverse_scale;
+    delta.resize(block.tangent_size);
     if (block.manifold != nullptr) {
-      if (!block.manifold->Minus(block.values, block.previous.data(),
-                                 delta.data())) {
+      if (!block.manifold->Minus(block.values, previous, delta.data())) {
         max_norm = std::numeric_limits<double>::infinity();
       }
     } else {
       for (int k = 0; k < block.size; ++k) {
-        delta[k] = block.values[k] - block.previous[k];
+        delta[k] = block.values[k] - previous[k];
       }
     }
-    for (int k = 0; k < tangent_size; ++k) {
-      const double scaled = std::abs(delta[k]) * block.inverse_scale[k];
+    for (int k = 0; k < block.tangent_size; ++k) {
+      const double scaled = std::abs(delta[k]) * inverse_scale[k];
       max_norm = std::isfinite(scaled)
                      ? std::max(max_norm, scaled)
                      : std::numeric_limits<double>::infinity();
     }
-    std::copy(block.values, block.values + block.size, block.previous.begin());
+    std::copy(block.values, block.values + block.size, previous);
   }
   return max_norm;
 }

@@ -119,8 +119,9 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
     double* values;
     const ceres::Manifold* manifold;  // nullptr: Euclidean
     int size;
-    std::vector<double> inverse_scale;  // tangent size
-    std::vector<double> previous;       // values at the last record
+    int tangent_size;
+    size_t inverse_scale;  // offset of its tangent_size entries
+    size_t previous;       // offset of its size values at the last record
   };
   // Scaled max-norm of x - previous, and previous := x.
   double TakeScaledStep();
@@ -131,6 +132,7 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
   const bool print_table_;
   double step_tolerance_ = 0;  // 0: no step test
   std::vector<ScaledBlock> scaled_blocks_;
+  std::vector<double> inverse_scales_, previous_;  // ScaledBlock's storage
   bool converged_ = false;
   double last_max_norm_;
   double last_scaled_step_ = -1;  // s_k of the last accepted step
