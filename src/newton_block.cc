@@ -91,15 +91,22 @@ IFD_CPU_DISPATCH bool EliminateNodeColumns(double* a) {
   return EliminateColumns<2 * kNodeSize, kChainWidth, kNodeSize>(a);
 }
 
-// x := U^{-1} (b - sum of the coupling products, already subtracted into x)
-// for the kN x kN upper triangle of the row-major rows `u` (stride kCols).
-template <int kN, int kCols>
-void SolveUpper(const double* u, double* x) {
+// out := U^{-1} A for the kN x kN upper triangle U of the row-major rows
+// u (stride kStride) and their kCount columns A from column kFirst on
+// (out: kN x kCount, row-major).
+template <int kN, int kStride, int kFirst, int kCount>
+void BackSolveColumns(const double* u, double* out) {
   for (int r = kN - 1; r >= 0; --r) {
-    const double* row = u + r * kCols;
-    double s = x[r];
-    for (int k = r + 1; k < kN; ++k) s -= row[k] * x[k];
-    x[r] = s / row[r];
+    const double* row = u + r * kStride;
+    double* o = out + r * kCount;
+    for (int c = 0; c < kCount; ++c) o[c] = row[kFirst + c];
+    for (int k = r + 1; k < kN; ++k) {
+      const double l = row[k];
+      const double* ok = out + k * kCount;
+      for (int c = 0; c < kCount; ++c) o[c] -= l * ok[c];
+    }
+    const double inverse = 1.0 / row[r];
+    for (int c = 0; c < kCount; ++c) o[c] *= inverse;
   }
 }
 
@@ -120,8 +127,8 @@ void ParallelChunks(int count, int num_threads, const F& f) {
   for (std::thread& thread : threads) thread.join();
 }
 
-// An uninitialized array of doubles for the groups' factor rows (7.5 kB per
-// element: 750 MB at n = 100001), on transparent huge pages where Linux
+// An uninitialized array of doubles for the groups' maps (5 kB per
+// element: 500 MB at n = 100001), on transparent huge pages where Linux
 // offers them: measured, the first-touch page faults of 4 kB pages took 13 %
 // of a solve at n = 10001 on the reference machine.
 class LargeBuffer {
@@ -188,7 +195,12 @@ class ElementBlockSystem : public SquareNewtonSystem {
   // The forward elimination of group i's block g (right-hand side -r
   // already in it) into its factor rows; false with factor_error_ set.
   bool Factor(int i, double* g);
-  double* ElementRows(int i) { return factors_.data() + i * kFactorSize; }
+  // Group i's node map (12 x 25: z_i = m - Z1 z_{i+1} - Z0 z_0, row-major
+  // [Z1 | Z0 | m]) and element map (13 x 25: e_i = m - A z_i - B z_{i+1},
+  // [A | B | m]); the node map of group 0 is unused (z_0 is the closing
+  // block's).
+  double* NodeMap(int i) { return factors_.data() + i * kFactorSize; }
+  double* ElementMap(int i) { return NodeMap(i) + kNodeMapSize; }
   // dst[0..count) := src[0..count) (dst 16-byte aligned, count even).
   void StoreRows(const double* src, int count, double* dst) const {
 #if defined(__SSE2__)
@@ -201,16 +213,20 @@ class ElementBlockSystem : public SquareNewtonSystem {
 #endif
     std::copy(src, src + count, dst);
   }
-  double* ChainRows(int i) { return ElementRows(i) + kElementSize * kWidth; }
 
-  // Per group: the 13 pivot rows of the element columns (kWidth wide:
-  // [e_i | z_i | z_{i+1} | rhs]) and the 12 pivot rows of node z_i in the
-  // cycle (kChainWidth wide: [z_i | z_{i+1} | z_0 | rhs]).
-  static constexpr int kFactorSize =
-      kElementSize * kWidth + kNodeSize * kChainWidth;
-  static_assert(kFactorSize % 2 == 0 && (kElementSize * kWidth) % 2 == 0 &&
-                    (kNodeSize * kChainWidth) % 2 == 0,
+  // Per group the two maps of the back substitution, solved for while the
+  // pivot rows are in cache (5 kB per element: the pivot rows themselves,
+  // kept before, were 7.5 kB, and their triangles were solved again in
+  // every back substitution).
+  static constexpr int kMapWidth = 2 * kNodeSize + 1;
+  static constexpr int kNodeMapSize = kNodeSize * kMapWidth;        // 300
+  static constexpr int kElementMapSize = kElementSize * kMapWidth;  // 325
+  static constexpr int kFactorSize = kNodeMapSize + kElementMapSize + 1;
+  static_assert(kFactorSize % 2 == 0 && kNodeMapSize % 2 == 0,
                 "StoreRows streams pairs of doubles to 16-byte boundaries");
+  static_assert(C::kNextNode == C::kNode + kNodeSize &&
+                    kRhs == C::kNextNode + kNodeSize,
+                "the element map's columns are contiguous in a group block");
   static constexpr size_t kStreamAboveBytes = size_t{32} << 20;
 
   const AircraftModel& model_;
@@ -569,7 +585,10 @@ bool ElementBlockSystem::Factor(int i, double* g) {
                     std::to_string(i);
     return false;
   }
-  StoreRows(g, kElementSize * kWidth, ElementRows(i));
+  alignas(16) double map[kElementMapSize + 1];
+  BackSolveColumns<kElementSize, kWidth, C::kNode, kMapWidth>(g, map);
+  map[kElementMapSize] = 0.0;
+  StoreRows(map, kElementMapSize + 1, ElementMap(i));
   const double* reduced = g + kElementSize * kWidth;  // 12 rows
   double* carried = carried_.data();
   if (i == 0) {
@@ -606,7 +625,10 @@ bool ElementBlockSystem::Factor(int i, double* g) {
   }
   // The pivot rows of z_i are kept; the rest is carried with z_{i+1} as
   // the current node.
-  StoreRows(work, kNodeSize * kChainWidth, ChainRows(i));
+  alignas(16) double node_map[kNodeMapSize];
+  BackSolveColumns<kNodeSize, kChainWidth, kNodeSize, kMapWidth>(work,
+                                                                 node_map);
+  StoreRows(node_map, kNodeMapSize, NodeMap(i));
   for (int row = 0; row < kNodeSize; ++row) {
     const double* src = work + (kNodeSize + row) * kChainWidth;
     double* dst = carried + row * kChainWidth;
@@ -643,34 +665,25 @@ bool ElementBlockSystem::Solve(double* b, std::string* error) {
   }
   // Backward: node i, then element i (it needs z_i and z_{i+1}); element
   // 0 last. The element steps overwrite b's consumed right-hand side.
-  auto element_step = [&](int i) {
-    const double* u0 = ElementRows(i);
-    const double* z = dz_.data() + kNodeSize * i;
-    const double* next = dz_.data() + kNodeSize * ((i + 1) % n);
-    double* e = b + kElementSize * i;
-    for (int row = 0; row < kElementSize; ++row) {
-      const double* u = u0 + row * kWidth;
-      double s = u[kRhs];
+  // y := m - M [u; w] for a map's rows [M | m].
+  auto apply = [](const double* map, int rows, const double* u, const double* w,
+                  double* y) {
+    for (int row = 0; row < rows; ++row) {
+      const double* m = map + row * kMapWidth;
+      double s = m[2 * kNodeSize];
       for (int c = 0; c < kNodeSize; ++c) {
-        s -= u[C::kNode + c] * z[c] + u[C::kNextNode + c] * next[c];
+        s -= m[c] * u[c] + m[kNodeSize + c] * w[c];
       }
-      e[row] = s;
+      y[row] = s;
     }
-    SolveUpper<kElementSize, kWidth>(u0, e);
+  };
+  auto element_step = [&](int i) {
+    apply(ElementMap(i), kElementSize, dz_.data() + kNodeSize * i,
+          dz_.data() + kNodeSize * ((i + 1) % n), b + kElementSize * i);
   };
   for (int i = n - 1; i >= 1; --i) {
-    const double* next = dz_.data() + kNodeSize * ((i + 1) % n);
-    double* z = dz_.data() + kNodeSize * i;
-    const double* u0 = ChainRows(i);
-    for (int row = 0; row < kNodeSize; ++row) {
-      const double* u = u0 + row * kChainWidth;
-      double s = u[kChainRhs];
-      for (int c = 0; c < kNodeSize; ++c) {
-        s -= u[kNodeSize + c] * next[c] + u[2 * kNodeSize + c] * z0[c];
-      }
-      z[row] = s;
-    }
-    SolveUpper<kNodeSize, kChainWidth>(u0, z);
+    apply(NodeMap(i), kNodeSize, dz_.data() + kNodeSize * ((i + 1) % n),
+          z0.data(), dz_.data() + kNodeSize * i);
     element_step(i);
   }
   element_step(0);

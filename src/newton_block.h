@@ -27,9 +27,11 @@
 // hand-derived ElementEquationsJacobian, the constraints from their cost
 // functions, quaternion columns through the manifold's PlusJacobian;
 // residual values from the problem's cost functions), eliminated, and
-// only its pivot rows are stored (13 x 38 + 12 x 37 doubles, 7.5 kB per
-// element). Solve then checks that its b is that -r and back-substitutes
-// (one solve per linearization, the Newton step). The linearization is
+// its pivot rows are solved into the two maps of the back substitution,
+// e_i = a_i - A_i z_i - B_i z_{i+1} and z_i = b_i - C_i z_{i+1} - D_i z_0
+// (13 x 25 + 12 x 25 doubles, 5 kB per element), which alone are stored.
+// Solve then checks that its b is that -r and applies the maps (one solve
+// per linearization, the Newton step). The linearization is
 // sequential (one thread); residual-only evaluations use the threads.
 #ifndef IFD_SRC_NEWTON_BLOCK_H_
 #define IFD_SRC_NEWTON_BLOCK_H_
