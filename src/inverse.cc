@@ -560,6 +560,12 @@ bool SolvePeriodicFrom(const AircraftModel& model, const Maneuver& maneuver,
   return true;
 }
 
+TrimOptions TrimOptionsOf(const InverseOptions& options) {
+  TrimOptions trim = options.trim;
+  trim.newton = trim.newton || options.solver != NonlinearSolver::kCeres;
+  return trim;
+}
+
 bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
                   const InverseOptions& options, InverseSolution* solution,
                   std::string* error) {
@@ -568,7 +574,7 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   const std::vector<double> t = UniformGrid(maneuver.period(), n);
   // 1. The tentative solution: the trims.
   const auto tentative_start = std::chrono::steady_clock::now();
-  if (!BuildTentativeSolution(model, maneuver, t, options.trim,
+  if (!BuildTentativeSolution(model, maneuver, t, TrimOptionsOf(options),
                               &solution->tentative, error)) {
     return false;
   }

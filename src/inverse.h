@@ -187,6 +187,11 @@ Trajectory InterpolatePeriodic(const Trajectory& coarse,
 // false with *error on bad input or a failed trim. A solve that ends
 // without reaching the tolerance returns true with converged = false (the
 // caller decides); *solution holds the last iterate.
+// The trims' options of a solve: options.trim, by plain Newton
+// (TrimOptions::newton) where the periodic problem is solved by a square
+// Newton (--solver=newton_lu|newton_block), by Ceres otherwise.
+TrimOptions TrimOptionsOf(const InverseOptions& options);
+
 // Step 3 of SolveInverse alone: the periodic problem over
 // solution->trajectory (the start, on the maneuver's grid) solved by the
 // chosen nonlinear solver; fills the rest of *solution. For callers with a

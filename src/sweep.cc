@@ -276,7 +276,7 @@ void SolveCase(const SweepContext& context, const SweepCase& c,
   } else {
     TentativeSolution tentative;
     if (!BuildTentativeSolution(*model, *maneuver, UniformGrid(period, n),
-                                options.trim, &tentative, &error)) {
+                                TrimOptionsOf(options), &tentative, &error)) {
       return fail(error);
     }
     std::vector<const Trajectory*> starts = {&tentative.trajectory};

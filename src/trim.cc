@@ -36,9 +36,10 @@ void GuessFromProfile(const TrimProfile& profile,
 // same residuals and the same stop (scaled max-norm <= tolerance) as the
 // Ceres solve below, without its per-problem set-up, which was 80 % of a
 // trim (30 us each, 1.3 ms of the 61 trims of the straight roll at
-// n = 61). False, with *q and *delta unchanged, where it does not converge
-// (the system is not 7 x 7, singular, no decrease, too many iterations):
-// the caller then solves by Ceres from the same start.
+// n = 61). With TrimOptions::newton (the square Newton solvers). False, with *q
+// and *delta unchanged, where it does not converge (the system is not 7 x 7,
+// singular, no decrease, too many iterations): the caller then solves by Ceres
+// from the same start.
 bool SolveTrimByNewton(const ceres::CostFunction& equilibrium,
                        const ceres::CostFunction& piloting,
                        const TrimOptions& options, Eigen::Vector4d* q,
@@ -138,7 +139,8 @@ bool SolveTrim(const AircraftModel& model, const SteadyCondition& condition,
   std::unique_ptr<ceres::CostFunction> piloting(
       condition.make_piloting(model.scales()));
   std::string ceres_message;
-  if (SolveTrimByNewton(*equilibrium, *piloting, options, &result->q,
+  if (options.newton &&
+      SolveTrimByNewton(*equilibrium, *piloting, options, &result->q,
                         &result->delta, &result->iterations,
                         &result->residual_max_norm)) {
     result->converged = true;

@@ -33,6 +33,11 @@ struct SteadyCondition {
 struct TrimOptions {
   double tolerance = 1e-10;  // scaled residual max-norm
   int max_iterations = 30;
+  // Solve by plain Newton on the square 7 x 7 system first (the square
+  // Newton solvers' trims, --solver=newton_lu|newton_block), and by Ceres's
+  // Levenberg-Marquardt only where that does not converge; false: by Ceres
+  // (the design's solver, the default).
+  bool newton = false;
 };
 
 // The range in which the linear force law and the aircraft make sense; a

@@ -396,10 +396,11 @@ TEST(Trim, SteadyRollBodyRatesAreAlphaTransposeP) {
   }
 }
 
-// SolveTrim's plain Newton (7 x 7, backtracking) lands on the root that
-// Ceres's Levenberg-Marquardt finds on the same residuals from the same
-// start (the route SolveTrim used before, and still uses where Newton does
-// not converge): level flight, a 60 deg turn, steady rolls.
+// SolveTrim's plain Newton (TrimOptions::newton: 7 x 7, backtracking)
+// lands on the root that Ceres's Levenberg-Marquardt finds on the same
+// residuals from the same start (SolveTrim's default route, and its route
+// where Newton does not converge): level flight, a 60 deg turn, steady
+// rolls.
 TEST(Trim, NewtonTrimEqualsTheCeresSolveOfTheSameResiduals) {
   const auto model = A4DModel();
   const SteadyCondition conditions[] = {
@@ -410,8 +411,11 @@ TEST(Trim, NewtonTrimEqualsTheCeresSolveOfTheSameResiduals) {
   for (const SteadyCondition& condition : conditions) {
     SCOPED_TRACE(condition.description);
     TrimResult trim;
+    DefaultTrimGuess(condition, &trim.q, &trim.delta);
+    TrimOptions newton;
+    newton.newton = true;
     std::string error;
-    ASSERT_TRUE(Trim(*model, condition, &trim, &error)) << error;
+    ASSERT_TRUE(SolveTrim(*model, condition, newton, &trim, &error)) << error;
     EXPECT_LE(trim.residual_max_norm, kTolerance);
     EXPECT_LE(trim.iterations, 10);
 
