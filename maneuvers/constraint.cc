@@ -43,7 +43,8 @@ void ConstraintBuilder::Add(ceres::CostFunction* cost,
   CHECK(cost != nullptr);
   equations_ += cost->num_residuals();
   if (weight_ != 1.0) cost = new WeightedResidual(cost, weight_);
-  blocks_.push_back(problem_->AddResidualBlock(cost, nullptr, blocks));
+  blocks_.push_back(adder_ ? adder_(cost, blocks)
+                           : problem_->AddResidualBlock(cost, nullptr, blocks));
 }
 
 void ConstraintBuilder::AddOnElement(int i, ceres::CostFunction* cost) {

@@ -17,6 +17,7 @@
 #include "ceres/cost_function.h"
 #include "ceres/problem.h"
 #include "src/rigid_body.h"
+#include "src/time_element.h"
 #include "src/trajectory.h"
 
 namespace ifd {
@@ -60,6 +61,9 @@ class ConstraintBuilder {
   void set_weight(double weight) { weight_ = weight; }
   // Every residual block added, in order.
   const std::vector<ceres::ResidualBlockId>& blocks() const { return blocks_; }
+  // How Add puts a cost function on its blocks into the problem (set for a
+  // problem in another block layout, src/node_blocks.h); unset: as it is.
+  void set_adder(ResidualAdder adder) { adder_ = std::move(adder); }
 
  private:
   Trajectory* trajectory_;
@@ -69,6 +73,7 @@ class ConstraintBuilder {
   int equations_ = 0;
   double weight_ = 1.0;
   std::vector<ceres::ResidualBlockId> blocks_;
+  ResidualAdder adder_;
 };
 
 class Constraint {

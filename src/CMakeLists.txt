@@ -14,6 +14,7 @@ add_library(ifd_core
   element_jacobian.cc
   newton_block.cc
   newton_lu.cc
+  node_blocks.cc
   periodic_scales.cc
   plots.cc
   validation.cc

@@ -17,6 +17,7 @@
 #include "maneuvers/constraint.h"
 #include "src/constrained_gauss_newton.h"
 #include "src/newton_block.h"
+#include "src/node_blocks.h"
 #include "src/notation.h"
 #include "src/periodic_scales.h"
 #include "src/rotation.h"
@@ -60,14 +61,25 @@ PeriodicProblem::PeriodicProblem(Trajectory* trajectory)
 std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
     const AircraftModel& model, const Maneuver& maneuver,
     Trajectory* trajectory, std::string* error, bool soft,
-    const Trajectory* regularization_start) {
+    const Trajectory* regularization_start, bool node_blocks) {
   std::unique_ptr<PeriodicProblem> periodic(new PeriodicProblem(trajectory));
   const int n = trajectory->num_elements();
   CHECK_EQ(static_cast<int>(trajectory->nodes.size()), n + 1);
   ceres::Problem& problem = periodic->problem_;
-  AddTrajectoryBlocks(trajectory, /*periodic=*/true, nullptr, &problem);
-  // Translation gauge: x_1 is held (at the prescribed x(t_1), or the origin).
-  problem.SetParameterBlockConstant(trajectory->nodes[0].x.data());
+  periodic->node_blocks_ = node_blocks;
+  // Translation gauge: x_1 is held (at the prescribed x(t_1), or the origin);
+  // in the node-block layout by node 1's manifold.
+  ResidualAdder add;
+  if (node_blocks) {
+    AddNodeBlocks(trajectory, &problem);
+    add = [trajectory, &problem](ceres::CostFunction* cost,
+                                 const std::vector<double*>& blocks) {
+      return AddOnNodeBlocks(*trajectory, cost, blocks, &problem);
+    };
+  } else {
+    AddTrajectoryBlocks(trajectory, /*periodic=*/true, nullptr, &problem);
+    problem.SetParameterBlockConstant(trajectory->nodes[0].x.data());
+  }
   // An unknown period: one more parameter block, started at the grid's span
   // and kept positive (a bound far from any solution: it only stops a wild
   // first step from flipping time).
@@ -80,12 +92,13 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
     problem.SetParameterLowerBound(period, 0, 1e-3 * periodic->period_);
   }
   periodic->element_equations_ = AddAllElementEquations(
-      model, trajectory, /*periodic=*/true, &problem, period);
+      model, trajectory, /*periodic=*/true, &problem, period, add);
 
   // With an unknown period the constraints' laws are laws of the phase, on
   // the maneuver's first-guess period.
   ConstraintBuilder builder(trajectory, model.scales(), &problem,
                             period != nullptr ? maneuver.period() : 0.0);
+  builder.set_adder(add);
   std::string names;
   std::vector<const Constraint*> constraints;
   for (const std::unique_ptr<Constraint>& constraint : maneuver.constraints()) {
@@ -128,6 +141,12 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
     return nullptr;
   }
   return periodic;
+}
+
+std::vector<BlockScales> PeriodicProblem::StepScales(
+    const AircraftModel& model) const {
+  return node_blocks_ ? NodeBlockStepScales(*trajectory_, model)
+                      : PeriodicStepScales(*trajectory_, model);
 }
 
 std::shared_ptr<ceres::ParameterBlockOrdering> PeriodicProblem::MakeOrdering()
@@ -366,8 +385,12 @@ bool SolveOnce(const AircraftModel& model, const Maneuver& maneuver,
                std::string* error) {
   const auto solve_start = std::chrono::steady_clock::now();
   Trajectory& traj = solution->trajectory;
-  std::unique_ptr<PeriodicProblem> periodic = PeriodicProblem::Create(
-      model, maneuver, &traj, error, soft, &solution->tentative.trajectory);
+  // The node-block layout where Ceres solves the nominal form.
+  const bool node_blocks =
+      options.node_blocks && !soft && options.solver == NonlinearSolver::kCeres;
+  std::unique_ptr<PeriodicProblem> periodic =
+      PeriodicProblem::Create(model, maneuver, &traj, error, soft,
+                              &solution->tentative.trajectory, node_blocks);
   if (periodic == nullptr) return false;
   ceres::Solver::Options solver_options;
   if (!MakeSolverOptions(options, *periodic, &solver_options, error)) {
@@ -378,7 +401,7 @@ bool SolveOnce(const AircraftModel& model, const Maneuver& maneuver,
   // residual test never passes) and Ceres stops on its own tests.
   ResidualMaxNormMonitor monitor(problem, soft ? -1.0 : options.tolerance,
                                  options.print_iterations);
-  std::vector<BlockScales> scales = PeriodicStepScales(traj, model);
+  std::vector<BlockScales> scales = periodic->StepScales(model);
   if (periodic->period_block() != nullptr) {
     // T / (2 pi): a scaled step of 1e-8 moves the phase at the end of the
     // period by 1e-8 rad.

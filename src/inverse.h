@@ -38,6 +38,13 @@ struct InverseOptions {
   int threads = 0;
   bool print_iterations = true;
   TrimOptions trim;
+  // The Ceres solve of the nominal form on the node-block layout of
+  // src/node_blocks.h (one block per node); false: on the trajectory's own
+  // blocks (an attitude, momenta and position block per node). Off by
+  // default: measured, the layout does not make Ceres 2.1's Schur solve
+  // faster and its wrapped Jacobians are slower (README, issue 15). The
+  // square Newton solvers and the soft form use the own blocks always.
+  bool node_blocks = false;
   // Mesh sequencing: above this many elements the Newton start is the
   // solution on a grid about `coarsening` times coarser (itself solved the
   // same way), interpolated onto the fine grid, instead of the trims.
@@ -115,10 +122,14 @@ class PeriodicProblem {
   // specification's references and any count), and its regularization
   // towards the controls of `regularization_start` (the trims; nullptr:
   // the trajectory's own).
+  // node_blocks: the node-block layout of src/node_blocks.h (one block per
+  // node on a product manifold; the Ceres solve of the nominal form), else
+  // the trajectory's own blocks (attitude, momenta, position per node).
   static std::unique_ptr<PeriodicProblem> Create(
       const AircraftModel& model, const Maneuver& maneuver,
       Trajectory* trajectory, std::string* error, bool soft = false,
-      const Trajectory* regularization_start = nullptr);
+      const Trajectory* regularization_start = nullptr,
+      bool node_blocks = false);
 
   ceres::Problem& problem() { return problem_; }
   Trajectory* trajectory() { return trajectory_; }
@@ -136,6 +147,9 @@ class PeriodicProblem {
   const std::vector<ceres::ResidualBlockId>& soft_blocks() const {
     return soft_blocks_;
   }
+  // The step test's scales of the problem's layout (PeriodicStepScales or
+  // NodeBlockStepScales).
+  std::vector<BlockScales> StepScales(const AircraftModel& model) const;
   // MakeSchurOrdering: group 0 all element blocks, group 1 the rest.
   std::shared_ptr<ceres::ParameterBlockOrdering> MakeOrdering() const;
   // After a solve: node n copies node 0, quaternions made continuous, and
@@ -152,6 +166,7 @@ class PeriodicProblem {
  private:
   explicit PeriodicProblem(Trajectory* trajectory);
   Trajectory* trajectory_;
+  bool node_blocks_ = false;
   bool period_unknown_ = false;
   double period_ = 0;
   ceres::Problem problem_;

@@ -55,48 +55,49 @@ void AddTrajectoryBlocks(Trajectory* trajectory, bool periodic,
 
 ElementEquationIds AddElementEquations(const AircraftModel& model, double dt,
                                        const ElementBlocks& b,
-                                       ceres::Problem* problem,
-                                       double* period) {
+                                       ceres::Problem* problem, double* period,
+                                       const ResidualAdder& add) {
   const Scales& scales = model.scales();
+  auto add_block = [&](ceres::CostFunction* cost,
+                       const std::vector<double*>& blocks) {
+    return add ? add(cost, blocks)
+               : problem->AddResidualBlock(cost, nullptr, blocks);
+  };
   ElementEquationIds ids;
   if (period == nullptr) {
-    ids.momentum =
-        problem->AddResidualBlock(model.CreateMomentumBalance(dt), nullptr,
-                                  b.element, b.q_i, b.pb_i, b.pb_next);
-    ids.position = problem->AddResidualBlock(
-        PositionKinematicsResidual::Create(dt, scales), nullptr, b.element,
-        b.x_i, b.x_next);
-    ids.rotation = problem->AddResidualBlock(
-        RotationKinematicsResidual::Create(dt, scales), nullptr, b.element,
-        b.q_i, b.q_next);
+    ids.momentum = add_block(model.CreateMomentumBalance(dt),
+                             {b.element, b.q_i, b.pb_i, b.pb_next});
+    ids.position = add_block(PositionKinematicsResidual::Create(dt, scales),
+                             {b.element, b.x_i, b.x_next});
+    ids.rotation = add_block(RotationKinematicsResidual::Create(dt, scales),
+                             {b.element, b.q_i, b.q_next});
   } else {
     CHECK_GT(*period, 0.0);
     const double fraction = dt / *period;
-    ids.momentum = problem->AddResidualBlock(
-        model.CreateMomentumBalanceWithPeriod(fraction), nullptr, b.element,
-        b.q_i, b.pb_i, b.pb_next, period);
-    ids.position = problem->AddResidualBlock(
-        PositionKinematicsPeriodResidual::Create(fraction, dt, scales), nullptr,
-        b.element, b.x_i, b.x_next, period);
-    ids.rotation = problem->AddResidualBlock(
-        RotationKinematicsPeriodResidual::Create(fraction, scales), nullptr,
-        b.element, b.q_i, b.q_next, period);
+    ids.momentum = add_block(model.CreateMomentumBalanceWithPeriod(fraction),
+                             {b.element, b.q_i, b.pb_i, b.pb_next, period});
+    ids.position = add_block(
+        PositionKinematicsPeriodResidual::Create(fraction, dt, scales),
+        {b.element, b.x_i, b.x_next, period});
+    ids.rotation =
+        add_block(RotationKinematicsPeriodResidual::Create(fraction, scales),
+                  {b.element, b.q_i, b.q_next, period});
   }
-  ids.angular = problem->AddResidualBlock(
-      AngularMomentumResidual::Create(model.body().inertia, scales), nullptr,
-      b.element, b.q_i, b.q_next);
+  ids.angular =
+      add_block(AngularMomentumResidual::Create(model.body().inertia, scales),
+                {b.element, b.q_i, b.q_next});
   return ids;
 }
 
 std::vector<ElementEquationIds> AddAllElementEquations(
     const AircraftModel& model, Trajectory* trajectory, bool periodic,
-    ceres::Problem* problem, double* period) {
+    ceres::Problem* problem, double* period, const ResidualAdder& add) {
   std::vector<ElementEquationIds> ids;
   ids.reserve(trajectory->num_elements());
   for (int i = 0; i < trajectory->num_elements(); ++i) {
     ids.push_back(AddElementEquations(model, trajectory->dt(i),
                                       BlocksOfElement(trajectory, i, periodic),
-                                      problem, period));
+                                      problem, period, add));
   }
   return ids;
 }

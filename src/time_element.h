@@ -13,6 +13,7 @@
 #ifndef IFD_SRC_TIME_ELEMENT_H_
 #define IFD_SRC_TIME_ELEMENT_H_
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -53,6 +54,13 @@ void AddTrajectoryBlocks(Trajectory* trajectory, bool periodic,
                          ceres::Manifold* element_manifold,
                          ceres::Problem* problem);
 
+// Puts a cost function written on the trajectory's own blocks into a
+// problem: ceres::Problem::AddResidualBlock (the default, when empty), or
+// a translation to another block layout (AddOnNodeBlocks of
+// src/node_blocks.h).
+using ResidualAdder = std::function<ceres::ResidualBlockId(
+    ceres::CostFunction*, const std::vector<double*>&)>;
+
 // The residual blocks of one element's equations, as added.
 struct ElementEquationIds {
   ceres::ResidualBlockId momentum = nullptr;  // (a)+(b), 12 rows
@@ -67,16 +75,20 @@ struct ElementEquationIds {
 // value now is the T of this dt) the element length is an unknown,
 // dt = (dt / T) T: (a)-(d) also depend on the period block
 // (docs/method.md section 4.3).
+// `add`: how the blocks go into the problem (empty: as they are).
 ElementEquationIds AddElementEquations(const AircraftModel& model, double dt,
                                        const ElementBlocks& blocks,
                                        ceres::Problem* problem,
-                                       double* period = nullptr);
+                                       double* period = nullptr,
+                                       const ResidualAdder& add = {});
 
 // Adds (a)-(e) of every element of the trajectory; their ids by element.
-// `period` as above (the trajectory's grid spans the period's value).
+// `period` and `add` as above (the trajectory's grid spans the period's
+// value).
 std::vector<ElementEquationIds> AddAllElementEquations(
     const AircraftModel& model, Trajectory* trajectory, bool periodic,
-    ceres::Problem* problem, double* period = nullptr);
+    ceres::Problem* problem, double* period = nullptr,
+    const ResidualAdder& add = {});
 
 // Schur ordering: group 0 all element blocks (an independent set: no
 // residual joins two elements), group 1 every other parameter block of

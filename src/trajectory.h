@@ -14,11 +14,12 @@ namespace ifd {
 using ElementVector = Eigen::Matrix<double, ElementLayout::kSize, 1>;
 using MomentumVector = Eigen::Matrix<double, MomentumLayout::kSize, 1>;
 
-// State of one node: orientation, position, boundary momenta.
+// State of one node: orientation, boundary momenta, position; contiguous
+// in this order (13 doubles from q), the node block of src/node_blocks.h.
 struct NodeState {
   Eigen::Vector4d q = Eigen::Vector4d(1, 0, 0, 0);  // q_ib [w, x, y, z]
-  Eigen::Vector3d x = Eigen::Vector3d::Zero();      // inertial [m]
   MomentumVector pb = MomentumVector::Zero();       // [lb, hb] inertial
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();      // inertial [m]
 };
 
 // n elements, n+1 nodes. For a periodic solution node n repeats node 0 in

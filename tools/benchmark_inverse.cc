@@ -55,6 +55,7 @@ struct Config {
   int max_n;             // skip larger grids (dense solvers)
   NonlinearSolver solver = NonlinearSolver::kCeres;
   SparseLu sparse_lu = SparseLu::kKlu;
+  bool node_blocks = false;  // InverseOptions::node_blocks
 };
 
 const Config kConfigs[] = {
@@ -80,6 +81,11 @@ const Config kConfigs[] = {
      1 << 30},
     {"threads1", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
+    // The node-block layout (src/node_blocks.h), one thread: compare with
+    // threads1.
+    {"node_blocks", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kCeres,
+     SparseLu::kKlu, true},
     {"threads2", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 2, -1, 1 << 30},
     {"no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
@@ -141,6 +147,7 @@ void BM_StraightRoll(benchmark::State& state, const Config& config) {
   options.print_iterations = print_iterations;
   options.solver = config.solver;
   options.sparse_lu = config.sparse_lu;
+  options.node_blocks = config.node_blocks;
   options.linear_solver = config.linear_solver;
   options.sparse_library = config.library;
   options.trust_region = config.trust_region;

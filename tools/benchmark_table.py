@@ -26,7 +26,7 @@ FAST_GRIDS = [61, 1001, 10001, 100001]
 FAST = ["newton_block", "newton_block_no_sequencing", "newton_lu_klu"]
 FAST_MAX_N = {"newton_lu_klu": 10001}
 COMPARISONS = [
-    "default", "threads1", "threads2", "dogleg", "no_sequencing", "sequencing_above_100",
+    "default", "threads1", "node_blocks", "threads2", "dogleg", "no_sequencing", "sequencing_above_100",
     "sparse_schur_eigen", "sparse_schur_cxsparse",
     "normal_cholesky_suitesparse", "normal_cholesky_eigen",
     "normal_cholesky_cxsparse", "iterative_schur", "dense_schur", "dense_qr",
