@@ -154,17 +154,18 @@ class LargeBuffer {
 };
 
 // One residual block as the group evaluates it.
+// (Small integers: 56 bytes a term, 8 terms an element.)
 struct Term {
   const ceres::CostFunction* cost = nullptr;
   std::array<double*, kMaxBlocks> parameters{};
   // Per parameter: the first tangent column within the group (-1: held),
   // its ambient size, and whether it is a quaternion (PlusJacobian).
-  std::array<int, kMaxBlocks> column{};
-  std::array<int, kMaxBlocks> size{};
+  std::array<int8_t, kMaxBlocks> column{};
+  std::array<int8_t, kMaxBlocks> size{};
   std::array<bool, kMaxBlocks> quaternion{};
-  int num_parameters = 0;
-  int row = 0;  // first row within the group
-  int num_residuals = 0;
+  int8_t num_parameters = 0;
+  int8_t row = 0;  // first row within the group
+  int8_t num_residuals = 0;
 };
 
 class ElementBlockSystem : public SquareNewtonSystem {
@@ -350,14 +351,16 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
   auto make_term = [&](int i, ceres::ResidualBlockId id, Term* term) {
     problem.GetParameterBlocksForResidualBlock(id, &parameters);
     term->cost = problem.GetCostFunctionForResidualBlock(id);
-    term->num_residuals = term->cost->num_residuals();
+    if (term->cost->num_residuals() > kGroupRows) return false;
+    term->num_residuals = static_cast<int8_t>(term->cost->num_residuals());
     if (static_cast<int>(parameters.size()) > kMaxBlocks) return false;
-    term->num_parameters = static_cast<int>(parameters.size());
+    term->num_parameters = static_cast<int8_t>(parameters.size());
     for (int p = 0; p < term->num_parameters; ++p) {
       const Where w = locate(parameters[p]);
       term->parameters[p] = parameters[p];
-      term->column[p] = column_in(i, w);
-      term->size[p] = term->cost->parameter_block_sizes()[p];
+      term->column[p] = static_cast<int8_t>(column_in(i, w));
+      term->size[p] =
+          static_cast<int8_t>(term->cost->parameter_block_sizes()[p]);
       term->quaternion[p] = w.kind == kAttitude;
       if (term->column[p] == -2) return false;
     }
@@ -433,7 +436,7 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     }
     int row = 0;
     for (size_t k = begin; k < terms_.size(); ++k) {
-      terms_[k].row = row;
+      terms_[k].row = static_cast<int8_t>(row);
       row += terms_[k].num_residuals;
     }
     if (terms_[begin + 3].row + terms_[begin + 3].num_residuals !=

@@ -106,7 +106,7 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
   std::string DescribeStop() const;
   // At the last iteration; at construction (the start) before any, +inf
   // if the start cannot be evaluated.
-  double last_max_norm() const { return last_max_norm_; }
+  double last_max_norm() const;
   // Estimated error of the scaled unknowns, e_k above (-1 without the step
   // test, +inf before the first step).
   double error_estimate() const { return error_estimate_; }
@@ -127,15 +127,16 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
   double TakeScaledStep();
 
   const ceres::Problem& problem_;
-  const std::vector<ResidualBlockView> blocks_;  // listed once
+  std::vector<ResidualBlockView> blocks_;  // listed at the first callback
   const double tolerance_;
   const bool print_table_;
   double step_tolerance_ = 0;  // 0: no step test
   std::vector<ScaledBlock> scaled_blocks_;
   std::vector<double> inverse_scales_, previous_;  // ScaledBlock's storage
   bool converged_ = false;
-  double last_max_norm_;
-  double last_scaled_step_ = -1;  // s_k of the last accepted step
+  mutable double last_max_norm_;
+  mutable bool start_evaluated_ = false;  // last_max_norm_ at the start
+  double last_scaled_step_ = -1;          // s_k of the last accepted step
   double error_estimate_ = -1;
   std::vector<IterationRecord> history_;
 };
