@@ -22,6 +22,7 @@
 #include "src/tentative.h"
 #include "src/time_element.h"
 #include "tests/test_util.h"
+#include "tests/testing/periodic.h"
 
 namespace ifd {
 namespace {
@@ -157,21 +158,15 @@ TEST_F(NewtonBlockTest, SolveTakesOnlyTheResidualItFactored) {
   const int n = 31;
   const std::unique_ptr<Maneuver> maneuver =
       FindManeuver("straight_roll")->make(*model_, 6.0);
-  TentativeSolution tentative;
-  std::string error;
-  ASSERT_TRUE(BuildTentativeSolution(*model_, *maneuver, UniformGrid(6.0, n),
-                                     TrimOptions(), &tentative, &error))
-      << error;
-  Trajectory traj = tentative.trajectory;
+  Trajectory traj = test::TrimmedStart(*model_, *maneuver, n);
   ceres::Problem problem;
-  AddTrajectoryBlocks(&traj, true, nullptr, &problem);
-  problem.SetParameterBlockConstant(traj.nodes[0].x.data());
   const std::vector<ElementEquationIds> ids =
-      AddAllElementEquations(*model_, &traj, true, &problem);
+      test::AddPeriodicElementEquations(*model_, &traj, &problem);
   ConstraintBuilder builder(&traj, model_->scales(), &problem);
   for (const std::unique_ptr<Constraint>& c : maneuver->constraints()) {
     c->AddTo(&builder);
   }
+  std::string error;
   PeriodicStructure structure;
   structure.trajectory = &traj;
   structure.problem = &problem;
@@ -227,17 +222,10 @@ TEST_F(NewtonBlockTest, AProblemThatDoesNotFitFallsBackToTheSparseLu) {
   const std::unique_ptr<Maneuver> maneuver =
       FindManeuver("straight_roll")->make(*model_, 6.0);
   const std::vector<double> t = UniformGrid(6.0, n);
-  TentativeSolution tentative;
-  std::string error;
-  ASSERT_TRUE(BuildTentativeSolution(*model_, *maneuver, t, TrimOptions(),
-                                     &tentative, &error))
-      << error;
-  Trajectory traj = tentative.trajectory;
+  Trajectory traj = test::TrimmedStart(*model_, *maneuver, n);
   ceres::Problem problem;
-  AddTrajectoryBlocks(&traj, true, nullptr, &problem);
-  problem.SetParameterBlockConstant(traj.nodes[0].x.data());
   const std::vector<ElementEquationIds> ids =
-      AddAllElementEquations(*model_, &traj, true, &problem);
+      test::AddPeriodicElementEquations(*model_, &traj, &problem);
   ConstraintBuilder builder(&traj, model_->scales(), &problem);
   for (const std::unique_ptr<Constraint>& c : maneuver->constraints()) {
     if (c->name() != "roll_angle") {

@@ -20,6 +20,7 @@
 #include "src/tentative.h"
 #include "src/time_element.h"
 #include "tests/test_util.h"
+#include "tests/testing/periodic.h"
 
 namespace ifd {
 namespace {
@@ -72,12 +73,7 @@ TEST_F(NodeBlocksTest, WrappedEquationsHaveTheirResidualsAndJacobians) {
   const int n = 5;
   const std::unique_ptr<Maneuver> maneuver =
       FindManeuver("straight_roll")->make(*model_, 6.0);
-  TentativeSolution tentative;
-  std::string error;
-  ASSERT_TRUE(BuildTentativeSolution(*model_, *maneuver, UniformGrid(6.0, n),
-                                     TrimOptions(), &tentative, &error))
-      << error;
-  Trajectory traj = tentative.trajectory;
+  Trajectory traj = test::TrimmedStart(*model_, *maneuver, n);
   ceres::Problem problem;
   AddNodeBlocks(&traj, &problem);
   // 2n + 1 blocks: elements, nodes 0..n-1, x_n; node 0 holds x_0.
