@@ -3,6 +3,8 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "Eigen/LU"
 #include "ceres/manifold.h"
