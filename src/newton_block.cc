@@ -111,23 +111,6 @@ void BackSolveColumns(const double* u, double* out) {
   }
 }
 
-// Runs f(begin, end, thread) over [0, count) in num_threads chunks.
-template <typename F>
-void ParallelChunks(int count, int num_threads, const F& f) {
-  num_threads = std::max(1, std::min(num_threads, count));
-  if (num_threads == 1) {
-    f(0, count, 0);
-    return;
-  }
-  std::vector<std::thread> threads;
-  for (int t = 1; t < num_threads; ++t) {
-    threads.emplace_back(f, count * t / num_threads,
-                         count * (t + 1) / num_threads, t);
-  }
-  f(0, count / num_threads, 0);
-  for (std::thread& thread : threads) thread.join();
-}
-
 // An uninitialized array of doubles for the groups' maps (5 kB per
 // element: 500 MB at n = 100001), on transparent huge pages where Linux
 // offers them: measured, the first-touch page faults of 4 kB pages took 13 %

@@ -26,23 +26,6 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-// Runs f(begin, end, thread) over [0, count) split into num_threads chunks.
-template <typename F>
-void ParallelChunks(int count, int num_threads, const F& f) {
-  num_threads = std::max(1, std::min(num_threads, count));
-  if (num_threads == 1) {
-    f(0, count, 0);
-    return;
-  }
-  std::vector<std::thread> threads;
-  for (int t = 1; t < num_threads; ++t) {
-    threads.emplace_back(f, count * t / num_threads,
-                         count * (t + 1) / num_threads, t);
-  }
-  f(0, count / num_threads, 0);
-  for (std::thread& thread : threads) thread.join();
-}
-
 // The square system r(x) = 0 of a ceres::Problem, its Jacobian in the
 // tangent spaces in a fixed CSR pattern (rows: residuals in residual block
 // order; columns: tangent coordinates of the variable parameter blocks in

@@ -4,7 +4,9 @@
 #ifndef IFD_SRC_SOLVER_UTIL_H_
 #define IFD_SRC_SOLVER_UTIL_H_
 
+#include <algorithm>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ceres/iteration_callback.h"
@@ -140,6 +142,24 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
   double error_estimate_ = -1;
   std::vector<IterationRecord> history_;
 };
+
+// Runs f(begin, end, thread) over [0, count) split into num_threads chunks
+// (the calling thread takes the first), for the square Newton's evaluations.
+template <typename F>
+void ParallelChunks(int count, int num_threads, const F& f) {
+  num_threads = std::max(1, std::min(num_threads, count));
+  if (num_threads == 1) {
+    f(0, count, 0);
+    return;
+  }
+  std::vector<std::thread> threads;
+  for (int t = 1; t < num_threads; ++t) {
+    threads.emplace_back(f, count * t / num_threads,
+                         count * (t + 1) / num_threads, t);
+  }
+  f(0, count / num_threads, 0);
+  for (std::thread& thread : threads) thread.join();
+}
 
 // Trust-region solver options for Newton-like convergence on a square
 // system: huge initial trust region (LM becomes Gauss-Newton, i.e. Newton on

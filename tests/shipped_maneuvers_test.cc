@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -66,6 +67,22 @@ std::unique_ptr<Maneuver> Load(const std::string& name,
   std::unique_ptr<Maneuver> m = file->Make(*aircraft, 0, &error);
   EXPECT_NE(m, nullptr) << error;
   return m;
+}
+
+// Over the elements of a steady solution: the largest change of the
+// controls from element 1's (a steady turn's are all equal), and the
+// largest distance of the controls from the trim's.
+std::pair<double, double> SpreadAndErrorToTrim(const Trajectory& trajectory,
+                                               const Eigen::Vector4d& trim) {
+  double spread = 0, error_to_trim = 0;
+  for (int i = 0; i < trajectory.num_elements(); ++i) {
+    const Eigen::Vector4d d = trajectory.controls(i);
+    spread = std::max(spread,
+                      (d - trajectory.controls(0)).lpNorm<Eigen::Infinity>());
+    error_to_trim =
+        std::max(error_to_trim, (d - trim).lpNorm<Eigen::Infinity>());
+  }
+  return {spread, error_to_trim};
 }
 
 bool Solve(const AircraftModel& model, const Maneuver& m, int n,
@@ -155,14 +172,8 @@ TEST(CoordinatedTurn, DiscreteSolutionIsSteadyAndTendsToTheTrim) {
     InverseSolution solution;
     ASSERT_TRUE(Solve(A4D(), *m, n, &solution));
     const std::vector<ElementVector>& e = solution.trajectory.elements;
-    double spread = 0, error_to_trim = 0;
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector4d d = e[i].segment<4>(ElementLayout::kDelta);
-      spread = std::max(spread, (d - e[0].segment<4>(ElementLayout::kDelta))
-                                    .lpNorm<Eigen::Infinity>());
-      error_to_trim =
-          std::max(error_to_trim, (d - trim.delta).lpNorm<Eigen::Infinity>());
-    }
+    const auto [spread, error_to_trim] =
+        SpreadAndErrorToTrim(solution.trajectory, trim.delta);
     EXPECT_LE(spread, 1e-9) << "n = " << n;
     const Eigen::Vector4d d = e[0].segment<4>(ElementLayout::kDelta);
     std::printf(
@@ -295,14 +306,8 @@ TEST(Bo105Turn, DiscreteSolutionIsSteadyAndTendsToTheTrim) {
     ASSERT_TRUE(Solve(*model, *m, n, &solution));
     EXPECT_LE(solution.iterations, 4);
     const std::vector<ElementVector>& e = solution.trajectory.elements;
-    double spread = 0, error_to_trim = 0;
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector4d d = e[i].segment<4>(ElementLayout::kDelta);
-      spread = std::max(spread, (d - e[0].segment<4>(ElementLayout::kDelta))
-                                    .lpNorm<Eigen::Infinity>());
-      error_to_trim =
-          std::max(error_to_trim, (d - trim.delta).lpNorm<Eigen::Infinity>());
-    }
+    const auto [spread, error_to_trim] =
+        SpreadAndErrorToTrim(solution.trajectory, trim.delta);
     EXPECT_LE(spread, 1e-9) << "n = " << n;
     const Eigen::Vector4d d = e[0].segment<4>(ElementLayout::kDelta);
     std::printf(
