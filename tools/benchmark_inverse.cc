@@ -24,7 +24,9 @@
 // evaluation into the fixed pattern and "linear solve" the numeric LU and
 // the solve. newton_block* is the same Newton with the element-block
 // elimination of src/newton_block.h (Jacobian: the hand-derived element
-// blocks; linear solve: the elimination and back substitution).
+// blocks and, fused with them, the forward elimination; linear solve: the
+// back substitution). node_blocks: the Ceres path on the node-block layout
+// of src/node_blocks.h.
 #include <sys/resource.h>
 
 #include <memory>
