@@ -250,27 +250,17 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     int index;
   };
   const double* element_base = traj.elements[0].data();
-  const char* node_base = reinterpret_cast<const char*>(traj.nodes.data());
   auto locate = [&](const double* block) -> Where {
     const std::ptrdiff_t e = block - element_base;
     if (e >= 0 && e < static_cast<std::ptrdiff_t>(n) * kElementSize &&
         e % kElementSize == 0) {
       return {kElement, static_cast<int>(e / kElementSize)};
     }
-    const std::ptrdiff_t bytes =
-        reinterpret_cast<const char*>(block) - node_base;
-    if (bytes < 0 ||
-        bytes >= static_cast<std::ptrdiff_t>((n + 1) * sizeof(NodeState))) {
-      return {kNone, -1};
-    }
-    const int j = static_cast<int>(bytes / sizeof(NodeState));
-    const NodeState& node = traj.nodes[j];
-    if (block == node.x.data()) return {kPosition, j};
-    if (j == n)
-      return {kNone, -1};  // node n's attitude and momenta are node 0's
-    if (block == node.q.data()) return {kAttitude, j};
-    if (block == node.pb.data()) return {kMomenta, j};
-    return {kNone, -1};
+    const NodeMember m = FindNodeMember(traj, block);
+    if (m.node < 0) return {kNone, -1};
+    if (m.part == NodePart::kPosition) return {kPosition, m.node};
+    if (m.node == n) return {kNone, -1};  // node n's are node 0's
+    return {m.part == NodePart::kAttitude ? kAttitude : kMomenta, m.node};
   };
   std::vector<double*> blocks;
   problem.GetParameterBlocks(&blocks);

@@ -31,19 +31,22 @@ struct Place {
 };
 
 Place Locate(const Trajectory& trajectory, double* block) {
-  const int n = trajectory.num_elements();
-  const char* base = reinterpret_cast<const char*>(trajectory.nodes.data());
-  const std::ptrdiff_t bytes = reinterpret_cast<const char*>(block) - base;
-  if (bytes >= 0 &&
-      bytes < static_cast<std::ptrdiff_t>(n * sizeof(NodeState))) {
-    const int j = static_cast<int>(bytes / sizeof(NodeState));
-    double* q = const_cast<double*>(trajectory.nodes[j].q.data());
-    if (block == q) return {q, 0, true};
-    if (block == trajectory.nodes[j].pb.data()) return {q, kPbOffset, true};
-    if (block == trajectory.nodes[j].x.data()) return {q, kXOffset, true};
+  const NodeMember m = FindNodeMember(trajectory, block);
+  // x_n (node n) is a block of its own; so are the elements and any block
+  // outside the trajectory.
+  if (m.node < 0 || m.node == trajectory.num_elements()) {
+    return {block, 0, false};
   }
-  return {block, 0,
-          false};  // an element, x_n, or a block outside the trajectory
+  double* q = const_cast<double*>(trajectory.nodes[m.node].q.data());
+  switch (m.part) {
+    case NodePart::kAttitude:
+      return {q, 0, true};
+    case NodePart::kMomenta:
+      return {q, kPbOffset, true};
+    case NodePart::kPosition:
+      return {q, kXOffset, true};
+  }
+  return {block, 0, false};
 }
 
 // A cost function on the trajectory's own blocks evaluated on the blocks

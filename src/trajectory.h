@@ -4,6 +4,7 @@
 #ifndef IFD_SRC_TRAJECTORY_H_
 #define IFD_SRC_TRAJECTORY_H_
 
+#include <cstddef>
 #include <vector>
 
 #include "Eigen/Core"
@@ -36,6 +37,30 @@ struct Trajectory {
     return elements[i].segment<kNumControls>(ElementLayout::kDelta);
   }
 };
+
+// Which node's attitude, momenta or position `block` is (by its address in
+// trajectory.nodes), for the solvers that regroup the trajectory's blocks
+// (src/newton_block.h, src/node_blocks.h); node -1: none.
+enum class NodePart { kAttitude, kMomenta, kPosition };
+struct NodeMember {
+  int node = -1;
+  NodePart part = NodePart::kAttitude;
+};
+inline NodeMember FindNodeMember(const Trajectory& trajectory,
+                                 const double* block) {
+  const char* base = reinterpret_cast<const char*>(trajectory.nodes.data());
+  const std::ptrdiff_t bytes = reinterpret_cast<const char*>(block) - base;
+  if (bytes < 0 || bytes >= static_cast<std::ptrdiff_t>(
+                                trajectory.nodes.size() * sizeof(NodeState))) {
+    return {};
+  }
+  const int j = static_cast<int>(bytes / sizeof(NodeState));
+  const NodeState& node = trajectory.nodes[j];
+  if (block == node.q.data()) return {j, NodePart::kAttitude};
+  if (block == node.pb.data()) return {j, NodePart::kMomenta};
+  if (block == node.x.data()) return {j, NodePart::kPosition};
+  return {};
+}
 
 // Uniform grid of n elements on [0, period].
 inline std::vector<double> UniformGrid(double period, int n) {
