@@ -210,6 +210,10 @@ Trajectory InterpolatePeriodic(const Trajectory& coarse,
   MakeQuaternionsContinuous(&fine);
   // Elements: v and delta between coarse mid-times, periodically.
   auto mid = [&](int e) { return 0.5 * (coarse.t[e] + coarse.t[e + 1]); };
+  // The fine mid-times increase: the bracketing coarse element only moves
+  // forward (a search from element 0 for each fine element cost O(n nc),
+  // 0.35 s at n = 100001 from 12501).
+  int bracket = 0;
   for (int i = 0; i < n; ++i) {
     const double tm = 0.5 * (t[i] + t[i + 1]);
     int e0, e1;
@@ -219,8 +223,8 @@ Trajectory InterpolatePeriodic(const Trajectory& coarse,
     } else if (tm >= mid(nc - 1)) {
       e0 = nc - 1, e1 = 0, m0 = mid(nc - 1), m1 = mid(0) + period;
     } else {
-      e0 = 0;
-      while (tm >= mid(e0 + 1)) ++e0;
+      while (tm >= mid(bracket + 1)) ++bracket;
+      e0 = bracket;
       e1 = e0 + 1, m0 = mid(e0), m1 = mid(e1);
     }
     const double s = (tm - m0) / (m1 - m0);

@@ -651,6 +651,49 @@ TEST(InterpolatePeriodicTest, OntoItsOwnGridReturnsTheSolution) {
   }
 }
 
+// The elements' interpolation is linear in the mid-times, periodically: a
+// control that is linear in the coarse mid-times is reproduced exactly
+// between them, and across the period's end it runs linearly from the last
+// coarse mid-time to the first one a period later.
+TEST(InterpolatePeriodicTest, ControlsAreLinearInTheMidTimes) {
+  const SolveOutcome& outcome = Cached("straight_roll", 31);
+  ASSERT_CONVERGED(outcome);
+  Trajectory coarse = outcome.solution.trajectory;
+  const int nc = coarse.num_elements();
+  const double period = coarse.t.back() - coarse.t.front();
+  auto coarse_mid = [&](int e) {
+    return 0.5 * (coarse.t[e] + coarse.t[e + 1]);
+  };
+  auto law = [](double t) { return 0.3 - 0.07 * t; };
+  for (int e = 0; e < nc; ++e) {
+    coarse.elements[e][ElementLayout::kDelta + 2] = law(coarse_mid(e));
+  }
+  const int n = 7 * nc;
+  std::vector<double> t(n + 1);
+  for (int j = 0; j <= n; ++j) t[j] = coarse.t[0] + period * j / n;
+  const Trajectory fine =
+      InterpolatePeriodic(coarse, t, A4DModel().body().inertia);
+  const double first = coarse_mid(0), last = coarse_mid(nc - 1);
+  int interior = 0, wrapped = 0;
+  for (int i = 0; i < n; ++i) {
+    const double tm = 0.5 * (t[i] + t[i + 1]);
+    double expected;
+    if (tm >= first && tm < last) {
+      expected = law(tm);
+      ++interior;
+    } else {
+      const double from = tm < first ? last - period : last;
+      const double s = (tm - from) / (first + period - last);
+      expected = law(last) + s * (law(first) - law(last));
+      ++wrapped;
+    }
+    EXPECT_NEAR(fine.elements[i][ElementLayout::kDelta + 2], expected, 1e-13)
+        << "fine element " << i << " at mid-time " << tm;
+  }
+  EXPECT_GT(interior, n - 8);
+  EXPECT_EQ(wrapped, n - interior);
+}
+
 // ---------------------------------------------------------------------------
 // Other Ceres strategies reach the same solution.
 
