@@ -61,20 +61,30 @@ PeriodicProblem::PeriodicProblem(Trajectory* trajectory)
 std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
     const AircraftModel& model, const Maneuver& maneuver,
     Trajectory* trajectory, std::string* error, bool soft,
-    const Trajectory* regularization_start, bool node_blocks) {
+    const Trajectory* regularization_start, ProblemLayout layout) {
   std::unique_ptr<PeriodicProblem> periodic(new PeriodicProblem(trajectory));
   const int n = trajectory->num_elements();
   CHECK_EQ(static_cast<int>(trajectory->nodes.size()), n + 1);
   ceres::Problem& problem = periodic->problem_;
-  periodic->node_blocks_ = node_blocks;
+  periodic->layout_ = layout;
+  CHECK(layout != ProblemLayout::kListed ||
+        (!soft && !maneuver.period_unknown()))
+      << "the listed layout is for the nominal form with a known period";
   // Translation gauge: x_1 is held (at the prescribed x(t_1), or the origin);
-  // in the node-block layout by node 1's manifold.
+  // in the node-block layout by node 1's manifold, in the listed one by
+  // ListedParameterBlocks.
   ResidualAdder add;
-  if (node_blocks) {
+  if (layout == ProblemLayout::kNodeBlocks) {
     AddNodeBlocks(trajectory, &problem);
     add = [trajectory, &problem](ceres::CostFunction* cost,
                                  const std::vector<double*>& blocks) {
       return AddOnNodeBlocks(*trajectory, cost, blocks, &problem);
+    };
+  } else if (layout == ProblemLayout::kListed) {
+    ResidualList* list = &periodic->listed_;
+    add = [list](ceres::CostFunction* cost,
+                 const std::vector<double*>& blocks) {
+      return list->Add(cost, blocks);
     };
   } else {
     AddTrajectoryBlocks(trajectory, /*periodic=*/true, nullptr, &problem);
@@ -145,8 +155,41 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
 
 std::vector<BlockScales> PeriodicProblem::StepScales(
     const AircraftModel& model) const {
-  return node_blocks_ ? NodeBlockStepScales(*trajectory_, model)
-                      : PeriodicStepScales(*trajectory_, model);
+  return layout_ == ProblemLayout::kNodeBlocks
+             ? NodeBlockStepScales(*trajectory_, model)
+             : PeriodicStepScales(*trajectory_, model);
+}
+
+ceres::Problem& PeriodicProblem::problem() {
+  CHECK(layout_ != ProblemLayout::kListed)
+      << "the listed layout has no ceres::Problem";
+  return problem_;
+}
+
+ResidualLookup PeriodicProblem::lookup() const {
+  return layout_ == ProblemLayout::kListed ? listed_.Lookup()
+                                           : LookupIn(problem_);
+}
+
+std::vector<ParameterBlockInfo> PeriodicProblem::ListedParameterBlocks() const {
+  CHECK(layout_ == ProblemLayout::kListed);
+  Trajectory& traj = *trajectory_;
+  const int n = traj.num_elements();
+  std::vector<ParameterBlockInfo> blocks;
+  blocks.reserve(4 * static_cast<size_t>(n) + 1);
+  for (ElementVector& e : traj.elements) {
+    blocks.push_back({e.data(), nullptr, ElementLayout::kSize, false});
+  }
+  // As AddTrajectoryBlocks with the cycle closed: node n's attitude and
+  // momenta are node 0's; x_0 held.
+  for (int j = 0; j < n; ++j) {
+    blocks.push_back({traj.nodes[j].q.data(), &quaternion_, 4, false});
+    blocks.push_back({traj.nodes[j].pb.data(), nullptr, 6, false});
+  }
+  for (int j = 0; j <= n; ++j) {
+    blocks.push_back({traj.nodes[j].x.data(), nullptr, 3, j == 0});
+  }
+  return blocks;
 }
 
 std::shared_ptr<ceres::ParameterBlockOrdering> PeriodicProblem::MakeOrdering()
@@ -166,7 +209,7 @@ std::vector<ceres::ResidualBlockId> PeriodicProblem::HardBlocks() const {
 }
 
 double PeriodicProblem::DynamicsResidualMaxNorm() const {
-  return ifd::DynamicsResidualMaxNorm(problem_, HardBlocks());
+  return ifd::DynamicsResidualMaxNorm(lookup(), HardBlocks());
 }
 
 void PeriodicProblem::FinishSolution() {
@@ -352,7 +395,7 @@ bool SolveSoft(const AircraftModel& model, const Maneuver& maneuver,
   solution->history.clear();
   solution->dynamics_residual_max_norm = periodic->DynamicsResidualMaxNorm();
   solution->outputs =
-      EvaluateOutputDeviations(periodic->problem(), traj, periodic->outputs());
+      EvaluateOutputDeviations(periodic->lookup(), traj, periodic->outputs());
   solution->control_gradient.assign(traj.num_elements(),
                                     Eigen::Vector4d::Zero());
   if (holds != nullptr && result.converged) {
@@ -386,25 +429,40 @@ constexpr int kLimitStages = 4;
 bool SolveOnce(const AircraftModel& model, const Maneuver& maneuver,
                const InverseOptions& options, bool soft,
                const ControlHolds* holds, InverseSolution* solution,
-               std::string* error) {
+               std::string* error, bool allow_listed = true) {
   const auto solve_start = std::chrono::steady_clock::now();
   Trajectory& traj = solution->trajectory;
-  // The node-block layout where Ceres solves the nominal form.
-  const bool node_blocks =
-      options.node_blocks && !soft && options.solver == NonlinearSolver::kCeres;
+  // The node-block layout where Ceres solves the nominal form; no
+  // ceres::Problem where the element-block Newton does (the Ceres layout
+  // again if its system does not fit the problem, for newton_lu).
+  ProblemLayout layout = ProblemLayout::kTrajectory;
+  if (options.node_blocks && !soft &&
+      options.solver == NonlinearSolver::kCeres) {
+    layout = ProblemLayout::kNodeBlocks;
+  } else if (allow_listed && !soft && holds == nullptr &&
+             options.solver == NonlinearSolver::kNewtonBlock &&
+             !maneuver.period_unknown()) {
+    layout = ProblemLayout::kListed;
+  }
+  const bool listed = layout == ProblemLayout::kListed;
   std::unique_ptr<PeriodicProblem> periodic =
       PeriodicProblem::Create(model, maneuver, &traj, error, soft,
-                              &solution->tentative.trajectory, node_blocks);
+                              &solution->tentative.trajectory, layout);
   if (periodic == nullptr) return false;
   ceres::Solver::Options solver_options;
   if (!MakeSolverOptions(options, *periodic, &solver_options, error)) {
     return false;
   }
-  ceres::Problem& problem = periodic->problem();
   // The soft form has no zero residual: the monitor only records (its
   // residual test never passes) and Ceres stops on its own tests.
-  ResidualMaxNormMonitor monitor(problem, soft ? -1.0 : options.tolerance,
-                                 options.print_iterations);
+  const double tolerance = soft ? -1.0 : options.tolerance;
+  std::unique_ptr<ResidualMaxNormMonitor> monitor_owner =
+      listed ? std::make_unique<ResidualMaxNormMonitor>(
+                   &periodic->listed()->blocks(), tolerance,
+                   options.print_iterations)
+             : std::make_unique<ResidualMaxNormMonitor>(
+                   periodic->problem(), tolerance, options.print_iterations);
+  ResidualMaxNormMonitor& monitor = *monitor_owner;
   std::vector<BlockScales> scales = periodic->StepScales(model);
   if (periodic->period_block() != nullptr) {
     // T / (2 pi): a scaled step of 1e-8 moves the phase at the end of the
@@ -412,9 +470,16 @@ bool SolveOnce(const AircraftModel& model, const Maneuver& maneuver,
     scales.push_back(
         {periodic->period_block(), {periodic->period() / (2 * kPi)}});
   }
-  if (holds != nullptr) HoldControls(*holds, &traj, &problem, &scales);
+  if (holds != nullptr) {
+    HoldControls(*holds, &traj, &periodic->problem(), &scales);
+  }
   if (!soft && options.step_tolerance > 0.0) {
-    monitor.EnableStepTest(scales, options.step_tolerance);
+    if (listed) {
+      monitor.EnableStepTest(scales, periodic->ListedParameterBlocks(),
+                             options.step_tolerance);
+    } else {
+      monitor.EnableStepTest(scales, options.step_tolerance);
+    }
   }
   solver_options.callbacks.push_back(&monitor);
   ceres::Solver::Summary summary;
@@ -441,30 +506,38 @@ bool SolveOnce(const AircraftModel& model, const Maneuver& maneuver,
     if (options.solver == NonlinearSolver::kNewtonBlock) {
       PeriodicStructure structure;
       structure.trajectory = &traj;
-      structure.problem = &problem;
+      structure.problem = listed ? nullptr : &periodic->problem();
+      structure.listed = periodic->listed();
       structure.element_equations = &periodic->element_equations();
       std::string fallback;
       started = SolveNewtonBlock(lu_options, model, structure, &monitor,
                                  &summary, &fallback);
+      if (!started && listed && !fallback.empty()) {
+        // Not solved (the system did not fit): on a ceres::Problem, where
+        // newton_lu takes it.
+        return SolveOnce(model, maneuver, options, soft, holds, solution, error,
+                         /*allow_listed=*/false);
+      }
       if (!fallback.empty()) {
         summary.message +=
             " (newton_block does not fit the problem: " + fallback +
             "; solved by newton_lu)";
       }
     } else {
-      started = SolveNewtonLu(lu_options, &problem, &monitor, &summary);
+      started =
+          SolveNewtonLu(lu_options, &periodic->problem(), &monitor, &summary);
     }
     if (!started) {
       *error = summary.message;
       return false;
     }
   } else {
-    ceres::Solve(solver_options, &problem, &summary);
+    ceres::Solve(solver_options, &periodic->problem(), &summary);
   }
   solution->soft = false;
   solution->dynamics_residual_max_norm = periodic->DynamicsResidualMaxNorm();
   solution->outputs =
-      EvaluateOutputDeviations(problem, traj, periodic->outputs());
+      EvaluateOutputDeviations(periodic->lookup(), traj, periodic->outputs());
   periodic->FinishSolution();
   RecordSolve(monitor, summary, solution);
   solution->solve_seconds = SecondsSince(solve_start);

@@ -107,6 +107,15 @@ struct InverseSolution {
   std::vector<Eigen::Vector4d> control_gradient;
 };
 
+// How the periodic problem's unknowns are laid out: the trajectory's own
+// blocks (attitude, momenta, position per node) in a ceres::Problem; one
+// block per node on a product manifold (src/node_blocks.h; the Ceres solve
+// of the nominal form); or the trajectory's own blocks with the residual
+// blocks in a ResidualList and no ceres::Problem (the element-block
+// Newton's path, src/newton_block.h: the attitudes on the quaternion
+// manifold and x_0 held by construction).
+enum class ProblemLayout { kTrajectory, kNodeBlocks, kListed };
+
 // The assembled periodic problem over a trajectory (n elements, n+1 nodes)
 // whose values are the unknowns, updated in place by a solve. Node n shares
 // its attitude and momenta blocks with node 0; x_0 is held constant.
@@ -122,16 +131,25 @@ class PeriodicProblem {
   // specification's references and any count), and its regularization
   // towards the controls of `regularization_start` (the trims; nullptr:
   // the trajectory's own).
-  // node_blocks: the node-block layout of src/node_blocks.h (one block per
-  // node on a product manifold; the Ceres solve of the nominal form), else
-  // the trajectory's own blocks (attitude, momenta, position per node).
+  // layout: see ProblemLayout (kListed: nominal form and known period
+  // only, CHECKed).
   static std::unique_ptr<PeriodicProblem> Create(
       const AircraftModel& model, const Maneuver& maneuver,
       Trajectory* trajectory, std::string* error, bool soft = false,
       const Trajectory* regularization_start = nullptr,
-      bool node_blocks = false);
+      ProblemLayout layout = ProblemLayout::kTrajectory);
 
-  ceres::Problem& problem() { return problem_; }
+  // The Ceres problem (not of the listed layout, CHECKed).
+  ceres::Problem& problem();
+  // The residual blocks of the listed layout (nullptr otherwise).
+  const ResidualList* listed() const {
+    return layout_ == ProblemLayout::kListed ? &listed_ : nullptr;
+  }
+  // The residual blocks' cost functions and parameters by id, either layout.
+  ResidualLookup lookup() const;
+  // The parameter blocks (the listed layout's, from the trajectory: for the
+  // step test of a monitor on listed blocks).
+  std::vector<ParameterBlockInfo> ListedParameterBlocks() const;
   Trajectory* trajectory() { return trajectory_; }
   // The residual blocks of (a)-(e), by element.
   const std::vector<ElementEquationIds>& element_equations() const {
@@ -166,10 +184,12 @@ class PeriodicProblem {
  private:
   explicit PeriodicProblem(Trajectory* trajectory);
   Trajectory* trajectory_;
-  bool node_blocks_ = false;
+  ProblemLayout layout_ = ProblemLayout::kTrajectory;
   bool period_unknown_ = false;
   double period_ = 0;
   ceres::Problem problem_;
+  ResidualList listed_;
+  ceres::QuaternionManifold quaternion_;  // the listed layout's attitudes
   std::vector<ElementEquationIds> element_equations_;
   std::vector<OutputBlocks> outputs_;
   std::vector<ceres::ResidualBlockId> soft_blocks_;

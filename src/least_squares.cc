@@ -174,20 +174,24 @@ int ReleaseHolds(const std::vector<Eigen::Vector4d>& gradient,
 }
 
 std::vector<OutputDeviation> EvaluateOutputDeviations(
-    const ceres::Problem& problem, const Trajectory& trajectory,
+    const ResidualLookup& lookup, const Trajectory& trajectory,
     const std::vector<OutputBlocks>& outputs) {
   // The time of a residual block from its first parameter block: an element
-  // (its mid-time) or a node's attitude or position.
-  std::map<const double*, double> times;
+  // (its mid-time) or a node's attitude or position (0 otherwise), located
+  // by address in the trajectory's arrays.
   const int n = trajectory.num_elements();
-  for (int i = 0; i < n; ++i) {
-    times[trajectory.elements[i].data()] =
-        0.5 * (trajectory.t[i] + trajectory.t[i + 1]);
-  }
-  for (int j = n; j >= 0; --j) {  // node n shares node 0's attitude
-    times[trajectory.nodes[j].q.data()] = trajectory.t[j];
-    times[trajectory.nodes[j].x.data()] = trajectory.t[j];
-  }
+  auto time_of = [&](const double* block) {
+    if (block == nullptr || n == 0) return 0.0;
+    const std::ptrdiff_t e = block - trajectory.elements[0].data();
+    if (e >= 0 && e < static_cast<std::ptrdiff_t>(n) * ElementLayout::kSize &&
+        e % ElementLayout::kSize == 0) {
+      const int i = static_cast<int>(e / ElementLayout::kSize);
+      return 0.5 * (trajectory.t[i] + trajectory.t[i + 1]);
+    }
+    const NodeMember m = FindNodeMember(trajectory, block);
+    return m.node >= 0 && m.part != NodePart::kMomenta ? trajectory.t[m.node]
+                                                       : 0.0;
+  };
   std::vector<OutputDeviation> result;
   std::vector<double> r;
   for (const OutputBlocks& out : outputs) {
@@ -199,20 +203,18 @@ std::vector<OutputDeviation> EvaluateOutputDeviations(
     }
     d.reference = out.reference;
     double sum2 = 0;
+    ResidualBlockView view;
     for (ceres::ResidualBlockId id : out.blocks) {
-      const ceres::CostFunction* cost =
-          problem.GetCostFunctionForResidualBlock(id);
-      std::vector<double*> parameters;
-      problem.GetParameterBlocksForResidualBlock(id, &parameters);
-      r.assign(cost->num_residuals(), 0.0);
+      lookup(id, &view);
+      r.assign(view.cost->num_residuals(), 0.0);
       double norm = std::numeric_limits<double>::infinity();
-      if (cost->Evaluate(parameters.data(), r.data(), nullptr)) {
+      if (view.cost->Evaluate(view.parameters.data(), r.data(), nullptr)) {
         double s = 0;
         for (double v : r) s += v * v;
         norm = std::sqrt(s) * out.si_per_residual;
       }
-      const auto it = times.find(parameters.empty() ? nullptr : parameters[0]);
-      d.t.push_back(it != times.end() ? it->second : 0.0);
+      d.t.push_back(
+          time_of(view.parameters.empty() ? nullptr : view.parameters[0]));
       d.value.push_back(norm);
       d.max = std::max(d.max, norm);
       sum2 += norm * norm;
@@ -254,17 +256,15 @@ std::vector<ControlLimitUse> FindControlLimitUse(
 }
 
 double DynamicsResidualMaxNorm(
-    const ceres::Problem& problem,
+    const ResidualLookup& lookup,
     const std::vector<ceres::ResidualBlockId>& element_blocks) {
   double max_norm = 0;
   std::vector<double> r;
+  ResidualBlockView view;
   for (ceres::ResidualBlockId id : element_blocks) {
-    const ceres::CostFunction* cost =
-        problem.GetCostFunctionForResidualBlock(id);
-    std::vector<double*> parameters;
-    problem.GetParameterBlocksForResidualBlock(id, &parameters);
-    r.assign(cost->num_residuals(), 0.0);
-    if (!cost->Evaluate(parameters.data(), r.data(), nullptr)) {
+    lookup(id, &view);
+    r.assign(view.cost->num_residuals(), 0.0);
+    if (!view.cost->Evaluate(view.parameters.data(), r.data(), nullptr)) {
       return std::numeric_limits<double>::infinity();
     }
     for (double v : r) max_norm = std::max(max_norm, std::abs(v));

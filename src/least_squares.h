@@ -95,7 +95,7 @@ struct OutputDeviation {
   double max = 0, rms = 0;    // [SI]
 };
 std::vector<OutputDeviation> EvaluateOutputDeviations(
-    const ceres::Problem& problem, const Trajectory& trajectory,
+    const ResidualLookup& lookup, const Trajectory& trajectory,
     const std::vector<OutputBlocks>& outputs);
 
 // Per control: its limits, whether applied, and the time spent on each.
@@ -113,7 +113,7 @@ std::vector<ControlLimitUse> FindControlLimitUse(
 
 // Max-norm of the element equations' residuals (a)-(e), scaled.
 double DynamicsResidualMaxNorm(
-    const ceres::Problem& problem,
+    const ResidualLookup& lookup,
     const std::vector<ceres::ResidualBlockId>& element_blocks);
 
 }  // namespace ifd

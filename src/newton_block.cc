@@ -219,9 +219,10 @@ class ElementBlockSystem : public SquareNewtonSystem {
   const int n_;
   const int num_threads_;
   const ceres::Manifold* quaternion_manifold_ = nullptr;
-  std::vector<Term> terms_;       // by group, in row order
-  std::vector<int> group_begin_;  // n + 1 offsets into terms_
-  LargeBuffer factors_;           // n groups of kFactorSize
+  ceres::QuaternionManifold own_quaternion_;  // a listed problem's
+  std::vector<Term> terms_;                   // by group, in row order
+  std::vector<int> group_begin_;              // n + 1 offsets into terms_
+  LargeBuffer factors_;                       // n groups of kFactorSize
   // The cycle's carried rows during the forward pass, [z_i | - | z_0 | rhs].
   std::array<double, kNodeSize * kChainWidth> carried_{};
   Eigen::PartialPivLU<Eigen::Matrix<double, kNodeSize, kNodeSize>> closing_;
@@ -234,7 +235,6 @@ class ElementBlockSystem : public SquareNewtonSystem {
 };
 
 bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
-  ceres::Problem& problem = *s.problem;
   Trajectory& traj = *trajectory_;
   const int n = n_;
   if (static_cast<int>(traj.nodes.size()) != n + 1 || n < 3) {
@@ -262,42 +262,54 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     if (m.node == n) return {kNone, -1};  // node n's are node 0's
     return {m.part == NodePart::kAttitude ? kAttitude : kMomenta, m.node};
   };
-  std::vector<double*> blocks;
-  problem.GetParameterBlocks(&blocks);
-  // Every grid block once: e_i, q_i, pb_i for i < n and x_0..x_n.
-  if (static_cast<int>(blocks.size()) != 4 * n + 1) {
-    *reason = "the problem has parameter blocks that are not the grid's";
-    return false;
-  }
-  for (double* block : blocks) {
-    const Where w = locate(block);
-    if (w.kind == kNone) {
-      *reason = "a parameter block is not one of the grid's";
+  // A ceres::Problem's parameter blocks must be the grid's, with the
+  // layout above; a listed problem has that layout by construction.
+  if (s.problem != nullptr) {
+    ceres::Problem& problem = *s.problem;
+    std::vector<double*> blocks;
+    problem.GetParameterBlocks(&blocks);
+    // Every grid block once: e_i, q_i, pb_i for i < n and x_0..x_n.
+    if (static_cast<int>(blocks.size()) != 4 * n + 1) {
+      *reason = "the problem has parameter blocks that are not the grid's";
       return false;
     }
-    const bool held = w.kind == kPosition && w.index == 0;
-    if (problem.IsParameterBlockConstant(block) != held) {
-      *reason = held ? "x_0 (the translation gauge) is not held"
-                     : "a parameter block other than x_0 is held";
-      return false;
-    }
-    const ceres::Manifold* manifold = problem.GetManifold(block);
-    if (w.kind == kAttitude) {
-      if (dynamic_cast<const ceres::QuaternionManifold*>(manifold) == nullptr) {
-        *reason = "an attitude is not on ceres::QuaternionManifold";
+    for (double* block : blocks) {
+      const Where w = locate(block);
+      if (w.kind == kNone) {
+        *reason = "a parameter block is not one of the grid's";
         return false;
       }
-      quaternion_manifold_ = manifold;
-    } else if (manifold != nullptr) {
-      *reason = "a block other than the attitudes has a manifold";
-      return false;
+      const bool held = w.kind == kPosition && w.index == 0;
+      if (problem.IsParameterBlockConstant(block) != held) {
+        *reason = held ? "x_0 (the translation gauge) is not held"
+                       : "a parameter block other than x_0 is held";
+        return false;
+      }
+      const ceres::Manifold* manifold = problem.GetManifold(block);
+      if (w.kind == kAttitude) {
+        if (dynamic_cast<const ceres::QuaternionManifold*>(manifold) ==
+            nullptr) {
+          *reason = "an attitude is not on ceres::QuaternionManifold";
+          return false;
+        }
+        quaternion_manifold_ = manifold;
+      } else if (manifold != nullptr) {
+        *reason = "a block other than the attitudes has a manifold";
+        return false;
+      }
     }
+  } else {
+    CHECK(s.listed != nullptr) << "a periodic structure without a problem";
+    quaternion_manifold_ = &own_quaternion_;
   }
   if (s.element_equations == nullptr ||
       static_cast<int>(s.element_equations->size()) != n) {
     *reason = "the element equations are not listed";
     return false;
   }
+  const ResidualLookup lookup =
+      s.problem != nullptr ? LookupIn(*s.problem) : s.listed->Lookup();
+  ResidualBlockView view;
 
   // Terms by group: first (a)-(e), then the constraints (flat lists,
   // ordered by group at the end).
@@ -306,7 +318,6 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
   std::vector<ceres::ResidualBlockId> element_ids;
   element_ids.reserve(4 * static_cast<size_t>(n));
   std::vector<std::pair<int, Term>> constraint_terms;
-  std::vector<double*> parameters;
   // The column of a block in group i (-1: held; -2: not in the group).
   auto column_in = [&](int i, const Where& w) {
     const int next = (i + 1) % n;
@@ -323,8 +334,9 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     return -2;
   };
   auto make_term = [&](int i, ceres::ResidualBlockId id, Term* term) {
-    problem.GetParameterBlocksForResidualBlock(id, &parameters);
-    term->cost = problem.GetCostFunctionForResidualBlock(id);
+    lookup(id, &view);
+    const std::vector<double*>& parameters = view.parameters;
+    term->cost = view.cost;
     if (term->cost->num_residuals() > kGroupRows) return false;
     term->num_residuals = static_cast<int8_t>(term->cost->num_residuals());
     if (static_cast<int>(parameters.size()) > kMaxBlocks) return false;
@@ -355,13 +367,19 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
   }
   std::sort(element_ids.begin(), element_ids.end());
   std::vector<ceres::ResidualBlockId> ids;
-  problem.GetResidualBlocks(&ids);
+  if (s.problem != nullptr) {
+    s.problem->GetResidualBlocks(&ids);
+  } else {
+    ids.resize(s.listed->blocks().size());
+    for (size_t k = 0; k < ids.size(); ++k) ids[k] = s.listed->IdOf(k);
+  }
   constraint_terms.reserve(ids.size() - element_ids.size());
   for (ceres::ResidualBlockId id : ids) {
     if (std::binary_search(element_ids.begin(), element_ids.end(), id)) {
       continue;
     }
-    problem.GetParameterBlocksForResidualBlock(id, &parameters);
+    lookup(id, &view);
+    const std::vector<double*>& parameters = view.parameters;
     // The group: the element's, else the node's (a position alone: the
     // group that has it as node i+1).
     int group = -1;
@@ -723,7 +741,8 @@ void ElementBlockSystem::Restore() {
 std::unique_ptr<SquareNewtonSystem> MakeElementBlockSystem(
     const AircraftModel& model, const PeriodicStructure& structure,
     int num_threads, std::string* reason) {
-  CHECK(structure.trajectory != nullptr && structure.problem != nullptr);
+  CHECK(structure.trajectory != nullptr &&
+        (structure.problem != nullptr || structure.listed != nullptr));
   auto system = std::make_unique<ElementBlockSystem>(
       model, structure.trajectory, num_threads);
   if (!system->Init(structure, reason)) return nullptr;
@@ -741,6 +760,10 @@ bool SolveNewtonBlock(const NewtonLuOptions& options,
       MakeElementBlockSystem(model, structure, options.num_threads, &reason);
   if (fallback != nullptr) *fallback = reason;
   if (system == nullptr) {
+    if (structure.problem == nullptr) {
+      summary->message = "newton_block does not fit the problem: " + reason;
+      return false;
+    }
     return SolveNewtonLu(options, structure.problem, monitor, summary);
   }
   SolveSquareNewton(options, system.get(), monitor, start, summary);

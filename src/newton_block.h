@@ -52,11 +52,15 @@ namespace ifd {
 
 // The periodic problem as the block solver needs to know it: the
 // trajectory whose values are the unknowns (elements 0..n-1, nodes 0..n,
-// node n sharing attitude and momenta with node 0), the problem over it,
-// and the residual blocks of each element's equations (a)-(e).
+// node n sharing attitude and momenta with node 0), the problem over it -
+// a ceres::Problem, or a ResidualList over the trajectory's own blocks
+// (the attitudes on the quaternion manifold and x_0 held by construction:
+// ProblemLayout::kListed of src/inverse.h) - and the residual blocks of
+// each element's equations (a)-(e).
 struct PeriodicStructure {
   Trajectory* trajectory = nullptr;
   ceres::Problem* problem = nullptr;
+  const ResidualList* listed = nullptr;  // where problem is nullptr
   const std::vector<ElementEquationIds>* element_equations = nullptr;
 };
 
@@ -74,7 +78,9 @@ std::unique_ptr<SquareNewtonSystem> MakeElementBlockSystem(
 // iteration limit, backtracking and threads for the Jacobian); where the
 // problem does not fit, SolveNewtonLu with options.library instead, and
 // *fallback (if not null) gets the reason (else it is cleared). Returns
-// false only when the solve cannot start, as SolveNewtonLu.
+// false only when the solve cannot start, as SolveNewtonLu, or when a
+// listed problem does not fit (there is no ceres::Problem for newton_lu:
+// *fallback says why, and nothing has moved).
 bool SolveNewtonBlock(const NewtonLuOptions& options,
                       const AircraftModel& model,
                       const PeriodicStructure& structure,

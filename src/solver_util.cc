@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <utility>
@@ -22,6 +23,41 @@ std::vector<ResidualBlockView> ListResidualBlocks(
     problem.GetParameterBlocksForResidualBlock(ids[k], &blocks[k].parameters);
   }
   return blocks;
+}
+
+ResidualLookup LookupIn(const ceres::Problem& problem) {
+  return [&problem](ceres::ResidualBlockId id, ResidualBlockView* view) {
+    view->cost = problem.GetCostFunctionForResidualBlock(id);
+    problem.GetParameterBlocksForResidualBlock(id, &view->parameters);
+  };
+}
+
+ceres::ResidualBlockId ResidualList::Add(
+    ceres::CostFunction* cost, const std::vector<double*>& parameters) {
+  CHECK(cost != nullptr);
+  CHECK_EQ(cost->parameter_block_sizes().size(), parameters.size());
+  owned_.emplace_back(cost);
+  blocks_.push_back({cost, parameters});
+  return IdOf(blocks_.size() - 1);
+}
+
+ceres::ResidualBlockId ResidualList::IdOf(size_t index) const {
+  CHECK_LT(index, blocks_.size());
+  return reinterpret_cast<ceres::ResidualBlockId>(
+      static_cast<std::uintptr_t>(index + 1));
+}
+
+const ResidualBlockView& ResidualList::Get(ceres::ResidualBlockId id) const {
+  const std::uintptr_t index = reinterpret_cast<std::uintptr_t>(id);
+  CHECK(index >= 1 && index <= blocks_.size())
+      << "not an id of this residual list";
+  return blocks_[index - 1];
+}
+
+ResidualLookup ResidualList::Lookup() const {
+  return [this](ceres::ResidualBlockId id, ResidualBlockView* view) {
+    *view = Get(id);
+  };
 }
 
 double ResidualMaxNorm(const std::vector<ResidualBlockView>& blocks) {
@@ -47,11 +83,26 @@ double ResidualMaxNorm(const ceres::Problem& problem) {
 ResidualMaxNormMonitor::ResidualMaxNormMonitor(const ceres::Problem& problem,
                                                double tolerance,
                                                bool print_table)
-    : problem_(problem),
-
+    : problem_(&problem),
       tolerance_(tolerance),
       print_table_(print_table),
       last_max_norm_(std::numeric_limits<double>::infinity()) {}
+
+ResidualMaxNormMonitor::ResidualMaxNormMonitor(
+    const std::vector<ResidualBlockView>* blocks, double tolerance,
+    bool print_table)
+    : listed_(blocks),
+      tolerance_(tolerance),
+      print_table_(print_table),
+      last_max_norm_(std::numeric_limits<double>::infinity()) {
+  CHECK(blocks != nullptr);
+}
+
+const std::vector<ResidualBlockView>& ResidualMaxNormMonitor::Blocks() const {
+  if (listed_ != nullptr) return *listed_;
+  if (blocks_.empty()) blocks_ = ListResidualBlocks(*problem_);
+  return blocks_;
+}
 
 double ResidualMaxNormMonitor::last_max_norm() const {
   // Before any record, the start's (the parameters have not moved): listed
@@ -60,7 +111,9 @@ double ResidualMaxNormMonitor::last_max_norm() const {
   // evaluation of every residual, measured at 0.2 s and 60 MB for
   // n = 100001).
   if (!start_evaluated_ && history_.empty()) {
-    last_max_norm_ = ResidualMaxNorm(ListResidualBlocks(problem_));
+    last_max_norm_ = listed_ != nullptr
+                         ? ResidualMaxNorm(*listed_)
+                         : ResidualMaxNorm(ListResidualBlocks(*problem_));
     start_evaluated_ = true;
   }
   return last_max_norm_;
@@ -82,13 +135,31 @@ std::string ResidualMaxNormMonitor::DescribeStop() const {
 
 void ResidualMaxNormMonitor::EnableStepTest(
     const std::vector<BlockScales>& scales, double step_tolerance) {
+  CHECK(problem_ != nullptr)
+      << "a monitor on listed blocks needs their parameter blocks";
+  std::vector<double*> parameter_blocks;
+  problem_->GetParameterBlocks(&parameter_blocks);
+  std::vector<ParameterBlockInfo> blocks(parameter_blocks.size());
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    ParameterBlockInfo& b = blocks[k];
+    b.values = parameter_blocks[k];
+    b.constant = problem_->IsParameterBlockConstant(b.values);
+    if (b.constant) continue;
+    b.manifold = problem_->GetManifold(b.values);
+    b.size = b.manifold != nullptr ? b.manifold->AmbientSize()
+                                   : problem_->ParameterBlockSize(b.values);
+  }
+  EnableStepTest(scales, blocks, step_tolerance);
+}
+
+void ResidualMaxNormMonitor::EnableStepTest(
+    const std::vector<BlockScales>& scales,
+    const std::vector<ParameterBlockInfo>& blocks, double step_tolerance) {
   CHECK_GT(step_tolerance, 0.0);
   step_tolerance_ = step_tolerance;
   scaled_blocks_.clear();
   inverse_scales_.clear();
   previous_.clear();
-  std::vector<double*> parameter_blocks;
-  problem_.GetParameterBlocks(&parameter_blocks);
   // The scales by block address, sorted (no hashing and no lookup in the
   // problem per scale: this set-up took 7 us per element at n = 100001).
   std::vector<std::pair<const double*, const BlockScales*>> by_block;
@@ -98,22 +169,24 @@ void ResidualMaxNormMonitor::EnableStepTest(
   for (size_t k = 1; k < by_block.size(); ++k) {
     CHECK(by_block[k].first != by_block[k - 1].first) << "block scaled twice";
   }
-  size_t matched = 0;
-  scaled_blocks_.reserve(parameter_blocks.size());
-  for (double* values : parameter_blocks) {
+  size_t matched = 0, tangent = 0, ambient = 0;
+  for (const BlockScales& s : scales) tangent += s.tangent.size();
+  for (const ParameterBlockInfo& b : blocks) ambient += b.size;
+  scaled_blocks_.reserve(blocks.size());
+  inverse_scales_.reserve(tangent);
+  previous_.reserve(ambient);
+  for (const ParameterBlockInfo& info : blocks) {
     const auto it = std::lower_bound(
         by_block.begin(), by_block.end(),
-        std::pair<const double*, const BlockScales*>(values, nullptr));
-    const bool scaled = it != by_block.end() && it->first == values;
+        std::pair<const double*, const BlockScales*>(info.values, nullptr));
+    const bool scaled = it != by_block.end() && it->first == info.values;
     matched += scaled ? 1 : 0;
-    if (problem_.IsParameterBlockConstant(values)) continue;
+    if (info.constant) continue;
     CHECK(scaled) << "no step scales for a variable block";
     ScaledBlock block;
-    block.values = values;
-    block.manifold = problem_.GetManifold(values);
-    block.size = block.manifold != nullptr
-                     ? block.manifold->AmbientSize()
-                     : problem_.ParameterBlockSize(values);
+    block.values = info.values;
+    block.manifold = info.manifold;
+    block.size = info.size;
     block.tangent_size =
         block.manifold != nullptr ? block.manifold->TangentSize() : block.size;
     CHECK_EQ(static_cast<int>(it->second->tangent.size()), block.tangent_size);
@@ -123,7 +196,7 @@ void ResidualMaxNormMonitor::EnableStepTest(
       inverse_scales_.push_back(1.0 / s);
     }
     block.previous = previous_.size();
-    previous_.insert(previous_.end(), values, values + block.size);
+    previous_.insert(previous_.end(), info.values, info.values + block.size);
     scaled_blocks_.push_back(block);
   }
   CHECK_EQ(matched, scales.size())
@@ -161,8 +234,7 @@ double ResidualMaxNormMonitor::TakeScaledStep() {
 
 ceres::CallbackReturnType ResidualMaxNormMonitor::operator()(
     const ceres::IterationSummary& summary) {
-  if (blocks_.empty()) blocks_ = ListResidualBlocks(problem_);
-  return Record(summary, ResidualMaxNorm(blocks_));
+  return Record(summary, ResidualMaxNorm(Blocks()));
 }
 
 ceres::CallbackReturnType ResidualMaxNormMonitor::Record(

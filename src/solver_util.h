@@ -5,10 +5,13 @@
 #define IFD_SRC_SOLVER_UTIL_H_
 
 #include <algorithm>
+#include <functional>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "ceres/cost_function.h"
 #include "ceres/iteration_callback.h"
 #include "ceres/manifold.h"
 #include "ceres/problem.h"
@@ -24,6 +27,39 @@ struct ResidualBlockView {
 };
 std::vector<ResidualBlockView> ListResidualBlocks(
     const ceres::Problem& problem);
+
+// A residual block's cost function and parameter blocks by its id, into
+// *view (of a ceres::Problem: LookupIn; of a ResidualList:
+// ResidualList::Lookup).
+using ResidualLookup =
+    std::function<void(ceres::ResidualBlockId, ResidualBlockView*)>;
+ResidualLookup LookupIn(const ceres::Problem& problem);
+
+// The residual blocks of a problem built without a ceres::Problem (the
+// element-block Newton's path, src/newton_block.h, which needs nothing of
+// one but the cost functions and their blocks: building the Ceres problem
+// and looking its blocks up took 2.2 s of an 8 s solve at n = 100001). It
+// owns the cost functions; an id is the entry's index + 1, cast to
+// ceres::ResidualBlockId (meaningful to this list only).
+class ResidualList {
+ public:
+  ResidualList() = default;
+  ResidualList(const ResidualList&) = delete;
+  ResidualList& operator=(const ResidualList&) = delete;
+
+  // Adds `cost` (taking ownership) on `parameters`.
+  ceres::ResidualBlockId Add(ceres::CostFunction* cost,
+                             const std::vector<double*>& parameters);
+  const std::vector<ResidualBlockView>& blocks() const { return blocks_; }
+  // The entry of an id of this list (CHECKed).
+  const ResidualBlockView& Get(ceres::ResidualBlockId id) const;
+  ceres::ResidualBlockId IdOf(size_t index) const;
+  ResidualLookup Lookup() const;
+
+ private:
+  std::vector<ResidualBlockView> blocks_;
+  std::vector<std::unique_ptr<ceres::CostFunction>> owned_;
+};
 
 // Max-norm of all residuals at the current parameter values, evaluated block
 // by block (no Jacobians). Returns +inf if a block cannot be evaluated.
@@ -55,6 +91,14 @@ struct BlockScales {
   std::vector<double> tangent;
 };
 
+// A parameter block as the step test needs to know it.
+struct ParameterBlockInfo {
+  double* values = nullptr;
+  const ceres::Manifold* manifold = nullptr;  // nullptr: Euclidean
+  int size = 0;                               // ambient
+  bool constant = false;
+};
+
 // Records the history and stops the solve once it has converged:
 //
 //   |r|_inf <= tolerance         (scaled residuals), and, when EnableStepTest
@@ -84,6 +128,10 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
  public:
   ResidualMaxNormMonitor(const ceres::Problem& problem, double tolerance,
                          bool print_table);
+  // The same on listed residual blocks (a problem without a ceres::Problem,
+  // ResidualList::blocks()), which must outlive the monitor.
+  ResidualMaxNormMonitor(const std::vector<ResidualBlockView>* blocks,
+                         double tolerance, bool print_table);
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& summary) override;
 
@@ -97,6 +145,11 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
   // ignored. Call before the solve: the current values are the reference
   // for the first step. step_tolerance > 0.
   void EnableStepTest(const std::vector<BlockScales>& scales,
+                      double step_tolerance);
+  // The same with the parameter blocks given (the monitor built on listed
+  // residual blocks): every non-constant one of `blocks` must be scaled.
+  void EnableStepTest(const std::vector<BlockScales>& scales,
+                      const std::vector<ParameterBlockInfo>& blocks,
                       double step_tolerance);
 
   bool converged() const { return converged_; }
@@ -128,8 +181,13 @@ class ResidualMaxNormMonitor : public ceres::IterationCallback {
   // Scaled max-norm of x - previous, and previous := x.
   double TakeScaledStep();
 
-  const ceres::Problem& problem_;
-  std::vector<ResidualBlockView> blocks_;  // listed at the first callback
+  // The residual blocks: the problem's, listed at the first callback that
+  // needs them, or listed ones given at construction.
+  const std::vector<ResidualBlockView>& Blocks() const;
+
+  const ceres::Problem* problem_ = nullptr;
+  const std::vector<ResidualBlockView>* listed_ = nullptr;
+  mutable std::vector<ResidualBlockView> blocks_;
   const double tolerance_;
   const bool print_table_;
   double step_tolerance_ = 0;  // 0: no step test

@@ -188,6 +188,78 @@ TEST_F(NewtonBlockTest, SolveTakesOnlyTheResidualItFactored) {
   EXPECT_TRUE(system->Solve(b.data(), &error)) << error;
 }
 
+// The periodic problem without a ceres::Problem (ProblemLayout::kListed,
+// the path SolveInverse takes for newton_block) is solved by the same
+// iterates as the problem on Ceres: the same residual max-norm and scaled
+// step at every iteration and the same unknowns, bit for bit.
+TEST_F(NewtonBlockTest, AListedProblemIsSolvedAsTheCeresProblem) {
+  for (const Case& c : kCases) {
+    SCOPED_TRACE(c.maneuver);
+    const int n = 31;
+    const std::unique_ptr<Maneuver> maneuver =
+        FindManeuver(c.maneuver)->make(*model_, c.period);
+    Trajectory listed_traj = test::TrimmedStart(*model_, *maneuver, n);
+    Trajectory ceres_traj = listed_traj;
+    std::string error;
+    const std::unique_ptr<PeriodicProblem> listed =
+        PeriodicProblem::Create(*model_, *maneuver, &listed_traj, &error, false,
+                                nullptr, ProblemLayout::kListed);
+    const std::unique_ptr<PeriodicProblem> ceres =
+        PeriodicProblem::Create(*model_, *maneuver, &ceres_traj, &error, false,
+                                nullptr, ProblemLayout::kTrajectory);
+    ASSERT_NE(listed, nullptr) << error;
+    ASSERT_NE(ceres, nullptr) << error;
+    ASSERT_NE(listed->listed(), nullptr);
+    EXPECT_EQ(listed->listed()->blocks().size(),
+              static_cast<size_t>(ceres->problem().NumResidualBlocks()));
+
+    ResidualMaxNormMonitor listed_monitor(&listed->listed()->blocks(), 1e-10,
+                                          false);
+    ResidualMaxNormMonitor ceres_monitor(ceres->problem(), 1e-10, false);
+    EXPECT_EQ(listed_monitor.last_max_norm(), ceres_monitor.last_max_norm());
+    listed_monitor.EnableStepTest(listed->StepScales(*model_),
+                                  listed->ListedParameterBlocks(), 1e-6);
+    ceres_monitor.EnableStepTest(ceres->StepScales(*model_), 1e-6);
+
+    PeriodicStructure listed_structure, ceres_structure;
+    listed_structure.trajectory = &listed_traj;
+    listed_structure.listed = listed->listed();
+    listed_structure.element_equations = &listed->element_equations();
+    ceres_structure.trajectory = &ceres_traj;
+    ceres_structure.problem = &ceres->problem();
+    ceres_structure.element_equations = &ceres->element_equations();
+    ceres::Solver::Summary listed_summary, ceres_summary;
+    std::string listed_fallback, ceres_fallback;
+    ASSERT_TRUE(SolveNewtonBlock(NewtonLuOptions(), *model_, listed_structure,
+                                 &listed_monitor, &listed_summary,
+                                 &listed_fallback));
+    ASSERT_TRUE(SolveNewtonBlock(NewtonLuOptions(), *model_, ceres_structure,
+                                 &ceres_monitor, &ceres_summary,
+                                 &ceres_fallback));
+    EXPECT_TRUE(listed_fallback.empty()) << listed_fallback;
+    EXPECT_TRUE(ceres_fallback.empty()) << ceres_fallback;
+    ASSERT_TRUE(listed_monitor.converged()) << listed_summary.message;
+    ASSERT_EQ(listed_monitor.history().size(), ceres_monitor.history().size());
+    for (size_t k = 0; k < listed_monitor.history().size(); ++k) {
+      SCOPED_TRACE(k);
+      EXPECT_EQ(listed_monitor.history()[k].residual_max_norm,
+                ceres_monitor.history()[k].residual_max_norm);
+      EXPECT_EQ(listed_monitor.history()[k].scaled_step_max_norm,
+                ceres_monitor.history()[k].scaled_step_max_norm);
+    }
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(listed_traj.elements[i], ceres_traj.elements[i]) << i;
+    }
+    for (int j = 0; j <= n; ++j) {
+      EXPECT_EQ(listed_traj.nodes[j].q, ceres_traj.nodes[j].q) << j;
+      EXPECT_EQ(listed_traj.nodes[j].pb, ceres_traj.nodes[j].pb) << j;
+      EXPECT_EQ(listed_traj.nodes[j].x, ceres_traj.nodes[j].x) << j;
+    }
+    EXPECT_EQ(listed->DynamicsResidualMaxNorm(),
+              ceres->DynamicsResidualMaxNorm());
+  }
+}
+
 // r = a(q_j) + b(q_k): the sum of two attitude residuals of one row each.
 class SumOfTwo : public ceres::CostFunction {
  public:
@@ -223,27 +295,62 @@ TEST_F(NewtonBlockTest, AProblemThatDoesNotFitFallsBackToTheSparseLu) {
       FindManeuver("straight_roll")->make(*model_, 6.0);
   const std::vector<double> t = UniformGrid(6.0, n);
   Trajectory traj = test::TrimmedStart(*model_, *maneuver, n);
+  // The constraints, with node 5's roll condition replaced.
+  auto add_constraints = [&](ConstraintBuilder* builder) {
+    for (const std::unique_ptr<Constraint>& c : maneuver->constraints()) {
+      if (c->name() != "roll_angle") {
+        c->AddTo(builder);
+        continue;
+      }
+      for (int j = 0; j < n; ++j) {
+        ceres::CostFunction* own =
+            c->CreatePilotingResidual(t[j], model_->scales());
+        if (j != 5) {
+          builder->AddOnAttitude(j, own);
+          continue;
+        }
+        builder->Add(new SumOfTwo(own, c->CreatePilotingResidual(
+                                           t[8], model_->scales())),
+                     {builder->attitude(5), builder->attitude(8)});
+      }
+    }
+  };
+  // Listed (no ceres::Problem): not solved, nothing moved, the reason said.
+  {
+    Trajectory listed_traj = traj;
+    ResidualList list;
+    const ResidualAdder add = [&list](ceres::CostFunction* cost,
+                                      const std::vector<double*>& blocks) {
+      return list.Add(cost, blocks);
+    };
+    const std::vector<ElementEquationIds> listed_ids = AddAllElementEquations(
+        *model_, &listed_traj, true, nullptr, nullptr, add);
+    ConstraintBuilder builder(&listed_traj, model_->scales(), nullptr);
+    builder.set_adder(add);
+    add_constraints(&builder);
+    PeriodicStructure structure;
+    structure.trajectory = &listed_traj;
+    structure.listed = &list;
+    structure.element_equations = &listed_ids;
+    ResidualMaxNormMonitor monitor(&list.blocks(), 1e-10, false);
+    ceres::Solver::Summary summary;
+    std::string fallback;
+    EXPECT_FALSE(SolveNewtonBlock(NewtonLuOptions(), *model_, structure,
+                                  &monitor, &summary, &fallback));
+    EXPECT_NE(fallback.find("more than one node"), std::string::npos)
+        << fallback;
+    EXPECT_NE(summary.message.find("does not fit"), std::string::npos)
+        << summary.message;
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(listed_traj.elements[i], traj.elements[i]) << i;
+    }
+  }
+  // On a ceres::Problem: solved by the sparse LU.
   ceres::Problem problem;
   const std::vector<ElementEquationIds> ids =
       test::AddPeriodicElementEquations(*model_, &traj, &problem);
   ConstraintBuilder builder(&traj, model_->scales(), &problem);
-  for (const std::unique_ptr<Constraint>& c : maneuver->constraints()) {
-    if (c->name() != "roll_angle") {
-      c->AddTo(&builder);
-      continue;
-    }
-    for (int j = 0; j < n; ++j) {
-      ceres::CostFunction* own =
-          c->CreatePilotingResidual(t[j], model_->scales());
-      if (j != 5) {
-        builder.AddOnAttitude(j, own);
-        continue;
-      }
-      builder.Add(
-          new SumOfTwo(own, c->CreatePilotingResidual(t[8], model_->scales())),
-          {builder.attitude(5), builder.attitude(8)});
-    }
-  }
+  add_constraints(&builder);
   ASSERT_EQ(builder.equations(), 4 * n);
   PeriodicStructure structure;
   structure.trajectory = &traj;

@@ -122,6 +122,75 @@ TEST(ResidualMaxNormMonitorTest, RejectedStepKeepsTheLastAcceptedStep) {
   EXPECT_EQ(monitor.iterations(), 1);
 }
 
+// The monitor on a ResidualList with the parameter blocks given stops as
+// the monitor on the ceres::Problem of the same residual: the same
+// max-norms, scaled steps, error estimates and returns along the steps of
+// the test above.
+TEST(ResidualMaxNormMonitorTest, ListedBlocksStopAsTheProblem) {
+  ToyProblem toy;
+  ResidualList list;
+  list.Add(
+      new ceres::AutoDiffCostFunction<ToyResidual, 5, 2, 4>(new ToyResidual),
+      {toy.a_, toy.q_});
+  ResidualMaxNormMonitor on_problem(toy.problem(), 1e-10, false);
+  ResidualMaxNormMonitor on_list(&list.blocks(), 1e-10, false);
+  const std::vector<BlockScales> scales = {{toy.a_, {1.0, 2.0}},
+                                           {toy.q_, {1.0, 1.0, 1.0}}};
+  const ceres::QuaternionManifold quaternion;
+  on_problem.EnableStepTest(scales, 1e-6);
+  on_list.EnableStepTest(
+      scales, {{toy.a_, nullptr, 2, false}, {toy.q_, &quaternion, 4, false}},
+      1e-6);
+  toy.a_[0] = 1.5;  // the start: |r|_inf = 0.5, before any record
+  EXPECT_EQ(on_list.last_max_norm(), 0.5);
+  EXPECT_EQ(on_problem.last_max_norm(), 0.5);
+  const Eigen::Quaterniond rotated(
+      Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ()));
+  const double steps[4][3] = {{1.0, 2.0, 0.0},
+                              {1.001, 1.996, rotated.z()},
+                              {1.0, 2.0 + 4e-6, 0.0},
+                              {1.0, 2.0 + 4e-12, 0.0}};
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE(k);
+    toy.a_[0] = steps[k][0];
+    toy.a_[1] = steps[k][1];
+    toy.q_[3] = steps[k][2];
+    toy.q_[0] = std::sqrt(1.0 - steps[k][2] * steps[k][2]);
+    EXPECT_EQ(on_list(Iteration(k)), on_problem(Iteration(k)));
+    const IterationRecord& a = on_list.history().back();
+    const IterationRecord& b = on_problem.history().back();
+    EXPECT_EQ(a.residual_max_norm, b.residual_max_norm);
+    EXPECT_EQ(a.scaled_step_max_norm, b.scaled_step_max_norm);
+    EXPECT_EQ(a.error_estimate, b.error_estimate);
+  }
+  EXPECT_TRUE(on_list.converged());
+  EXPECT_EQ(on_list.iterations(), on_problem.iterations());
+}
+
+// A ResidualList's ids give back its entries; an id of another list (or of
+// a ceres::Problem) is refused.
+TEST(ResidualListTest, IdsGiveBackTheirEntries) {
+  double a[2] = {0.0, 0.0}, q[4] = {1.0, 0.0, 0.0, 0.0};
+  ResidualList list, other;
+  std::vector<ceres::ResidualBlockId> ids;
+  for (int k = 0; k < 3; ++k) {
+    ids.push_back(list.Add(
+        new ceres::AutoDiffCostFunction<ToyResidual, 5, 2, 4>(new ToyResidual),
+        {a, q}));
+  }
+  ASSERT_EQ(list.blocks().size(), 3u);
+  const ResidualLookup lookup = list.Lookup();
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(ids[k], list.IdOf(k));
+    EXPECT_EQ(&list.Get(ids[k]), &list.blocks()[k]);
+    ResidualBlockView view;
+    lookup(ids[k], &view);
+    EXPECT_EQ(view.cost, list.blocks()[k].cost);
+    EXPECT_EQ(view.parameters, (std::vector<double*>{a, q}));
+  }
+  EXPECT_DEATH(other.Get(ids[2]), "not an id of this residual list");
+}
+
 TEST(ResidualMaxNormMonitorTest, WithoutScalesOnlyTheResidualCounts) {
   ToyProblem toy;
   ResidualMaxNormMonitor monitor(toy.problem(), 1e-10, false);
