@@ -39,6 +39,8 @@ constexpr int kElementSize = ElementLayout::kSize;
 constexpr int kChainWidth = 3 * kNodeSize + 1;
 constexpr int kChainRhs = 3 * kNodeSize;
 constexpr int kMaxBlocks = 4;  // parameter blocks of a constraint term
+constexpr int kElementTerms =
+    4;  // (a)+(b), (c), (d), (e): a group's first terms
 
 // Gaussian elimination with partial pivoting of the first kPivots columns
 // of the kRows x kCols row-major matrix a (the right-hand side is one of its
@@ -311,13 +313,6 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
       s.problem != nullptr ? LookupIn(*s.problem) : s.listed->Lookup();
   ResidualBlockView view;
 
-  // Terms by group: first (a)-(e), then the constraints (flat lists,
-  // ordered by group at the end).
-  std::vector<Term> element_terms;
-  element_terms.reserve(4 * static_cast<size_t>(n));
-  std::vector<ceres::ResidualBlockId> element_ids;
-  element_ids.reserve(4 * static_cast<size_t>(n));
-  std::vector<std::pair<int, Term>> constraint_terms;
   // The column of a block in group i (-1: held; -2: not in the group).
   auto column_in = [&](int i, const Where& w) {
     const int next = (i + 1) % n;
@@ -352,17 +347,20 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     }
     return true;
   };
-  for (int i = 0; i < n; ++i) {
-    const ElementEquationIds& e = (*s.element_equations)[i];
+  // The constraints' groups first (in the order added), then every term
+  // written in place: group i's four element equations, then its
+  // constraints (no lists to merge: the set-up's memory is fresh pages,
+  // which cost more than the work on them).
+  std::vector<ceres::ResidualBlockId> element_ids;
+  element_ids.reserve(4 * static_cast<size_t>(n));
+  for (const ElementEquationIds& e : *s.element_equations) {
     for (ceres::ResidualBlockId id :
          {e.momentum, e.position, e.rotation, e.angular}) {
-      Term term;
-      if (id == nullptr || !make_term(i, id, &term)) {
+      if (id == nullptr) {
         *reason = "the element equations do not match the grid";
         return false;
       }
       element_ids.push_back(id);
-      element_terms.push_back(term);
     }
   }
   std::sort(element_ids.begin(), element_ids.end());
@@ -373,7 +371,9 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
     ids.resize(s.listed->blocks().size());
     for (size_t k = 0; k < ids.size(); ++k) ids[k] = s.listed->IdOf(k);
   }
-  constraint_terms.reserve(ids.size() - element_ids.size());
+  std::vector<std::pair<ceres::ResidualBlockId, int>> constraints;
+  constraints.reserve(ids.size() - std::min(ids.size(), element_ids.size()));
+  std::vector<int> count(n, kElementTerms);
   for (ceres::ResidualBlockId id : ids) {
     if (std::binary_search(element_ids.begin(), element_ids.end(), id)) {
       continue;
@@ -404,30 +404,35 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
         return false;
       }
     }
-    Term term;
-    if (!make_term(group, id, &term)) {
+    constraints.emplace_back(id, group);
+    ++count[group];
+  }
+  group_begin_.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) group_begin_[i + 1] = group_begin_[i] + count[i];
+  terms_.assign(group_begin_[n], Term());
+  for (int i = 0; i < n; ++i) {
+    const ElementEquationIds& e = (*s.element_equations)[i];
+    int k = group_begin_[i];
+    for (ceres::ResidualBlockId id :
+         {e.momentum, e.position, e.rotation, e.angular}) {
+      if (!make_term(i, id, &terms_[k++])) {
+        *reason = "the element equations do not match the grid";
+        return false;
+      }
+    }
+    count[i] = kElementTerms;  // now the next free slot of the group
+  }
+  for (const auto& [id, group] : constraints) {
+    if (!make_term(group, id, &terms_[group_begin_[group] + count[group]++])) {
       *reason = "a constraint spans more than one element and its two nodes";
       return false;
     }
-    constraint_terms.emplace_back(group, term);
   }
-  std::stable_sort(
-      constraint_terms.begin(), constraint_terms.end(),
-      [](const auto& a, const auto& b) { return a.first < b.first; });
   // Rows: exactly 25 per group, and element equations of 21.
-  terms_.clear();
-  terms_.reserve(element_terms.size() + constraint_terms.size());
-  group_begin_.assign(1, 0);
-  size_t next_constraint = 0;
   for (int i = 0; i < n; ++i) {
-    const size_t begin = terms_.size();
-    for (int k = 0; k < 4; ++k) terms_.push_back(element_terms[4 * i + k]);
-    while (next_constraint < constraint_terms.size() &&
-           constraint_terms[next_constraint].first == i) {
-      terms_.push_back(constraint_terms[next_constraint++].second);
-    }
+    const int begin = group_begin_[i];
     int row = 0;
-    for (size_t k = begin; k < terms_.size(); ++k) {
+    for (int k = begin; k < group_begin_[i + 1]; ++k) {
       terms_[k].row = static_cast<int8_t>(row);
       row += terms_[k].num_residuals;
     }
@@ -442,7 +447,6 @@ bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
                 " rows (equations and constraints), not 25";
       return false;
     }
-    group_begin_.push_back(static_cast<int>(terms_.size()));
   }
   return true;
 }

@@ -160,47 +160,78 @@ void ResidualMaxNormMonitor::EnableStepTest(
   scaled_blocks_.clear();
   inverse_scales_.clear();
   previous_.clear();
-  // The scales by block address, sorted (no hashing and no lookup in the
-  // problem per scale: this set-up took 7 us per element at n = 100001).
-  std::vector<std::pair<const double*, const BlockScales*>> by_block;
-  by_block.reserve(scales.size());
-  for (const BlockScales& s : scales) by_block.emplace_back(s.block, &s);
-  std::sort(by_block.begin(), by_block.end());
-  for (size_t k = 1; k < by_block.size(); ++k) {
-    CHECK(by_block[k].first != by_block[k - 1].first) << "block scaled twice";
+  // Each block's scales: in one pass where they come in the blocks' order
+  // (PeriodicStepScales and the problems built from a trajectory), else by
+  // address, sorted (no hashing, no lookup in a problem per scale).
+  std::vector<const BlockScales*> scale_of(blocks.size(), nullptr);
+  size_t in_order = 0;
+  for (size_t k = 0; k < blocks.size() && in_order < scales.size(); ++k) {
+    if (scales[in_order].block != blocks[k].values) break;
+    scale_of[k] = &scales[in_order++];
   }
-  size_t matched = 0, tangent = 0, ambient = 0;
-  for (const BlockScales& s : scales) tangent += s.tangent.size();
+  if (in_order != scales.size()) {
+    std::vector<std::pair<const double*, const BlockScales*>> by_block;
+    by_block.reserve(scales.size());
+    for (const BlockScales& s : scales) by_block.emplace_back(s.block, &s);
+    std::sort(by_block.begin(), by_block.end());
+    for (size_t k = 1; k < by_block.size(); ++k) {
+      CHECK(by_block[k].first != by_block[k - 1].first) << "block scaled twice";
+    }
+    size_t matched = 0;
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      const auto it =
+          std::lower_bound(by_block.begin(), by_block.end(),
+                           std::pair<const double*, const BlockScales*>(
+                               blocks[k].values, nullptr));
+      const bool scaled = it != by_block.end() && it->first == blocks[k].values;
+      scale_of[k] = scaled ? it->second : nullptr;
+      matched += scaled ? 1 : 0;
+    }
+    CHECK_EQ(matched, scales.size())
+        << "step scales for a block that is not in the problem";
+  }
+  size_t ambient = 0;
   for (const ParameterBlockInfo& b : blocks) ambient += b.size;
   scaled_blocks_.reserve(blocks.size());
-  inverse_scales_.reserve(tangent);
   previous_.reserve(ambient);
-  for (const ParameterBlockInfo& info : blocks) {
-    const auto it = std::lower_bound(
-        by_block.begin(), by_block.end(),
-        std::pair<const double*, const BlockScales*>(info.values, nullptr));
-    const bool scaled = it != by_block.end() && it->first == info.values;
-    matched += scaled ? 1 : 0;
+  // The inverse scales stored once per distinct vector (a trajectory's
+  // blocks share a few: one per kind of unknown).
+  std::vector<std::pair<size_t, size_t>> distinct;  // offset, size
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    const ParameterBlockInfo& info = blocks[k];
     if (info.constant) continue;
-    CHECK(scaled) << "no step scales for a variable block";
+    CHECK(scale_of[k] != nullptr) << "no step scales for a variable block";
+    const std::vector<double>& tangent = scale_of[k]->tangent;
     ScaledBlock block;
     block.values = info.values;
     block.manifold = info.manifold;
     block.size = info.size;
     block.tangent_size =
         block.manifold != nullptr ? block.manifold->TangentSize() : block.size;
-    CHECK_EQ(static_cast<int>(it->second->tangent.size()), block.tangent_size);
-    block.inverse_scale = inverse_scales_.size();
-    for (double s : it->second->tangent) {
+    CHECK_EQ(static_cast<int>(tangent.size()), block.tangent_size);
+    for (double s : tangent) {
       CHECK(s > 0.0 && std::isfinite(s)) << "scale " << s;
-      inverse_scales_.push_back(1.0 / s);
+    }
+    auto same = [&](const std::pair<size_t, size_t>& d) {
+      if (d.second != tangent.size()) return false;
+      for (size_t c = 0; c < d.second; ++c) {
+        if (inverse_scales_[d.first + c] != 1.0 / tangent[c]) return false;
+      }
+      return true;
+    };
+    const auto found = std::find_if(distinct.rbegin(), distinct.rend(), same);
+    if (found != distinct.rend()) {
+      block.inverse_scale = found->first;
+    } else {
+      block.inverse_scale = inverse_scales_.size();
+      for (double s : tangent) inverse_scales_.push_back(1.0 / s);
+      distinct.emplace_back(block.inverse_scale, tangent.size());
+      if (distinct.size() > 8) distinct.erase(distinct.begin());
     }
     block.previous = previous_.size();
     previous_.insert(previous_.end(), info.values, info.values + block.size);
     scaled_blocks_.push_back(block);
   }
-  CHECK_EQ(matched, scales.size())
-      << "step scales for a block that is not in the problem";
   last_scaled_step_ = std::numeric_limits<double>::infinity();
   error_estimate_ = std::numeric_limits<double>::infinity();
 }

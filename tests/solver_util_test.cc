@@ -125,7 +125,7 @@ TEST(ResidualMaxNormMonitorTest, RejectedStepKeepsTheLastAcceptedStep) {
 // The monitor on a ResidualList with the parameter blocks given stops as
 // the monitor on the ceres::Problem of the same residual: the same
 // max-norms, scaled steps, error estimates and returns along the steps of
-// the test above.
+// the test above, whichever the order of the scales.
 TEST(ResidualMaxNormMonitorTest, ListedBlocksStopAsTheProblem) {
   ToyProblem toy;
   ResidualList list;
@@ -137,7 +137,9 @@ TEST(ResidualMaxNormMonitorTest, ListedBlocksStopAsTheProblem) {
   const std::vector<BlockScales> scales = {{toy.a_, {1.0, 2.0}},
                                            {toy.q_, {1.0, 1.0, 1.0}}};
   const ceres::QuaternionManifold quaternion;
-  on_problem.EnableStepTest(scales, 1e-6);
+  // The problem's monitor gets its scales in the other order (matched by
+  // address), the list's in the blocks' order (matched in one pass).
+  on_problem.EnableStepTest({scales[1], scales[0]}, 1e-6);
   on_list.EnableStepTest(
       scales, {{toy.a_, nullptr, 2, false}, {toy.q_, &quaternion, 4, false}},
       1e-6);
