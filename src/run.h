@@ -39,6 +39,7 @@ struct RunOptions {
   double regularization = 0;
   double regularization_rate = 0;
   int sequencing_above = 1001;  // mesh sequencing above this n; 0: off
+  int coarsening = 8;           // mesh sequencing's coarse grid: about n / this
   // Amplitude continuation of a maneuver file (src/continuation.h): N > 0
   // steps always; 0: 4 steps when the solve from the trims fails; -1: never.
   int amplitude_steps = 0;

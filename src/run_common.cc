@@ -82,6 +82,7 @@ bool CheckNumericOptions(const RunOptions& o, std::string* error) {
   check.Integer("jobs", o.jobs, 1, l::kMaxThreads, true, "the number of cores");
   check.Integer("sequencing_above", o.sequencing_above, 1, INT_MAX, true,
                 "no mesh sequencing");
+  check.Integer("coarsening", o.coarsening, 2, 1000);
   check.Integer("amplitude_steps", o.amplitude_steps, -1, 64);
   check.Real("time", o.time, -l::kMaxAbsTime, l::kMaxAbsTime, "s");
   check.Real("speed", o.speed, l::kMinSpeed, l::kMaxSpeed, "m/s", true,

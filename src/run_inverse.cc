@@ -139,6 +139,7 @@ bool ParseGridAndSolver(const RunOptions& options, const std::string& grid,
   s.max_iterations = options.max_iterations;
   s.threads = options.threads;
   s.sequencing_above = options.sequencing_above;
+  s.coarsening = options.coarsening;
   s.print_iterations = !options.quiet;
   return ParseTrustRegion(options.trust_region, &s.trust_region, error) &&
          ParseLinearSolver(options.linear_solver, &s.linear_solver, error) &&

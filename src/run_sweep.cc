@@ -91,6 +91,11 @@ Json DescriptionJson(const SweepSetup& s, const RunOptions& o) {
       {"continuation", o.continuation},
       {"columns", s.columns},
   };
+  // Only where not the default, so that the folders of sweeps written
+  // before the option stay resumable.
+  if (o.coarsening != RunOptions().coarsening) {
+    description["coarsening"] = o.coarsening;
+  }
   // Only with a maneuver file, so that the folders of sweeps of registered
   // maneuvers written before maneuver files stay resumable.
   if (!s.context.maneuver_path.empty()) {
@@ -229,6 +234,7 @@ bool ParseSweepSetup(const RunOptions& options, SweepSetup* s,
   solver.max_iterations = options.max_iterations;
   solver.threads = 1;  // one thread per case, cases in parallel
   solver.sequencing_above = options.sequencing_above;
+  solver.coarsening = options.coarsening;
   solver.print_iterations = false;
   if (!ParseTrustRegion(options.trust_region, &solver.trust_region, error) ||
       !ParseLinearSolver(options.linear_solver, &solver.linear_solver, error) ||

@@ -513,6 +513,7 @@ std::vector<Case> Cases() {
       Inverse("threads_huge", "--threads=100000", {"--threads=100000"}),
       Inverse("sequencing_negative", "--sequencing_above=-5",
               {"--sequencing_above=-5"}),
+      Inverse("coarsening_one", "--coarsening=1", {"--coarsening=1"}),
       Inverse("speed_nan_unused", "--speed=nan", {"--speed=nan"}),
       Inverse("maneuver_unknown", "--maneuver=loop", {"--maneuver=loop"}),
       Inverse("maneuver_empty", "--maneuver=", {"--maneuver="}),

@@ -200,6 +200,23 @@ TEST_F(RunTest, InverseRunWritesTheFilesOfSection9) {
 // V i_1 from node 1) is x_1 + V t i_1, s = V t, and the flown path deviates
 // from the solution by the summary's continuous deviation; with --plots,
 // path.png beside the control plots.
+// --sequencing_above and --coarsening reach the solve: 63 elements above
+// 15, coarsened by 2, are solved from 15 and 31 (odd sizes).
+TEST_F(RunTest, CoarseningSetsTheMeshSequence) {
+  RunOptions options = InverseOptions();
+  options.elements = 63;
+  options.sequencing_above = 15;
+  options.coarsening = 2;
+  options.quiet = false;
+  ::testing::internal::CaptureStdout();
+  const int code = RunCapturingStderr(options);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  ASSERT_EQ(code, 0) << stderr_;
+  EXPECT_NE(out.find("mesh sequencing: 15 -> 31 -> 63 elements"),
+            std::string::npos)
+      << out;
+}
+
 TEST_F(RunTest, InverseRunWritesThePathPicture) {
   RunOptions options = InverseOptions();
   options.plots = true;

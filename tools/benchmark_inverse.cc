@@ -58,6 +58,7 @@ struct Config {
   NonlinearSolver solver = NonlinearSolver::kCeres;
   SparseLu sparse_lu = SparseLu::kKlu;
   bool node_blocks = false;  // InverseOptions::node_blocks
+  int coarsening = -1;       // -1: the InverseOptions default
 };
 
 const Config kConfigs[] = {
@@ -94,6 +95,10 @@ const Config kConfigs[] = {
      ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30},
     {"sequencing_above_100", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, 100, 1 << 30},
+    // Mesh sequencing's coarse grid 32 times coarser (8: the default).
+    {"coarsening_32", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 0, -1, 1 << 30, NonlinearSolver::kCeres,
+     SparseLu::kKlu, false, 32},
     // The square-system Newton (src/newton_lu.h), one thread.
     {"newton_lu_klu", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonLu,
@@ -111,6 +116,9 @@ const Config kConfigs[] = {
     {"newton_block_no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, NonlinearSolver::kNewtonBlock,
      SparseLu::kKlu},
+    {"newton_block_coarsening_32", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonBlock,
+     SparseLu::kKlu, false, 32},
 };
 
 // --ifd_print_iterations (read before Google Benchmark's flags): print the
@@ -157,6 +165,7 @@ void BM_StraightRoll(benchmark::State& state, const Config& config) {
   if (config.sequencing_above >= 0) {
     options.sequencing_above = config.sequencing_above;
   }
+  if (config.coarsening > 0) options.coarsening = config.coarsening;
   InverseSolution solution;
   for (auto _ : state) {
     std::string error;

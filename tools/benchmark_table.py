@@ -23,10 +23,12 @@ COMPARISON_GRIDS = [61, 1001, 10001]
 # The element-block Newton (src/newton_block.h) against the default, and
 # the square Newton's other variants, up to the largest grid.
 FAST_GRIDS = [61, 1001, 10001, 100001]
-FAST = ["newton_block", "newton_block_no_sequencing", "newton_lu_klu"]
+FAST = ["newton_block", "newton_block_coarsening_32",
+        "newton_block_no_sequencing", "newton_lu_klu"]
 FAST_MAX_N = {"newton_lu_klu": 10001}
 COMPARISONS = [
     "default", "threads1", "node_blocks", "threads2", "dogleg", "no_sequencing", "sequencing_above_100",
+    "coarsening_32",
     "sparse_schur_eigen", "sparse_schur_cxsparse",
     "normal_cholesky_suitesparse", "normal_cholesky_eigen",
     "normal_cholesky_cxsparse", "iterative_schur", "dense_schur", "dense_qr",

@@ -84,6 +84,9 @@ DEFINE_int32(threads, 0,
 DEFINE_int32(sequencing_above, 1001,
              "start from a solved coarser grid (mesh sequencing) above this "
              "many elements; 0: always start from the trims");
+DEFINE_int32(coarsening, 8,
+             "mesh sequencing: the coarser grid has about elements / "
+             "coarsening elements (2 to 1000)");
 DEFINE_int32(amplitude_steps, 0,
              "amplitude continuation of a maneuver file's path, from the "
              "steady flight to the maneuver in this many steps (each solve "
@@ -149,16 +152,13 @@ const std::vector<FlagGroup>& FlagGroups() {
        {"problem", "maneuver", "aircraft", "output_dir", "overwrite",
         "tolerance", "max_iterations", "speed", "quiet"}},
       {"inverse (--problem=inverse, the default)",
-       {"maneuver_file",    "trajectory",
-        "elements",         "period",
-        "trust_region",     "linear_solver",
-        "sparse_library",   "threads",
-        "sequencing_above", "amplitude_steps",
-        "validate",         "plots",
-        "method",           "compare",
-        "solver",           "sparse_lu",
-        "limits",           "form",
-        "regularization",   "regularization_rate"}},
+       {"maneuver_file",  "trajectory",      "elements",
+        "period",         "trust_region",    "linear_solver",
+        "sparse_library", "threads",         "sequencing_above",
+        "coarsening",     "amplitude_steps", "validate",
+        "plots",          "method",          "compare",
+        "solver",         "sparse_lu",       "limits",
+        "form",           "regularization",  "regularization_rate"}},
       {"trim (--problem=trim)",
        {"time", "gamma_deg", "bank_deg", "turn_rate_deg_s", "load_factor",
         "roll_rate_deg_s", "roll_deg"}},
@@ -313,6 +313,7 @@ int main(int argc, char** argv) {
   options.regularization_rate = FLAGS_regularization_rate;
   options.threads = FLAGS_threads;
   options.sequencing_above = FLAGS_sequencing_above;
+  options.coarsening = FLAGS_coarsening;
   options.amplitude_steps = FLAGS_amplitude_steps;
   options.validate = FLAGS_validate;
   options.plots = FLAGS_plots;
