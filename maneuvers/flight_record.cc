@@ -248,10 +248,8 @@ std::string FlightRecordCsv(const Trajectory& trajectory, bool airspeed,
   std::string csv = "t,x,y,z,roll,pitch,heading";
   if (airspeed) csv += ",airspeed";
   csv += "\n";
-  char cell[40];
   const auto append = [&](double value, bool first = false) {
-    std::snprintf(cell, sizeof(cell), "%s%.17g", first ? "" : ",", value);
-    csv += cell;
+    AppendExact(value, &csv, !first);
   };
   for (size_t j = 0; j < trajectory.nodes.size(); ++j) {
     const NodeState& node = trajectory.nodes[j];

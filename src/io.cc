@@ -20,12 +20,8 @@
 namespace ifd {
 namespace {
 
-void AppendValues(std::ostringstream* out, std::initializer_list<double> v) {
-  char buffer[40];
-  for (double value : v) {
-    std::snprintf(buffer, sizeof(buffer), ",%.17g", value);
-    *out << buffer;
-  }
+void AppendValues(std::string* out, std::initializer_list<double> v) {
+  for (double value : v) AppendExact(value, out, true);
 }
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {
@@ -47,21 +43,20 @@ std::string Trim(const std::string& s) {
 }  // namespace
 
 std::string NodesCsv(const RigidBody& body, const Trajectory& trajectory) {
-  std::ostringstream out;
-  out << kNodesHeader << "\n";
+  std::string out = std::string(kNodesHeader) + "\n";
   for (size_t j = 0; j < trajectory.nodes.size(); ++j) {
     const NodeState& node = trajectory.nodes[j];
     const Eigen::Vector3d euler = QuaternionToEuler321(node.q.data());
     const Eigen::Vector3d v_b = NodeBodyVelocity(body, node);
     const Eigen::Vector3d omega_b = NodeBodyRates(body, node);
-    out << (j + 1);
+    out += std::to_string(j + 1);
     AppendValues(&out,
                  {trajectory.t[j], node.x[0], node.x[1], node.x[2], node.q[0],
                   node.q[1], node.q[2], node.q[3], euler[0], euler[1], euler[2],
                   v_b[0], v_b[1], v_b[2], omega_b[0], omega_b[1], omega_b[2]});
-    out << "\n";
+    out += '\n';
   }
-  return out.str();
+  return out;
 }
 
 std::string ElementsHeader(const std::vector<ControlInfo>& controls) {
@@ -73,18 +68,17 @@ std::string ElementsHeader(const std::vector<ControlInfo>& controls) {
 
 std::string ElementsCsv(const Trajectory& trajectory,
                         const std::vector<ControlInfo>& controls) {
-  std::ostringstream out;
-  out << ElementsHeader(controls) << "\n";
+  std::string out = ElementsHeader(controls) + "\n";
   for (int i = 0; i < trajectory.num_elements(); ++i) {
     const ElementKinematics k = ElementBodyKinematics(trajectory, i);
     const Eigen::Vector4d d = trajectory.controls(i);
-    out << (i + 1);
+    out += std::to_string(i + 1);
     AppendValues(&out, {trajectory.t[i], trajectory.t[i + 1], d[0], d[1], d[2],
                         d[3], k.v_b[0], k.v_b[1], k.v_b[2], k.omega_b[0],
                         k.omega_b[1], k.omega_b[2], k.alpha_aoa, k.beta});
-    out << "\n";
+    out += '\n';
   }
-  return out.str();
+  return out;
 }
 
 int CsvTable::Column(const std::string& name) const {
@@ -138,13 +132,24 @@ bool ReadWholeFile(const std::string& path, std::string* text,
   return true;
 }
 
-std::string Exact(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-  return buffer;
+}  // namespace
+
+void AppendExact(double value, std::string* out, bool comma) {
+  // Sign, 17 digits, point and exponent: 24 characters at most.
+  char buffer[32];
+  char* begin = buffer;
+  if (comma) *begin++ = ',';
+  const std::to_chars_result end = std::to_chars(
+      begin, buffer + sizeof(buffer), value, std::chars_format::general, 17);
+  CHECK(end.ec == std::errc()) << "to_chars";
+  out->append(buffer, end.ptr);
 }
 
-}  // namespace
+std::string Exact(double value) {
+  std::string text;
+  AppendExact(value, &text);
+  return text;
+}
 
 bool ParseCsv(const std::string& text, const std::string& source,
               CsvTable* table, std::string* error) {

@@ -28,6 +28,15 @@ inline constexpr const char* kElementsHeader =
     "element,t0,t1,aileron,elevator,rudder,throttle,u,v,w,p,q,r,alpha,beta";
 std::string ElementsHeader(const std::vector<ControlInfo>& controls);
 
+// Numbers in the CSV files: the characters of printf's "%.17g" (17
+// significant digits, so that every double reads back exactly), written by
+// std::to_chars, which the standard defines as that conversion and which
+// does it without printf's multi-precision arithmetic (printf took 3-4 s
+// of the files of n = 100001). Appends value to *out, after a comma if
+// `comma`.
+void AppendExact(double value, std::string* out, bool comma = false);
+std::string Exact(double value);
+
 std::string NodesCsv(const RigidBody& body, const Trajectory& trajectory);
 std::string ElementsCsv(
     const Trajectory& trajectory,

@@ -375,10 +375,8 @@ std::string PathCsv(const PrescribedPath& prescribed,
   std::string text = "node,t,s,x_prescribed,y_prescribed,z_prescribed,x,y,z";
   if (flown != nullptr) text += ",x_flown,y_flown,z_flown";
   text += "\n";
-  char buffer[40];
-  const auto append = [&text, &buffer](double value) {
-    std::snprintf(buffer, sizeof(buffer), ",%.17g", value);
-    text += buffer;
+  const auto append = [&text](double value) {
+    AppendExact(value, &text, true);
   };
   for (size_t j = 0; j < rows; ++j) {
     text += std::to_string(j + 1);
@@ -424,18 +422,13 @@ std::string LimitsCsv(const InverseReport& r) {
     if (r.limit_use[k].applied) csv += "," + controls[k].name;
   }
   csv += "\n";
-  char cell[64];
   for (int i = 0; i < traj.num_elements(); ++i) {
-    std::snprintf(cell, sizeof(cell), "%.17g",
-                  0.5 * (traj.t[i] + traj.t[i + 1]));
-    csv += cell;
+    AppendExact(0.5 * (traj.t[i] + traj.t[i + 1]), &csv);
     for (size_t k = 0; k < r.limit_use.size(); ++k) {
       if (!r.limit_use[k].applied) continue;
       csv += ",";
       if (r.limit_use[k].on_limit[i]) {
-        std::snprintf(cell, sizeof(cell), "%.17g",
-                      traj.controls(i)[k] / controls[k].display_scale);
-        csv += cell;
+        AppendExact(traj.controls(i)[k] / controls[k].display_scale, &csv);
       }
     }
     csv += "\n";
