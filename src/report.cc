@@ -142,12 +142,12 @@ Json SpecificationJson(const InverseReport& r) {
 std::string OutputsCsv(const InverseReport& r) {
   const InverseSolution& s = *r.solution;
   std::string csv = "output,unit,t,deviation\n";
-  char line[256];
   for (const OutputDeviation& d : s.outputs) {
     for (size_t k = 0; k < d.t.size(); ++k) {
-      std::snprintf(line, sizeof(line), "%s,%s,%.17g,%.17g\n", d.name.c_str(),
-                    d.display_unit.c_str(), d.t[k], Displayed(d, d.value[k]));
-      csv += line;
+      csv += d.name + "," + d.display_unit;
+      AppendExact(d.t[k], &csv, true);
+      AppendExact(Displayed(d, d.value[k]), &csv, true);
+      csv += '\n';
     }
   }
   return csv;
