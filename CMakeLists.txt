@@ -32,9 +32,11 @@ if(NOT IFD_SUITESPARSE_FOUND)
   message(FATAL_ERROR "${IFD_SUITESPARSE_MESSAGE}")
 endif()
 
+# The library's layers, lowest first (src/CMakeLists.txt, docs/architecture.md).
+set(IFD_LAYERS core io model element solvers maneuvers trim direct inverse
+  baselines report study app)
 add_subdirectory(residuals)
 add_subdirectory(src)
-add_subdirectory(maneuvers)
 add_subdirectory(tools)
 # cmake --install: tools, headers, data, and the package for find_package(ifd).
 include(cmake/ifdInstall.cmake)

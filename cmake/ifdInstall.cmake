@@ -1,22 +1,18 @@
 # cmake --install (issue 9): the tools in bin/; the libraries in lib/; the
 # headers of src/, residuals/ and maneuvers/ under include/ifd/ with their
 # repository paths; the data in share/ifd/ (where the tools look for them,
-# src/data_paths.h); and the CMake package in lib/cmake/ifd/, so that another
+# src/io/data_paths.h); and the CMake package in lib/cmake/ifd/, so that another
 # project's find_package(ifd) gives the imported target ifd::ifd (see
 # cmake/ifdConfig.cmake.in, and examples/ for a project that uses it).
 include(CMakePackageConfigHelpers)
 
-# The one target a consumer links: ifd_solver brings the maneuvers, ifd_core
-# and the residuals, each with its public dependencies.
+# The one target a consumer links: ifd_app brings every layer below it, each
+# with its public dependencies.
 add_library(ifd_library INTERFACE)
 add_library(ifd::ifd ALIAS ifd_library)
-target_link_libraries(ifd_library INTERFACE ifd_solver)
+target_link_libraries(ifd_library INTERFACE ifd_app)
 target_compile_features(ifd_library INTERFACE cxx_std_17)
 set_target_properties(ifd_library PROPERTIES EXPORT_NAME ifd)
-set_target_properties(ifd_solver PROPERTIES EXPORT_NAME solver)
-set_target_properties(ifd_maneuvers PROPERTIES EXPORT_NAME maneuvers)
-set_target_properties(ifd_core PROPERTIES EXPORT_NAME core)
-set_target_properties(ifd_residuals PROPERTIES EXPORT_NAME residuals)
 
 set(IFD_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ifd)
 
@@ -26,15 +22,25 @@ if(TARGET ifd_benchmark)
 endif()
 install(TARGETS ${ifd_tools} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-install(TARGETS ifd_library ifd_solver ifd_maneuvers ifd_core ifd_residuals
+set(ifd_layer_targets ifd_residuals)
+foreach(layer IN LISTS IFD_LAYERS)
+  list(APPEND ifd_layer_targets ifd_${layer})
+endforeach()
+install(TARGETS ifd_library ${ifd_layer_targets}
   EXPORT ifdTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir IN ITEMS src residuals maneuvers)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ifd/${dir}
-    FILES_MATCHING PATTERN "*.h")
+# Headers under include/ifd/<layer>/ (src/<layer>/), include/ifd/residuals/
+# and include/ifd/maneuvers/, by the paths the build includes them by.
+file(GLOB ifd_src_layers LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/src/*)
+foreach(dir IN LISTS ifd_src_layers ITEMS ${PROJECT_SOURCE_DIR}/residuals
+    ${PROJECT_SOURCE_DIR}/maneuvers)
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(name ${dir} NAME)
+    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ifd/${name}
+      FILES_MATCHING PATTERN "*.h")
+  endif()
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/
   DESTINATION ${IFD_INSTALL_DATADIR})

@@ -2,12 +2,17 @@
 # executables find what they need from their own location, with no path of
 # the build machine compiled in.
 #
-# Data (src/data_paths.h): IFD_DATA_FROM_BIN is the path from the installed
+# Data (src/io/data_paths.h): IFD_DATA_FROM_BIN is the path from the installed
 # bin directory to the installed data (../share/ifd with the default
 # GNUInstallDirs). The build tree repeats it: executables in build/bin and
 # the data at build/bin/${IFD_DATA_FROM_BIN} (build/share/ifd), a symbolic
 # link to data/ (a copy where links cannot be made; then re-run CMake after
 # editing data/).
+#
+# Headers: the build includes every header by the path it is installed
+# under, "ifd/<layer>/<file>.h" (cmake/ifdInstall.cmake). The build's include
+# tree, build/include/ifd/, holds a symbolic link per layer folder of src/
+# (ifd/core -> src/core, ...) and one to residuals/ and to maneuvers/.
 #
 # Shared libraries (BUILD_SHARED_LIBS): the installed executables find them
 # through an RPATH relative to their own location.
@@ -32,3 +37,24 @@ if(BUILD_SHARED_LIBS AND NOT DEFINED CMAKE_INSTALL_RPATH)
     ${CMAKE_INSTALL_FULL_LIBDIR})
   set(CMAKE_INSTALL_RPATH "$ORIGIN/${ifd_lib_from_bin}")
 endif()
+
+set(IFD_BUILD_INCLUDEDIR ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${IFD_BUILD_INCLUDEDIR}/ifd)
+file(GLOB ifd_src_entries LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/src/*)
+set(ifd_header_folders ${PROJECT_SOURCE_DIR}/residuals
+  ${PROJECT_SOURCE_DIR}/maneuvers)
+foreach(entry IN LISTS ifd_src_entries)
+  if(IS_DIRECTORY ${entry})
+    list(APPEND ifd_header_folders ${entry})
+  endif()
+endforeach()
+foreach(folder IN LISTS ifd_header_folders)
+  get_filename_component(name ${folder} NAME)
+  set(link ${IFD_BUILD_INCLUDEDIR}/ifd/${name})
+  if(NOT IS_SYMLINK ${link})
+    file(CREATE_LINK ${folder} ${link} SYMBOLIC RESULT failed)
+    if(failed)
+      message(FATAL_ERROR "cannot link ${link} to ${folder}: ${failed}")
+    endif()
+  endif()
+endforeach()

@@ -1,4 +1,4 @@
-# SuiteSparse's KLU and UMFPACK (src/newton_lu.cc) as the imported targets
+# SuiteSparse's KLU and UMFPACK (src/solvers/newton_lu.cc) as the imported targets
 # SuiteSparse::KLU and SuiteSparse::UMFPACK. Included by the build and by the
 # installed ifdConfig.cmake: ifd_core links them PRIVATE, which a static
 # libifd_core.a passes on to whatever links it ($<LINK_ONLY:...> in the

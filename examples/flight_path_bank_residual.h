@@ -21,8 +21,8 @@
 #include "Eigen/Core"
 #include "ceres/autodiff_cost_function.h"
 #include "glog/logging.h"
-#include "src/rigid_body.h"
-#include "src/rotation.h"
+#include "ifd/core/rigid_body.h"
+#include "ifd/core/rotation.h"
 
 namespace level_turn {
 

@@ -5,8 +5,8 @@
 
 #include "flight_path_bank_residual.h"
 #include "glog/logging.h"
-#include "maneuvers/constraints.h"
-#include "src/notation.h"
+#include "ifd/core/notation.h"
+#include "ifd/maneuvers/constraints/constraint_kinds.h"
 
 namespace level_turn {
 

@@ -15,9 +15,9 @@
 #include <memory>
 
 #include "Eigen/Core"
-#include "maneuvers/constraint.h"
-#include "maneuvers/maneuver.h"
-#include "maneuvers/reference_motion.h"
+#include "ifd/maneuvers/constraints/constraint.h"
+#include "ifd/maneuvers/maneuver.h"
+#include "ifd/maneuvers/reference_motion.h"
 
 namespace level_turn {
 

@@ -17,10 +17,10 @@
 
 #include "Eigen/Geometry"
 #include "glog/logging.h"
+#include "ifd/core/notation.h"
+#include "ifd/inverse/inverse.h"
+#include "ifd/model/force_laws.h"
 #include "level_turn.h"
-#include "src/force_laws.h"
-#include "src/inverse.h"
-#include "src/notation.h"
 
 #ifndef LEVEL_TURN_AIRCRAFT
 #define LEVEL_TURN_AIRCRAFT "a4d.yaml"

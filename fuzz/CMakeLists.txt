@@ -1,11 +1,12 @@
 # libFuzzer targets (clang only; tools/fuzz.sh configures build-fuzz/ with
 # -fsanitize=fuzzer-no-link,address,undefined for all code). Seed corpora in
 # fuzz/corpus/<target>/.
-foreach(target aircraft_yaml csv)
-  add_executable(fuzz_${target} ${target}_fuzzer.cc)
-  target_link_libraries(fuzz_${target} PRIVATE ifd_core)
-  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
-endforeach()
+add_executable(fuzz_aircraft_yaml aircraft_yaml_fuzzer.cc)
+target_link_libraries(fuzz_aircraft_yaml PRIVATE ifd_model)
+target_link_options(fuzz_aircraft_yaml PRIVATE -fsanitize=fuzzer)
+add_executable(fuzz_csv csv_fuzzer.cc)
+target_link_libraries(fuzz_csv PRIVATE ifd_report)
+target_link_options(fuzz_csv PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_flight_record flight_record_fuzzer.cc)
 target_link_libraries(fuzz_flight_record PRIVATE ifd_maneuvers)
 target_link_options(fuzz_flight_record PRIVATE -fsanitize=fuzzer)

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "src/force_laws.h"
-#include "src/input_limits.h"
+#include "ifd/core/input_limits.h"
+#include "ifd/model/force_laws.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -7,8 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "src/input_limits.h"
-#include "src/io.h"
+#include "ifd/core/input_limits.h"
+#include "ifd/io/csv.h"
+#include "ifd/report/trajectory_files.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "maneuvers/flight_record.h"
+#include "ifd/maneuvers/files/flight_record.h"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "maneuvers/maneuver_file.h"
-#include "src/aircraft.h"
-#include "src/force_laws.h"
+#include "ifd/maneuvers/files/maneuver_file.h"
+#include "ifd/model/aircraft.h"
+#include "ifd/model/force_laws.h"
 
 namespace {
 

@@ -1,9 +1,9 @@
-#include "maneuvers/helicoidal_roll.h"
+#include "ifd/maneuvers/helicoidal_roll.h"
 
 #include <cmath>
 
 #include "glog/logging.h"
-#include "maneuvers/constraints.h"
+#include "ifd/maneuvers/constraints/constraint_kinds.h"
 
 namespace ifd {
 

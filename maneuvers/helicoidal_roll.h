@@ -13,9 +13,9 @@
 #include <optional>
 
 #include "Eigen/Core"
-#include "maneuvers/maneuver.h"
-#include "maneuvers/reference_motion.h"
-#include "src/notation.h"
+#include "ifd/core/notation.h"
+#include "ifd/maneuvers/maneuver.h"
+#include "ifd/maneuvers/reference_motion.h"
 
 namespace ifd {
 

@@ -1,4 +1,4 @@
-#include "maneuvers/maneuver.h"
+#include "ifd/maneuvers/maneuver.h"
 
 #include <utility>
 

@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "ceres/cost_function.h"
-#include "maneuvers/constraint.h"
-#include "maneuvers/reference_motion.h"
-#include "maneuvers/specification.h"
-#include "src/rigid_body.h"
+#include "ifd/core/rigid_body.h"
+#include "ifd/maneuvers/constraints/constraint.h"
+#include "ifd/maneuvers/constraints/specification.h"
+#include "ifd/maneuvers/reference_motion.h"
 
 namespace ifd {
 

@@ -2,7 +2,8 @@
 // Scenario): inertial position (where the path is prescribed), velocity and
 // angular velocity. It seeds the trims of the tentative solution
 // (docs/method.md section 6) and the path of the reports; it adds no
-// equation to any problem (the constraints of maneuvers/constraint.h do).
+// equation to any problem (the constraints of
+// maneuvers/constraints/constraint.h do).
 #ifndef IFD_MANEUVERS_REFERENCE_MOTION_H_
 #define IFD_MANEUVERS_REFERENCE_MOTION_H_
 

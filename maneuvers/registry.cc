@@ -1,7 +1,7 @@
-#include "maneuvers/registry.h"
+#include "ifd/maneuvers/registry.h"
 
-#include "maneuvers/helicoidal_roll.h"
-#include "maneuvers/straight_roll.h"
+#include "ifd/maneuvers/helicoidal_roll.h"
+#include "ifd/maneuvers/straight_roll.h"
 
 namespace ifd {
 namespace {

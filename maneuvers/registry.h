@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "maneuvers/maneuver.h"
-#include "src/aircraft_model.h"
+#include "ifd/maneuvers/maneuver.h"
+#include "ifd/model/aircraft_model.h"
 
 namespace ifd {
 

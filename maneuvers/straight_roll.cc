@@ -1,10 +1,10 @@
-#include "maneuvers/straight_roll.h"
+#include "ifd/maneuvers/straight_roll.h"
 
 #include <cmath>
 
 #include "glog/logging.h"
-#include "maneuvers/constraints.h"
-#include "src/notation.h"
+#include "ifd/core/notation.h"
+#include "ifd/maneuvers/constraints/constraint_kinds.h"
 
 namespace ifd {
 

@@ -11,8 +11,8 @@
 #include <memory>
 
 #include "Eigen/Core"
-#include "maneuvers/maneuver.h"
-#include "maneuvers/reference_motion.h"
+#include "ifd/maneuvers/maneuver.h"
+#include "ifd/maneuvers/reference_motion.h"
 
 namespace ifd {
 

@@ -1,63 +1,46 @@
-# ifd_core: notation, rotations, aircraft data, atmosphere, trim, the direct
-# problem, the continuous reference integrator, I/O.
-add_library(ifd_core
-  aircraft.cc
-  force_laws.cc
-  helicopter_data.cc
-  helicopter_trim.cc
-  yaml_reader.cc
-  atmosphere.cc
-  continuous_sim.cc
-  data_paths.cc
-  direct.cc
-  io.cc
-  element_jacobian.cc
-  newton_block.cc
-  newton_lu.cc
-  node_blocks.cc
-  periodic_scales.cc
-  plots.cc
-  validation.cc
-  solver_util.cc
-  time_element.cc
-  trim.cc
-)
-# Headers by their repository paths ("src/inverse.h"); installed under
-# include/ifd (cmake/ifdInstall.cmake).
-target_include_directories(ifd_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ifd>)
-target_link_libraries(ifd_core PUBLIC ifd_residuals Ceres::ceres Eigen3::Eigen
-  glog::glog yaml-cpp Boost::headers nlohmann_json::nlohmann_json)
-# SuiteSparse, newton_lu.cc (cmake/ifdSuiteSparse.cmake).
-target_link_libraries(ifd_core PRIVATE SuiteSparse::KLU SuiteSparse::UMFPACK)
-# The data directory relative to the executable (cmake/ifdLayout.cmake).
-set_property(SOURCE data_paths.cc APPEND PROPERTY
-  COMPILE_DEFINITIONS IFD_DATA_FROM_BIN="${IFD_DATA_FROM_BIN}")
+# The library, one static library per layer folder (docs/architecture.md),
+# lowest first. Each layer links the one below it, so a target sees exactly
+# the layers its folder may include (tools/check_layers.py checks the
+# includes). Headers are included by their installed path,
+# "ifd/<layer>/<file>.h" (the build's include tree, cmake/ifdLayout.cmake).
 
-# ifd_solver: the periodic inverse problem and Run(options) behind the CLI
-# (it needs the maneuvers, which build on ifd_core).
-add_library(ifd_solver
-  baselines/compare.cc
-  baselines/differentiation.cc
-  baselines/integration.cc
-  baselines/marching.cc
-  baselines/run_baseline.cc
-  continuation.cc
-  constrained_gauss_newton.cc
-  inverse.cc
-  least_squares.cc
-  report.cc
-  run.cc
-  run_common.cc
-  run_direct.cc
-  run_inverse.cc
-  run_sweep.cc
-  run_trim.cc
-  sweep.cc
-  sweep_output.cc
-  sweep_spec.cc
-  tentative.cc
-  trim_kinds.cc
-)
-target_link_libraries(ifd_solver PUBLIC ifd_maneuvers ifd_core)
+# ifd_<name> from the .cc files of `folders`, on `below`.
+function(ifd_layer name below)
+  set(sources)
+  foreach(folder IN LISTS ARGN)
+    file(GLOB folder_sources CONFIGURE_DEPENDS ${folder}/*.cc)
+    list(APPEND sources ${folder_sources})
+  endforeach()
+  add_library(ifd_${name} ${sources})
+  target_include_directories(ifd_${name} PUBLIC
+    $<BUILD_INTERFACE:${IFD_BUILD_INCLUDEDIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(ifd_${name} PUBLIC ${below})
+  set_target_properties(ifd_${name} PROPERTIES EXPORT_NAME ${name})
+endfunction()
+
+set(src ${CMAKE_CURRENT_SOURCE_DIR})
+set(top ${PROJECT_SOURCE_DIR})
+ifd_layer(core "Ceres::ceres;Eigen3::Eigen;glog::glog" ${src}/core)
+ifd_layer(io ifd_core ${src}/io)
+target_link_libraries(ifd_io PUBLIC yaml-cpp)
+# The data directory relative to the executable (cmake/ifdLayout.cmake).
+set_property(SOURCE io/data_paths.cc APPEND PROPERTY
+  COMPILE_DEFINITIONS IFD_DATA_FROM_BIN="${IFD_DATA_FROM_BIN}")
+ifd_layer(model "ifd_io;ifd_residuals" ${src}/model)
+ifd_layer(element ifd_model ${src}/element)
+ifd_layer(solvers ifd_element ${src}/solvers)
+# SuiteSparse, newton_lu.cc (cmake/ifdSuiteSparse.cmake).
+target_link_libraries(ifd_solvers PRIVATE SuiteSparse::KLU SuiteSparse::UMFPACK)
+ifd_layer(maneuvers ifd_solvers ${top}/maneuvers/constraints ${top}/maneuvers
+  ${top}/maneuvers/files)
+# The time laws' expressions by muParser (Debian libmuparser-dev).
+target_link_libraries(ifd_maneuvers PRIVATE muparser)
+ifd_layer(trim ifd_maneuvers ${src}/trim)
+ifd_layer(direct "ifd_trim;Boost::headers" ${src}/direct)
+ifd_layer(inverse ifd_direct ${src}/inverse)
+ifd_layer(baselines ifd_inverse ${src}/baselines)
+ifd_layer(report "ifd_baselines;nlohmann_json::nlohmann_json" ${src}/report)
+ifd_layer(study ifd_report ${src}/study)
+ifd_layer(app ifd_study ${src}/app)
+

@@ -1,29 +1,47 @@
-# One GoogleTest executable per <unit>_test.cc, registered with ctest. Tests
-# link ifd_solver (which carries ifd_core) so that Run() is testable.
+# The GoogleTest suite: one executable per layer, ifd_<layer>_tests from the
+# *_test.cc files of tests/<layer>/ (tests/core/ -> ifd_core_tests, ...),
+# each test registered with ctest by name (ctest -R 'Trim' picks tests
+# across executables; an executable takes --gtest_filter). All executables
+# share one precompiled header of the heavy third-party headers.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB IFD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-foreach(test_source ${IFD_TEST_SOURCES})
-  get_filename_component(test_name ${test_source} NAME_WE)
-  add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE ifd_solver GTest::gtest GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${test_name} PRIVATE
-    IFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
+file(GLOB ifd_test_folders LIST_DIRECTORIES true
+  ${CMAKE_CURRENT_SOURCE_DIR}/*)
+set(ifd_pch_target "")
+foreach(folder IN LISTS ifd_test_folders)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*_test.cc)
+  if(NOT IS_DIRECTORY ${folder} OR NOT sources)
+    continue()
+  endif()
+  get_filename_component(layer ${folder} NAME)
+  set(target ifd_${layer}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ifd_app GTest::gtest
+    GTest::gtest_main GTest::gmock)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  # The same definitions in every executable, so that they share the
+  # precompiled header: the source tree, and the ifd binary of the
+  # command-line tests.
+  target_compile_definitions(${target} PRIVATE
+    IFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IFD_BINARY="$<TARGET_FILE:ifd>")
+  add_dependencies(${target} ifd)
+  if(ifd_pch_target)
+    target_precompile_headers(${target} REUSE_FROM ${ifd_pch_target})
+  else()
+    set(ifd_pch_target ${target})
+    target_precompile_headers(${target} PRIVATE
+      <gmock/gmock.h> <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
+      <ceres/autodiff_cost_function.h> <ceres/manifold.h> <ceres/problem.h>
+      <ceres/solver.h> <nlohmann/json.hpp>)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 
-# The command-line robustness table runs the built ifd binary.
-if(TARGET cli_robustness_test)
-  target_compile_definitions(cli_robustness_test PRIVATE
-    IFD_BINARY="$<TARGET_FILE:ifd>")
-  add_dependencies(cli_robustness_test ifd)
-endif()
-
-# The installed package end to end (issue 9, tests/install_test.sh): install
-# into a temporary prefix, build examples/ against it with the same
-# generator, compiler and launcher, run it and the installed ifd.
+# The installed package end to end (tests/install_test.sh): install into a
+# temporary prefix, build examples/ against it with the same generator,
+# compiler and launcher, run it and the installed ifd.
 set(ifd_example_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
 if(CMAKE_BUILD_TYPE)
   list(APPEND ifd_example_args -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE})

@@ -33,8 +33,8 @@ cmake --install "$build_dir" --prefix "$prefix" --config "$config" \
   >"$work/install.log" 2>&1 || fail "cmake --install" "$work/install.log"
 config_file=$(find "$prefix" -path '*/cmake/ifd/ifdConfig.cmake' | head -1)
 [ -n "$config_file" ] || fail "no ifdConfig.cmake under the prefix"
-for file in bin/ifd share/ifd/aircraft/a4d.yaml include/ifd/src/inverse.h \
-  include/ifd/residuals/roll_angle_residual.h include/ifd/maneuvers/maneuver.h; do
+for file in bin/ifd share/ifd/aircraft/a4d.yaml include/ifd/inverse/inverse.h \
+  include/ifd/residuals/constraints/roll_angle_residual.h include/ifd/maneuvers/maneuver.h; do
   [ -e "$prefix/$file" ] || fail "not installed: $file"
 done
 for file in ifdConfigVersion.cmake ifdTargets.cmake ifdSuiteSparse.cmake; do

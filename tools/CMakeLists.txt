@@ -1,33 +1,33 @@
 # Thin mains over library functions, and the benchmark harness. They find
 # the data (the default aircraft) relative to their own location
-# (src/data_paths.h), as installed and in the build tree.
+# (src/io/data_paths.h), as installed and in the build tree.
 add_executable(ifd ifd_main.cc)
-target_link_libraries(ifd PRIVATE ifd_solver gflags)
+target_link_libraries(ifd PRIVATE ifd_app gflags)
 target_compile_definitions(ifd PRIVATE IFD_VERSION="${PROJECT_VERSION}")
 
 add_executable(ifd_refinement refinement_study.cc)
-target_link_libraries(ifd_refinement PRIVATE ifd_solver gflags)
+target_link_libraries(ifd_refinement PRIVATE ifd_app gflags)
 
 add_executable(ifd_method_comparison method_comparison.cc)
-target_link_libraries(ifd_method_comparison PRIVATE ifd_solver gflags)
+target_link_libraries(ifd_method_comparison PRIVATE ifd_app gflags)
 
 if(IFD_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(ifd_benchmark benchmark_inverse.cc)
-  target_link_libraries(ifd_benchmark PRIVATE ifd_solver benchmark::benchmark)
+  target_link_libraries(ifd_benchmark PRIVATE ifd_app benchmark::benchmark)
 endif()
 
 # The Bo105 comparison tables of docs/helicopter.md (README).
 add_executable(ifd_helicopter_tables helicopter_tables.cc)
-target_link_libraries(ifd_helicopter_tables PRIVATE ifd_core)
+target_link_libraries(ifd_helicopter_tables PRIVATE ifd_trim)
 # The throughput of a sweep: --jobs=1 / 2 in one process against one ifd
 # process per case (README, Sweeps).
 add_executable(ifd_sweep_benchmark sweep_benchmark.cc)
-target_link_libraries(ifd_sweep_benchmark PRIVATE ifd_solver gflags)
+target_link_libraries(ifd_sweep_benchmark PRIVATE ifd_app gflags)
 target_compile_definitions(ifd_sweep_benchmark PRIVATE
   IFD_BINARY="$<TARGET_FILE:ifd>")
 add_dependencies(ifd_sweep_benchmark ifd)
 # The round trip of a recorded trajectory with noise (README, Trajectories
 # from data).
 add_executable(ifd_round_trip trajectory_round_trip.cc)
-target_link_libraries(ifd_round_trip PRIVATE ifd_solver gflags)
+target_link_libraries(ifd_round_trip PRIVATE ifd_app gflags)

@@ -20,13 +20,13 @@
 //   final_residual        |r|_inf at the end
 //
 // The newton_lu_* configurations are the square-system Newton of
-// src/newton_lu.h (KLU or UMFPACK), one thread; there "Jacobian" is its own
-// evaluation into the fixed pattern and "linear solve" the numeric LU and
+// src/solvers/newton_lu.h (KLU or UMFPACK), one thread; there "Jacobian" is its
+// own evaluation into the fixed pattern and "linear solve" the numeric LU and
 // the solve. newton_block* is the same Newton with the element-block
-// elimination of src/newton_block.h (Jacobian: the hand-derived element
+// elimination of src/solvers/newton_block.h (Jacobian: the hand-derived element
 // blocks and, fused with them, the forward elimination; linear solve: the
 // back substitution). node_blocks: the Ceres path on the node-block layout
-// of src/node_blocks.h.
+// of src/inverse/node_blocks.h.
 #include <sys/resource.h>
 
 #include <memory>
@@ -35,14 +35,14 @@
 
 #include "benchmark/benchmark.h"
 #include "glog/logging.h"
-#include "maneuvers/registry.h"
-#include "src/aircraft.h"
-#include "src/aircraft_model.h"
-#include "src/data_paths.h"
-#include "src/direct.h"
-#include "src/force_laws.h"
-#include "src/inverse.h"
-#include "src/trim.h"
+#include "ifd/direct/direct.h"
+#include "ifd/inverse/inverse.h"
+#include "ifd/io/data_paths.h"
+#include "ifd/maneuvers/registry.h"
+#include "ifd/model/aircraft.h"
+#include "ifd/model/aircraft_model.h"
+#include "ifd/model/force_laws.h"
+#include "ifd/trim/trim.h"
 
 namespace ifd {
 namespace {
@@ -84,8 +84,8 @@ const Config kConfigs[] = {
      1 << 30},
     {"threads1", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
-    // The node-block layout (src/node_blocks.h), one thread: compare with
-    // threads1.
+    // The node-block layout (src/inverse/node_blocks.h), one thread: compare
+    // with threads1.
     {"node_blocks", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kCeres,
      SparseLu::kKlu, true},
@@ -99,7 +99,7 @@ const Config kConfigs[] = {
     {"coarsening_32", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 0, -1, 1 << 30, NonlinearSolver::kCeres,
      SparseLu::kKlu, false, 32},
-    // The square-system Newton (src/newton_lu.h), one thread.
+    // The square-system Newton (src/solvers/newton_lu.h), one thread.
     {"newton_lu_klu", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonLu,
      SparseLu::kKlu},
@@ -109,7 +109,7 @@ const Config kConfigs[] = {
     {"newton_lu_no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, NonlinearSolver::kNewtonLu,
      SparseLu::kKlu},
-    // The element-block Newton (src/newton_block.h), one thread.
+    // The element-block Newton (src/solvers/newton_block.h), one thread.
     {"newton_block", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonBlock,
      SparseLu::kKlu},

@@ -20,7 +20,7 @@ BINARY = os.path.join(ROOT, "build", "bin", "ifd_benchmark")
 
 SCALING = [61, 101, 1001, 10001, 100001]
 COMPARISON_GRIDS = [61, 1001, 10001]
-# The element-block Newton (src/newton_block.h) against the default, and
+# The element-block Newton (src/solvers/newton_block.h) against the default, and
 # the square Newton's other variants, up to the largest grid.
 FAST_GRIDS = [61, 1001, 10001, 100001]
 FAST = ["newton_block", "newton_block_coarsening_32",

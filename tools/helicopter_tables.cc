@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "src/aircraft_model_impl.h"
-#include "src/data_paths.h"
-#include "src/helicopter_data.h"
-#include "src/helicopter_law.h"
-#include "src/helicopter_trim.h"
-#include "src/notation.h"
+#include "ifd/core/notation.h"
+#include "ifd/io/data_paths.h"
+#include "ifd/model/aircraft_model_impl.h"
+#include "ifd/model/helicopter_data.h"
+#include "ifd/model/helicopter_law.h"
+#include "ifd/trim/helicopter_trim.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // ifd: inverse flight dynamics from the command line. A thin gflags layer
-// over ifd::Run (src/run.h); `ifd --help` lists the flags, `ifd --version`
+// over ifd::Run (src/app/run.h); `ifd --help` lists the flags, `ifd --version`
 // prints the version.
 //
 // The command line is parsed here rather than by gflags::ParseCommandLineFlags,
@@ -17,8 +17,8 @@
 
 #include "gflags/gflags.h"
 #include "glog/logging.h"
-#include "src/data_paths.h"
-#include "src/run.h"
+#include "ifd/app/run.h"
+#include "ifd/io/data_paths.h"
 
 #ifndef IFD_VERSION
 #define IFD_VERSION "unknown"

@@ -15,13 +15,13 @@
 
 #include "gflags/gflags.h"
 #include "glog/logging.h"
-#include "maneuvers/registry.h"
-#include "src/aircraft.h"
-#include "src/aircraft_model.h"
-#include "src/data_paths.h"
-#include "src/force_laws.h"
-#include "src/inverse.h"
-#include "src/validation.h"
+#include "ifd/direct/validation.h"
+#include "ifd/inverse/inverse.h"
+#include "ifd/io/data_paths.h"
+#include "ifd/maneuvers/registry.h"
+#include "ifd/model/aircraft.h"
+#include "ifd/model/aircraft_model.h"
+#include "ifd/model/force_laws.h"
 
 DEFINE_string(maneuver, "straight_roll", "maneuver name");
 DEFINE_string(aircraft, ifd::DefaultAircraftPath().c_str(),

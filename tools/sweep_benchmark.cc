@@ -22,10 +22,10 @@
 #include <vector>
 
 #include "gflags/gflags.h"
-#include "src/data_paths.h"
-#include "src/run.h"
-#include "src/sweep_spec.h"
-#include "src/yaml_reader.h"
+#include "ifd/app/run.h"
+#include "ifd/io/data_paths.h"
+#include "ifd/io/yaml_reader.h"
+#include "ifd/study/sweep_spec.h"
 
 extern char** environ;
 

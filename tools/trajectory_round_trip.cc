@@ -1,7 +1,7 @@
 // The round trip of a recorded trajectory (issue 11, README "Trajectories
 // from data"): the straight roll's controls (the periodic inverse solution
 // at n elements) flown by the direct problem; the flown nodes written as a
-// record (t, x, y, z, roll, pitch, heading: maneuvers/flight_record.h);
+// record (t, x, y, z, roll, pitch, heading: maneuvers/files/flight_record.h);
 // Gaussian noise of sigma metres on x, y, z and sigma degrees on the three
 // angles added (std::mt19937 seeded per case, so the table is
 // reproducible); the record inverted as a redundant problem (6 outputs per
@@ -30,15 +30,15 @@
 #include "Eigen/Geometry"
 #include "gflags/gflags.h"
 #include "glog/logging.h"
-#include "maneuvers/flight_record.h"
-#include "maneuvers/straight_roll.h"
-#include "src/aircraft.h"
-#include "src/data_paths.h"
-#include "src/direct.h"
-#include "src/force_laws.h"
-#include "src/inverse.h"
-#include "src/notation.h"
-#include "src/rotation.h"
+#include "ifd/core/notation.h"
+#include "ifd/core/rotation.h"
+#include "ifd/direct/direct.h"
+#include "ifd/inverse/inverse.h"
+#include "ifd/io/data_paths.h"
+#include "ifd/maneuvers/files/flight_record.h"
+#include "ifd/maneuvers/straight_roll.h"
+#include "ifd/model/aircraft.h"
+#include "ifd/model/force_laws.h"
 
 DEFINE_string(aircraft, ifd::DefaultAircraftPath().c_str(),
               "aircraft data file");

@@ -1,4 +1,4 @@
-#include "src/baselines/differentiation.h"
+#include "ifd/baselines/differentiation.h"
 
 #include <algorithm>
 #include <array>
@@ -9,9 +9,9 @@
 #include "ceres/manifold.h"
 #include "ceres/numeric_diff_cost_function.h"
 #include "ceres/problem.h"
-#include "src/rotation.h"
-#include "src/solver_util.h"
-#include "src/time_element.h"
+#include "ifd/core/rotation.h"
+#include "ifd/element/time_element.h"
+#include "ifd/solvers/solver_util.h"
 
 namespace ifd {
 namespace {

@@ -32,14 +32,14 @@
 // trapezoidal integral of v from x_0 = 0; nodal momenta from v_b and the
 // differenced omega_b. Element i carries the mean of the nodal controls of
 // its two nodes (the mid-step value, for a zero-order-hold flight).
-#ifndef IFD_SRC_BASELINES_DIFFERENTIATION_H_
-#define IFD_SRC_BASELINES_DIFFERENTIATION_H_
+#ifndef IFD_BASELINES_DIFFERENTIATION_H_
+#define IFD_BASELINES_DIFFERENTIATION_H_
 
 #include <string>
 
-#include "maneuvers/maneuver.h"
-#include "src/aircraft_model.h"
-#include "src/baselines/marching.h"
+#include "ifd/baselines/marching.h"
+#include "ifd/maneuvers/maneuver.h"
+#include "ifd/model/aircraft_model.h"
 
 namespace ifd {
 
@@ -53,4 +53,4 @@ bool SolveDifferentiation(const AircraftModel& model, const Maneuver& maneuver,
 
 }  // namespace ifd
 
-#endif  // IFD_SRC_BASELINES_DIFFERENTIATION_H_
+#endif  // IFD_BASELINES_DIFFERENTIATION_H_

@@ -1,4 +1,4 @@
-#include "src/baselines/integration.h"
+#include "ifd/baselines/integration.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,9 +6,9 @@
 #include <cstdio>
 
 #include "Eigen/QR"
-#include "src/continuous_sim.h"
-#include "src/rotation.h"
-#include "src/time_element.h"
+#include "ifd/core/rotation.h"
+#include "ifd/direct/continuous_sim.h"
+#include "ifd/element/time_element.h"
 
 namespace ifd {
 namespace {

@@ -4,7 +4,7 @@
 //
 // March from the trimmed state at t = 0. On step k (t_k -> t_{k+1}) the
 // controls u_k are held constant; the continuous 6-DOF equations of
-// src/continuous_sim.h are integrated over the step by classical RK4 in
+// src/direct/continuous_sim.h are integrated over the step by classical RK4 in
 // ceil(dt / max_substep) sub-steps (SimulateRk4, the same right-hand side as
 // the validation); Newton-Raphson adjusts u_k until the outputs at t_{k+1}
 // match the maneuver's:
@@ -21,14 +21,14 @@
 //
 // Nodes: the integrated states at t_k; element k carries u_k, and
 // nodal_controls[k + 1] = u_k.
-#ifndef IFD_SRC_BASELINES_INTEGRATION_H_
-#define IFD_SRC_BASELINES_INTEGRATION_H_
+#ifndef IFD_BASELINES_INTEGRATION_H_
+#define IFD_BASELINES_INTEGRATION_H_
 
 #include <string>
 
-#include "maneuvers/maneuver.h"
-#include "src/aircraft_model.h"
-#include "src/baselines/marching.h"
+#include "ifd/baselines/marching.h"
+#include "ifd/maneuvers/maneuver.h"
+#include "ifd/model/aircraft_model.h"
 
 namespace ifd {
 
@@ -42,4 +42,4 @@ bool SolveIntegration(const AircraftModel& model, const Maneuver& maneuver,
 
 }  // namespace ifd
 
-#endif  // IFD_SRC_BASELINES_INTEGRATION_H_
+#endif  // IFD_BASELINES_INTEGRATION_H_

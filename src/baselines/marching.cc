@@ -1,4 +1,4 @@
-#include "src/baselines/marching.h"
+#include "ifd/baselines/marching.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <limits>
 #include <memory>
 
-#include "src/rotation.h"
-#include "src/tentative.h"
-#include "src/time_element.h"
+#include "ifd/core/rotation.h"
+#include "ifd/element/time_element.h"
+#include "ifd/trim/tentative.h"
 
 namespace ifd {
 

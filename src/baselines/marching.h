@@ -11,20 +11,20 @@
 // (SteadyConditionOf(maneuver, 0)); neither knows the end of the maneuver,
 // so neither is periodic. The grid is uniform, t_k = k T / n, k = 0..n.
 //
-// Notation (src/notation.h): q = q_ib [w, x, y, z] body to inertial,
+// Notation (src/core/notation.h): q = q_ib [w, x, y, z] body to inertial,
 // v_b, omega_b body components, controls delta = (aileron, elevator,
 // rudder [rad], throttle [-]).
-#ifndef IFD_SRC_BASELINES_MARCHING_H_
-#define IFD_SRC_BASELINES_MARCHING_H_
+#ifndef IFD_BASELINES_MARCHING_H_
+#define IFD_BASELINES_MARCHING_H_
 
 #include <string>
 #include <vector>
 
 #include "Eigen/Core"
-#include "maneuvers/maneuver.h"
-#include "src/aircraft_model.h"
-#include "src/trajectory.h"
-#include "src/trim.h"
+#include "ifd/core/trajectory.h"
+#include "ifd/maneuvers/maneuver.h"
+#include "ifd/model/aircraft_model.h"
+#include "ifd/trim/trim.h"
 
 namespace ifd {
 
@@ -122,4 +122,4 @@ void FillElements(const RigidBody& body,
 
 }  // namespace ifd
 
-#endif  // IFD_SRC_BASELINES_MARCHING_H_
+#endif  // IFD_BASELINES_MARCHING_H_

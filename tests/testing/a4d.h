@@ -8,9 +8,9 @@
 
 #include "Eigen/Core"
 #include "glog/logging.h"
-#include "src/aircraft.h"
-#include "src/force_laws.h"
-#include "src/rigid_body.h"
+#include "ifd/core/rigid_body.h"
+#include "ifd/model/aircraft.h"
+#include "ifd/model/force_laws.h"
 
 namespace ifd {
 namespace test {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "ceres/problem.h"
-#include "maneuvers/constraint.h"
-#include "maneuvers/maneuver.h"
-#include "src/trajectory.h"
+#include "ifd/core/trajectory.h"
+#include "ifd/maneuvers/constraints/constraint.h"
+#include "ifd/maneuvers/maneuver.h"
 
 namespace ifd {
 namespace test {

@@ -1,5 +1,5 @@
-// Force laws for tests (the interface of src/linear_aero_law.h): a constant
-// one and a probe whose every argument shows up in a known place.
+// Force laws for tests (the interface of src/model/linear_aero_law.h): a
+// constant one and a probe whose every argument shows up in a known place.
 #ifndef IFD_TESTS_TESTING_LAWS_H_
 #define IFD_TESTS_TESTING_LAWS_H_
 
@@ -9,7 +9,7 @@ namespace ifd {
 namespace test {
 
 // ---------------------------------------------------------------------------
-// Force laws for tests (the interface of src/linear_aero_law.h).
+// Force laws for tests (the interface of src/model/linear_aero_law.h).
 
 // Constant body force and moment, whatever the state.
 struct ConstantLaw {

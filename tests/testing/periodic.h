@@ -10,11 +10,11 @@
 
 #include "ceres/problem.h"
 #include "glog/logging.h"
-#include "maneuvers/maneuver.h"
-#include "src/aircraft_model.h"
-#include "src/tentative.h"
-#include "src/time_element.h"
-#include "src/trajectory.h"
+#include "ifd/core/trajectory.h"
+#include "ifd/element/time_element.h"
+#include "ifd/maneuvers/maneuver.h"
+#include "ifd/model/aircraft_model.h"
+#include "ifd/trim/tentative.h"
 
 namespace ifd {
 namespace test {

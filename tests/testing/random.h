@@ -1,6 +1,6 @@
 // Test helpers: seeded random numbers, unit quaternions and vectors,
 // conversions between our [w, x, y, z] storage and Eigen::Quaterniond, and
-// the parameter blocks of src/notation.h filled from physical quantities.
+// the parameter blocks of src/core/notation.h filled from physical quantities.
 #ifndef IFD_TESTS_TESTING_RANDOM_H_
 #define IFD_TESTS_TESTING_RANDOM_H_
 
@@ -17,7 +17,7 @@
 
 #include "Eigen/Core"
 #include "Eigen/Geometry"
-#include "src/notation.h"
+#include "ifd/core/notation.h"
 
 namespace ifd {
 namespace test {
@@ -67,7 +67,7 @@ inline Eigen::Vector4d AngleAxisWxyz(double angle,
   return ToWxyz(Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)));
 }
 // Attitude of 3-2-1 Euler angles built with Eigen alone (an independent
-// route to src/rotation.h): R3(psi) R2(theta) R1(phi), [w, x, y, z].
+// route to src/core/rotation.h): R3(psi) R2(theta) R1(phi), [w, x, y, z].
 inline Eigen::Vector4d Euler321Wxyz(double phi, double theta, double psi) {
   return ToWxyz(
       Eigen::Quaterniond(Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ())) *
@@ -93,7 +93,7 @@ inline Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
 }
 
 // ---------------------------------------------------------------------------
-// Parameter blocks (layouts of src/notation.h).
+// Parameter blocks (layouts of src/core/notation.h).
 
 using ElementBlock = Eigen::Matrix<double, ElementLayout::kSize, 1>;
 using MomentumBlock = Eigen::Matrix<double, MomentumLayout::kSize, 1>;

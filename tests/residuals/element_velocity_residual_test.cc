@@ -1,0 +1,89 @@
+// Tests of the prescribed element velocity
+// (residuals/constraints/element_velocity_residual.h): r = (v_i - v_ref) /
+// V_ref.
+#include "ifd/residuals/constraints/element_velocity_residual.h"
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/testing/test_util.h"
+
+namespace ifd {
+namespace {
+
+using test::CheckAllEntriesWritten;
+using test::CheckJacobians;
+using test::ElementBlock;
+using test::Euclidean;
+using test::EvaluateResidual;
+using test::MakeElement;
+using test::RandomVector3;
+
+const std::vector<const ceres::Manifold*> kManifolds = {Euclidean()};
+
+Scales TestScales() {
+  Scales s;
+  s.speed = 193.2432;
+  return s;
+}
+
+ElementBlock Element(const Eigen::Vector3d& v, std::mt19937* rng) {
+  return MakeElement(v, RandomVector3(1.0, rng), RandomVector3(3e4, rng),
+                     test::RandomVector(4, -0.1, 0.5, rng));
+}
+
+// 1. Zero at the reference; only v enters (the rest of the block is noise).
+TEST(ElementVelocityResidual, ZeroAtReference) {
+  std::mt19937 rng(900);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::Vector3d v_ref = RandomVector3(250.0, &rng);
+    std::unique_ptr<ceres::CostFunction> cost(
+        ElementVelocityResidual::Create(v_ref, TestScales()));
+    const ElementBlock e = Element(v_ref, &rng);
+    EXPECT_EQ(EvaluateResidual(*cost, {e.data()}).norm(), 0.0);
+  }
+}
+
+TEST(ElementVelocityResidual, ResidualIsTheScaledDefect) {
+  const Eigen::Vector3d v_ref(193.2432, 0, 0), dv(1.0, -2.0, 0.5);
+  std::unique_ptr<ceres::CostFunction> cost(
+      ElementVelocityResidual::Create(v_ref, TestScales()));
+  std::mt19937 rng(901);
+  const ElementBlock e = Element(v_ref + dv, &rng);
+  EXPECT_LT((EvaluateResidual(*cost, {e.data()}) - dv / 193.2432).norm(),
+            1e-15);
+}
+
+// 2. Jacobians at random points.
+TEST(ElementVelocityResidual, JacobiansAtRandomPoints) {
+  std::mt19937 rng(902);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::unique_ptr<ceres::CostFunction> cost(ElementVelocityResidual::Create(
+        RandomVector3(250.0, &rng), TestScales()));
+    const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+    EXPECT_TRUE(CheckJacobians(*cost, {e.data()}, kManifolds));
+  }
+}
+
+// 3. Degenerate: zero velocity and zero reference, all-zero block.
+TEST(ElementVelocityResidual, ZeroVelocity) {
+  std::unique_ptr<ceres::CostFunction> cost(
+      ElementVelocityResidual::Create(Eigen::Vector3d::Zero(), TestScales()));
+  const ElementBlock e = ElementBlock::Zero();
+  EXPECT_EQ(EvaluateResidual(*cost, {e.data()}).norm(), 0.0);
+  EXPECT_TRUE(CheckJacobians(*cost, {e.data()}, kManifolds));
+}
+
+// 4. Every residual entry written.
+TEST(ElementVelocityResidual, WritesEveryEntry) {
+  std::mt19937 rng(903);
+  std::unique_ptr<ceres::CostFunction> cost(ElementVelocityResidual::Create(
+      Eigen::Vector3d(193.2432, 0, 0), TestScales()));
+  const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+  EXPECT_TRUE(CheckAllEntriesWritten(*cost, {e.data()}));
+}
+
+}  // namespace
+}  // namespace ifd
