@@ -1,5 +1,6 @@
 #include "ifd/maneuvers/registry.h"
 
+#include "ifd/core/name_table.h"
 #include "ifd/maneuvers/helicoidal_roll.h"
 #include "ifd/maneuvers/straight_roll.h"
 
@@ -32,19 +33,9 @@ const std::vector<ManeuverInfo>& Maneuvers() {
 }
 
 const ManeuverInfo* FindManeuver(const std::string& name) {
-  for (const ManeuverInfo& info : Maneuvers()) {
-    if (info.name == name) return &info;
-  }
-  return nullptr;
+  return FindByName(Maneuvers(), name);
 }
 
-std::string ManeuverNames() {
-  std::string names;
-  for (const ManeuverInfo& info : Maneuvers()) {
-    if (!names.empty()) names += ", ";
-    names += info.name;
-  }
-  return names;
-}
+std::string ManeuverNames() { return NamesOf(Maneuvers()); }
 
 }  // namespace ifd

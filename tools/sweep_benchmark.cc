@@ -13,7 +13,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +22,7 @@
 
 #include "gflags/gflags.h"
 #include "ifd/app/run.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/io/data_paths.h"
 #include "ifd/io/yaml_reader.h"
 #include "ifd/study/sweep_spec.h"
@@ -34,12 +34,10 @@ DEFINE_int32(loop_cases, 60, "cases of the one-process-per-case loop");
 
 namespace {
 
-namespace fs = std::filesystem;
+using ifd::Now;
+using ifd::SecondsSince;
 
-double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-      .count();
-}
+namespace fs = std::filesystem;
 
 // CPU seconds of this process, or of its waited-for children.
 double CpuSeconds(int who) {
@@ -102,10 +100,10 @@ int main(int argc, char** argv) {
     o.quiet = true;
     o.jobs = jobs;
     o.continuation = continuation;
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Now();
     const double cpu = CpuSeconds(RUSAGE_SELF);
     const int code = ifd::Run(o);
-    const double s = Seconds(start);
+    const double s = SecondsSince(start);
     last_cpu = CpuSeconds(RUSAGE_SELF) - cpu;
     if (code != 0) std::fprintf(stderr, "sweep failed with %d\n", code);
     return s;
@@ -148,10 +146,10 @@ int main(int argc, char** argv) {
          "--validate=false", "--plots=false", "--quiet"});
   }
   const double loop_cpu_start = CpuSeconds(RUSAGE_CHILDREN);
-  const auto loop_start = std::chrono::steady_clock::now();
+  const auto loop_start = Now();
   int failed = 0;
   for (const auto& command : commands) failed += Spawn(command) != 0;
-  const double loop = Seconds(loop_start);
+  const double loop = SecondsSince(loop_start);
   const double loop_cpu = CpuSeconds(RUSAGE_CHILDREN) - loop_cpu_start;
   std::printf(
       "%d cases (straight roll, n = 61, no validation), medians of %d "

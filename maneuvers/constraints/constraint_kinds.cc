@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "glog/logging.h"
+#include "ifd/core/name_table.h"
 #include "ifd/residuals/constraints/airspeed_residual.h"
 #include "ifd/residuals/constraints/altitude_residual.h"
 #include "ifd/residuals/constraints/element_velocity_residual.h"
@@ -232,10 +233,7 @@ const std::vector<ConstraintKind>& ConstraintKinds() {
 }
 
 const ConstraintKind* FindConstraintKind(const std::string& name) {
-  for (const ConstraintKind& kind : ConstraintKinds()) {
-    if (kind.name == name) return &kind;
-  }
-  return nullptr;
+  return FindByName(ConstraintKinds(), name);
 }
 
 }  // namespace ifd

@@ -12,19 +12,13 @@
 #include "ifd/core/input_limits.h"
 #include "ifd/core/notation.h"
 #include "ifd/core/rotation.h"
+#include "ifd/core/text.h"
 #include "ifd/io/csv.h"
 #include "ifd/maneuvers/constraints/constraint_kinds.h"
 #include "ifd/residuals/constraints/pitch_angle_residual.h"
 
 namespace ifd {
 namespace {
-
-std::string Format(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
 
 bool IsAngle(int c) { return c == kRoll || c == kPitch || c == kHeading; }
 
@@ -153,13 +147,12 @@ bool ParseFlightRecord(const std::string& text, const std::string& source,
   FlightRecord r;
   r.source = source;
   const int t_column = table.Column("t");
-  std::string missing;
-  if (t_column < 0) missing = "t";
+  std::vector<std::string> absent;
+  if (t_column < 0) absent.push_back("t");
   for (int c = kX; c <= kZ; ++c) {
-    if (table.Column(names[c]) < 0) {
-      missing += (missing.empty() ? "" : ", ") + std::string(names[c]);
-    }
+    if (table.Column(names[c]) < 0) absent.push_back(names[c]);
   }
+  const std::string missing = Join(absent);
   if (!missing.empty()) {
     return fail("line 1: missing column(s) " + missing +
                 " (a record needs t, x, y, z; columns: " + known + ")");
@@ -178,13 +171,14 @@ bool ParseFlightRecord(const std::string& text, const std::string& source,
   for (int i = 0; i < rows; ++i) {
     const double t = table.rows[i][t_column];
     if (i > 0 && !(t > table.rows[i - 1][t_column])) {
-      return fail("line " + std::to_string(i + 2) + ": t = " + Format(t) +
+      return fail("line " + std::to_string(i + 2) + ": t = " + FormatNumber(t) +
                   " s does not increase (the line before has t = " +
-                  Format(table.rows[i - 1][t_column]) + " s)");
+                  FormatNumber(table.rows[i - 1][t_column]) + " s)");
     }
     if (std::abs(t) > limits::kMaxAbsTime) {
-      return fail("line " + std::to_string(i + 2) + ": |t| = " + Format(t) +
-                  " s exceeds " + Format(limits::kMaxAbsTime) + " s");
+      return fail("line " + std::to_string(i + 2) +
+                  ": |t| = " + FormatNumber(t) + " s exceeds " +
+                  FormatNumber(limits::kMaxAbsTime) + " s");
     }
   }
   const double t0 = table.rows[0][t_column];
@@ -198,9 +192,9 @@ bool ParseFlightRecord(const std::string& text, const std::string& source,
     for (int i = 0; i < rows; ++i) {
       const double raw = table.rows[i][column];
       const std::string where = "line " + std::to_string(i + 2) + ": " +
-                                names[c] + " = " + Format(raw);
+                                names[c] + " = " + FormatNumber(raw);
       if (c <= kZ && std::abs(raw) > limits::kMaxPosition) {
-        return fail(where + " m exceeds " + Format(limits::kMaxPosition) +
+        return fail(where + " m exceeds " + FormatNumber(limits::kMaxPosition) +
                     " m");
       }
       if (c == kPitch && !(std::abs(raw) < 90.0)) {
@@ -210,8 +204,9 @@ bool ParseFlightRecord(const std::string& text, const std::string& source,
       }
       if (c == kAirspeed &&
           !(raw >= limits::kMinSpeed && raw <= limits::kMaxSpeed)) {
-        return fail(where + " m/s is outside [" + Format(limits::kMinSpeed) +
-                    ", " + Format(limits::kMaxSpeed) + "] m/s");
+        return fail(where + " m/s is outside [" +
+                    FormatNumber(limits::kMinSpeed) + ", " +
+                    FormatNumber(limits::kMaxSpeed) + "] m/s");
       }
       if ((c == kRoll || c == kHeading) &&
           std::abs(raw) > limits::kMaxAngleDeg) {
@@ -231,9 +226,9 @@ bool ParseFlightRecord(const std::string& text, const std::string& source,
       if (!(std::abs(gap) <= 10.0)) {
         return fail(
             std::string("the ") + names[c] + " does not close over " +
-            "the period (T = " + Format(period) + " s): it changes by " +
-            Format(change / kDegree) + " deg from the first row to " +
-            "the last, " + Format(gap) + " deg from " +
+            "the period (T = " + FormatNumber(period) + " s): it changes by " +
+            FormatNumber(change / kDegree) + " deg from the first row to " +
+            "the last, " + FormatNumber(gap) + " deg from " +
             (c == kPitch ? std::string("zero") : "a whole number of turns") +
             " (the record must span one period)");
       }

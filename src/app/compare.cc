@@ -1,7 +1,6 @@
 #include "ifd/app/compare.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,6 +9,7 @@
 #include "ifd/app/run_common.h"
 #include "ifd/baselines/differentiation.h"
 #include "ifd/baselines/integration.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/inverse/inverse.h"
 #include "ifd/io/files.h"
 #include "ifd/maneuvers/registry.h"
@@ -28,7 +28,7 @@ bool RunMethod(const std::string& method, const AircraftModel& model,
                MethodRun* run) {
   *run = MethodRun();
   std::string error;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   if (method == "time_elements") {
     InverseOptions options;
     options.print_iterations = false;
@@ -70,9 +70,7 @@ bool RunMethod(const std::string& method, const AircraftModel& model,
       run->controls.push_back(solution.nodal_controls[k]);
     }
   }
-  run->seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+  run->seconds = SecondsSince(start);
   return run->ok;
 }
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "ifd/app/run_common.h"
+#include "ifd/core/name_table.h"
 
 namespace ifd {
 namespace {
@@ -32,13 +33,12 @@ int Run(const RunOptions& options) {
   }
   if (!options.sweep.empty()) return RunSweep(options);
   if (!options.merge.empty()) return RunMerge(options);
-  std::string names;
-  for (const ProblemInfo& problem : kProblems) {
-    if (options.problem == problem.name) return problem.run(options);
-    names += (names.empty() ? "" : ", ") + std::string(problem.name);
+  if (const ProblemInfo* problem = FindByName(kProblems, options.problem)) {
+    return problem->run(options);
   }
   return Fail(kExitBadInput, "--problem=" + options.problem +
-                                 ": unknown problem (use " + names + ")");
+                                 ": unknown problem (use " +
+                                 NamesOf(kProblems) + ")");
 }
 
 }  // namespace ifd

@@ -2,7 +2,6 @@
 // -> report.
 #include "ifd/app/run_baseline.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,6 +9,8 @@
 #include "ifd/app/run_common.h"
 #include "ifd/baselines/differentiation.h"
 #include "ifd/baselines/integration.h"
+#include "ifd/core/name_table.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/direct/validation.h"
 #include "ifd/io/files.h"
 #include "ifd/maneuvers/registry.h"
@@ -95,9 +96,7 @@ struct MarchingSetup {
 
 bool ParseMarching(const RunOptions& options, MarchingSetup* setup,
                    std::string* error) {
-  for (const MarchingMethod& m : kMarchingMethods) {
-    if (options.method == m.name) setup->method = &m;
-  }
+  setup->method = FindByName(kMarchingMethods, options.method);
   if (setup->method == nullptr) {
     *error = "--method=" + options.method + ": unknown method (use " +
              InverseMethodNames() + ")";
@@ -137,7 +136,7 @@ bool ParseMarching(const RunOptions& options, MarchingSetup* setup,
 }  // namespace
 
 int RunBaselineInverse(const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   // Parse.
   MarchingSetup setup;
   std::string error;

@@ -104,11 +104,8 @@ bool ParseCeresName(const std::string& flag, const std::string& name,
   bool listed = false;
   for (const std::string& s : supported) listed = listed || s == name;
   if (listed && parse(name, value)) return true;
-  std::string choices;
-  for (const std::string& s : supported) {
-    choices += (choices.empty() ? "" : ", ") + s;
-  }
-  *error = "--" + flag + "=" + name + ": unknown value (use " + choices + ")";
+  *error = "--" + flag + "=" + name + ": unknown value (use " +
+           Join(supported) + ")";
   return false;
 }
 

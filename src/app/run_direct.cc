@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "ifd/app/run_common.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/direct/direct.h"
 #include "ifd/element/time_element.h"
 #include "ifd/io/files.h"
@@ -66,7 +67,7 @@ int InitialState(const RunOptions& options, const AircraftModel& model,
 }  // namespace
 
 int RunDirect(const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   // Parse.
   if (options.output_dir.empty()) {
     return Fail(kExitBadInput, "--output_dir is required");

@@ -8,6 +8,8 @@
 #include "ifd/app/run_baseline.h"
 #include "ifd/app/run_common.h"
 #include "ifd/core/input_limits.h"
+#include "ifd/core/name_table.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/direct/validation.h"
 #include "ifd/inverse/continuation.h"
 #include "ifd/inverse/inverse.h"
@@ -153,10 +155,7 @@ bool ApplySpecificationFlags(const RunOptions& options,
                              const AircraftModel& model, Specification* spec,
                              std::string* error) {
   const std::vector<ControlInfo>& controls = model.controls();
-  std::string names;
-  for (const ControlInfo& c : controls) {
-    names += (names.empty() ? "" : ", ") + c.name;
-  }
+  const std::string names = NamesOf(controls);
   if (options.limits == "all" || options.limits == "none") {
     spec->limits.fill(options.limits == "all");
   } else if (!options.limits.empty()) {
@@ -267,7 +266,7 @@ int RunInverse(const RunOptions& given) {
   }
   if (options.compare) return RunCompare(options);
   if (options.method != "time_elements") return RunBaselineInverse(options);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   std::string error;
   // Parse.
   InverseSetup setup;

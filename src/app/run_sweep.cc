@@ -12,7 +12,6 @@
 #include <glob.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +20,7 @@
 #include <thread>
 
 #include "ifd/app/run_common.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/io/files.h"
 #include "ifd/io/yaml_reader.h"
 #include "ifd/maneuvers/files/maneuver_file.h"
@@ -289,8 +289,7 @@ class Progress {
     (void)last;
     std::fflush(stderr);
   }
-  const std::chrono::steady_clock::time_point start_ =
-      std::chrono::steady_clock::now();
+  const TimePoint start_ = Now();
   int total_, done_, run_ = 0, failed_ = 0;
   double last_ = -1e9;
   bool tty_ = false;
@@ -472,7 +471,7 @@ void PrintSummary(const std::string& dir, const Json& summary,
 }  // namespace
 
 int RunSweep(const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   std::string error;
   // Parse and load.
   SweepSetup setup;

@@ -4,6 +4,7 @@
 
 #include "ifd/app/run_common.h"
 #include "ifd/core/input_limits.h"
+#include "ifd/core/name_table.h"
 #include "ifd/core/notation.h"
 #include "ifd/maneuvers/registry.h"
 #include "ifd/trim/helicopter_trim.h"
@@ -164,18 +165,12 @@ const std::vector<TrimKind>& TrimKinds() {
 }
 
 const TrimKind* FindTrimKind(const std::string& name) {
-  for (const TrimKind& kind : TrimKinds()) {
-    if (kind.name == name) return &kind;
-  }
+  if (const TrimKind* kind = FindByName(TrimKinds(), name)) return kind;
   return FindManeuver(name) != nullptr ? &kManeuverTrim : nullptr;
 }
 
 std::string TrimKindNames() {
-  std::string names;
-  for (const TrimKind& kind : TrimKinds()) {
-    names += (names.empty() ? "" : ", ") + kind.name;
-  }
-  return names + ", " + ManeuverNames();
+  return NamesOf(TrimKinds()) + ", " + ManeuverNames();
 }
 
 }  // namespace ifd

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -10,16 +9,12 @@
 #include "ceres/numeric_diff_cost_function.h"
 #include "ceres/problem.h"
 #include "ifd/core/rotation.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/element/time_element.h"
 #include "ifd/solvers/solver_util.h"
 
 namespace ifd {
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 Eigen::Vector4d Conjugate(const Eigen::Vector4d& q) {
   return Eigen::Vector4d(q[0], -q[1], -q[2], -q[3]);
@@ -140,7 +135,7 @@ StepResult SolveStep(const AircraftModel& model, const Maneuver& maneuver,
 bool SolveDifferentiation(const AircraftModel& model, const Maneuver& maneuver,
                           int n, const MarchingOptions& options,
                           MarchingSolution* solution, std::string* error) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   if (!CheckMarchable(maneuver, n, model.scales(), error)) return false;
   if (options.difference_order != 1 && options.difference_order != 2) {
     *error =

@@ -1,12 +1,12 @@
 #include "ifd/baselines/integration.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "Eigen/QR"
 #include "ifd/core/rotation.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/direct/continuous_sim.h"
 #include "ifd/element/time_element.h"
 
@@ -14,11 +14,6 @@ namespace ifd {
 namespace {
 
 constexpr double kControlStep = 1e-6;  // central differences [rad] / [-]
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 // One grid step at held controls and its scaled output error (header).
 class StepOutputs {
@@ -114,7 +109,7 @@ bool NewtonOnStep(const StepOutputs& outputs, const MarchingOptions& options,
 bool SolveIntegration(const AircraftModel& model, const Maneuver& maneuver,
                       int n, const MarchingOptions& options,
                       MarchingSolution* solution, std::string* error) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   if (!CheckMarchable(maneuver, n, model.scales(), error)) return false;
   if (!(options.max_substep > 0)) {
     *error = "the integration method's max_substep must be positive";

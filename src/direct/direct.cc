@@ -1,7 +1,6 @@
 #include "ifd/direct/direct.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -12,6 +11,7 @@
 #include "ceres/problem.h"
 #include "ceres/solver.h"
 #include "ifd/core/rotation.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/element/time_element.h"
 #include "ifd/solvers/solver_util.h"
 
@@ -61,8 +61,7 @@ void Predict(const AircraftModel& model, double dt, const NodeState& node,
 bool SolveAssembled(const AircraftModel& model, const DirectOptions& options,
                     const std::vector<int>& control_indices,
                     Trajectory* trajectory, DirectReport* report,
-                    std::chrono::steady_clock::time_point start,
-                    std::string* error) {
+                    TimePoint start, std::string* error) {
   const int n = trajectory->num_elements();
   std::vector<NodeState>& nodes = trajectory->nodes;
   for (int i = 0; i < n; ++i) {
@@ -106,9 +105,7 @@ bool SolveAssembled(const AircraftModel& model, const DirectOptions& options,
   report->max_iterations = monitor.iterations();
   report->max_residual_norm = monitor.last_max_norm();
   report->max_tolerance = tolerance;
-  report->seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+  report->seconds = SecondsSince(start);
   return true;
 }
 
@@ -208,7 +205,7 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
                  const NodeState& initial, const DirectOptions& options,
                  Trajectory* trajectory, DirectReport* report,
                  std::string* error) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   if (!CheckDirectInputs(t, controls, error)) return false;
   const int n = static_cast<int>(t.size()) - 1;
   *trajectory = Trajectory();
@@ -238,9 +235,7 @@ bool SolveDirect(const AircraftModel& model, const std::vector<double>& t,
       return false;
     }
   }
-  report->seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+  report->seconds = SecondsSince(start);
   return true;
 }
 

@@ -1,10 +1,10 @@
 #include "ifd/direct/validation.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "ifd/core/rotation.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/direct/continuous_sim.h"
 #include "ifd/direct/direct.h"
 #include "ifd/element/time_element.h"
@@ -21,11 +21,6 @@ double AngleBetween(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
   Eigen::Vector4d d;
   ComposeQuaternions(qa.data(), qb_conj.data(), d.data());
   return 2.0 * std::atan2(d.tail<3>().norm(), std::abs(d[0]));
-}
-
-double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-      .count();
 }
 
 }  // namespace
@@ -48,7 +43,7 @@ bool ValidateByFlying(const AircraftModel& model, const Trajectory& solution,
   for (int i = 0; i < n; ++i) controls[i] = solution.controls(i);
 
   // 1. The direct problem, same element.
-  auto start = std::chrono::steady_clock::now();
+  auto start = Now();
   Trajectory flown;
   DirectReport direct_report;
   if (!SolveDirect(model, solution.t, controls, solution.nodes[0],
@@ -57,10 +52,10 @@ bool ValidateByFlying(const AircraftModel& model, const Trajectory& solution,
     return false;
   }
   report->direct = CompareNodes(flown.nodes, solution.nodes);
-  report->direct.seconds = Seconds(start);
+  report->direct.seconds = SecondsSince(start);
 
   // 2. The continuous equations from the same node-1 state.
-  start = std::chrono::steady_clock::now();
+  start = Now();
   const RigidBody& body = model.body();
   const NodeState& node = solution.nodes[0];
   ContinuousState initial;
@@ -82,7 +77,7 @@ bool ValidateByFlying(const AircraftModel& model, const Trajectory& solution,
     report->continuous_path[j] = states[j].x;
   }
   report->continuous = CompareNodes(continuous_nodes, solution.nodes);
-  report->continuous.seconds = Seconds(start);
+  report->continuous.seconds = SecondsSince(start);
   return true;
 }
 

@@ -1,7 +1,6 @@
 #include "ifd/inverse/inverse.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -16,6 +15,8 @@
 #include "ceres/solver.h"
 #include "ifd/core/notation.h"
 #include "ifd/core/rotation.h"
+#include "ifd/core/stopwatch.h"
+#include "ifd/core/text.h"
 #include "ifd/element/time_element.h"
 #include "ifd/inverse/node_blocks.h"
 #include "ifd/inverse/periodic_scales.h"
@@ -24,15 +25,6 @@
 #include "ifd/solvers/newton_block.h"
 
 namespace ifd {
-namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
-
 PeriodicProblem::PeriodicProblem(Trajectory* trajectory)
     : trajectory_(trajectory) {}
 
@@ -87,12 +79,13 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
   ConstraintBuilder builder(trajectory, model.scales(), &problem,
                             period != nullptr ? maneuver.period() : 0.0);
   builder.set_adder(add);
-  std::string names;
+  std::vector<std::string> kinds;
   std::vector<const Constraint*> constraints;
   for (const std::unique_ptr<Constraint>& constraint : maneuver.constraints()) {
     constraints.push_back(constraint.get());
-    names += (names.empty() ? "" : ", ") + constraint->name();
+    kinds.push_back(constraint->name());
   }
+  const std::string names = Join(kinds);
   // Issue 11: the constraints as equations or weighted residuals and the
   // regularization (src/inverse/least_squares.h).
   const Specification& spec = maneuver.specification();
@@ -265,7 +258,7 @@ bool StartFromCoarserGrid(const AircraftModel& model, const Maneuver& maneuver,
                           const std::vector<double>& t,
                           const InverseOptions& options,
                           InverseSolution* solution, std::string* error) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   const int n = static_cast<int>(t.size()) - 1;
   int nc = n / std::max(options.coarsening, 2);
   if (nc % 2 == 0) ++nc;
@@ -353,8 +346,7 @@ bool SolveSoft(const AircraftModel& model, const Maneuver& maneuver,
                const InverseOptions& options, const ControlHolds* holds,
                const std::vector<BlockScales>& scales,
                PeriodicProblem* periodic, InverseSolution* solution,
-               std::chrono::steady_clock::time_point solve_start,
-               std::string* error) {
+               TimePoint solve_start, std::string* error) {
   Trajectory& traj = *periodic->trajectory();
   ConstrainedGaussNewtonOptions cgn;
   cgn.max_iterations = std::max(options.max_iterations, 200);
@@ -408,7 +400,7 @@ bool SolveOnce(const AircraftModel& model, const Maneuver& maneuver,
                const InverseOptions& options, bool soft,
                const ControlHolds* holds, InverseSolution* solution,
                std::string* error, bool allow_listed = true) {
-  const auto solve_start = std::chrono::steady_clock::now();
+  const auto solve_start = Now();
   Trajectory& traj = solution->trajectory;
   // The node-block layout where Ceres solves the nominal form; no
   // ceres::Problem where the element-block Newton does (the Ceres layout
@@ -651,7 +643,7 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
   *solution = InverseSolution();
   const std::vector<double> t = UniformGrid(maneuver.period(), n);
   // 1. The tentative solution: the trims.
-  const auto tentative_start = std::chrono::steady_clock::now();
+  const auto tentative_start = Now();
   if (!BuildTentativeSolution(model, maneuver, t, TrimOptionsOf(options),
                               &solution->tentative, error)) {
     return false;

@@ -8,22 +8,12 @@
 
 #include "ceres/manifold.h"
 #include "glog/logging.h"
+#include "ifd/core/text.h"
 #include "ifd/residuals/constraints/fixed_control_residual.h"
 #include "ifd/residuals/soft/control_rate_residual.h"
 #include "ifd/residuals/soft/weighted_residual.h"
 
 namespace ifd {
-namespace {
-
-std::string Format(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
-
-}  // namespace
-
 bool AddSpecifiedConstraints(const std::vector<const Constraint*>& constraints,
                              const Specification* soft, const Scales& scales,
                              double dt, ConstraintBuilder* builder,
@@ -50,7 +40,7 @@ bool AddSpecifiedConstraints(const std::vector<const Constraint*>& constraints,
     }
     if (!(out.reference > 0.0) || !std::isfinite(out.reference)) {
       *error = "constraint " + out.name + ": the reference " +
-               Format(out.reference) + " must be positive";
+               FormatNumber(out.reference) + " must be positive";
       return false;
     }
     double weight = 1.0;

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <sstream>
 #include <system_error>
 
 #include "glog/logging.h"
@@ -10,15 +9,6 @@
 
 namespace ifd {
 namespace {
-
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream stream(line);
-  std::string field;
-  while (std::getline(stream, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.push_back("");
-  return fields;
-}
 
 std::string Trim(const std::string& s) {
   const size_t b = s.find_first_not_of(" \t\r");
@@ -40,6 +30,48 @@ bool ParseCsvNumber(const std::string& field, double* value) {
 }
 
 }  // namespace
+
+std::string JoinCsvLine(const std::vector<std::string>& fields) {
+  std::string line;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i > 0) line += ",";
+    const std::string& f = fields[i];
+    if (f.find_first_of(",\"") == std::string::npos) {
+      line += f;
+    } else {
+      line += "\"";
+      for (const char c : f)
+        line += c == '"' ? std::string("\"\"") : std::string(1, c);
+      line += "\"";
+    }
+  }
+  return line;
+}
+
+bool SplitCsvLine(const std::string& line, std::vector<std::string>* fields) {
+  fields->assign(1, "");
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields->back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields->back() += c;
+      }
+    } else if (c == '"' && fields->back().empty()) {
+      quoted = true;
+    } else if (c == ',') {
+      fields->emplace_back();
+    } else {
+      fields->back() += c;
+    }
+  }
+  return !quoted;
+}
 
 int CsvTable::Column(const std::string& name) const {
   for (size_t c = 0; c < columns.size(); ++c) {
@@ -79,7 +111,12 @@ bool ParseCsv(const std::string& text, const std::string& source,
     at = end + 1;
     ++line_number;
     if (Trim(line).empty()) continue;
-    std::vector<std::string> fields = SplitCsvLine(line);
+    std::vector<std::string> fields;
+    if (!SplitCsvLine(line, &fields)) {
+      *error = source + ":" + std::to_string(line_number) +
+               ": a quoted field is not closed";
+      return false;
+    }
     for (std::string& f : fields) f = Trim(f);
     if (table->columns.empty()) {
       for (size_t c = 0; c < fields.size(); ++c) {

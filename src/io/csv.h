@@ -1,8 +1,8 @@
 // CSV text, the one reader and writer of the project's CSV files: numbers
-// written exactly (AppendExact) and read locale-independently, a header row
-// of unique column names and rows of finite numbers. Fields are separated
-// by commas, surrounding blanks are trimmed, and there is no quoting (no
-// field of these files holds a comma).
+// written exactly (AppendExact) and read locale-independently; a header row
+// of unique column names. One quoting rule (RFC 4180) for every file: a
+// field holding a comma or a double quote is written between double quotes,
+// with each of its double quotes doubled, and read back the same way.
 #ifndef IFD_IO_CSV_H_
 #define IFD_IO_CSV_H_
 
@@ -19,6 +19,12 @@ namespace ifd {
 // `comma`.
 void AppendExact(double value, std::string* out, bool comma = false);
 std::string Exact(double value);
+
+// One CSV line of `fields`, each quoted where it needs it (above).
+std::string JoinCsvLine(const std::vector<std::string>& fields);
+// The fields of one CSV line (no line break), unquoted; false where a
+// quoted field is not closed.
+bool SplitCsvLine(const std::string& line, std::vector<std::string>* fields);
 
 // A CSV table with a header row; values parsed as doubles.
 struct CsvTable {

@@ -10,19 +10,14 @@
 #include <system_error>
 #include <utility>
 
+#include "ifd/core/text.h"
+
 namespace ifd {
 namespace {
 
 // At most this many problems are listed; the rest are counted, so that a
 // file with thousands of bad keys gives a message of bounded size.
 constexpr int kMaxErrors = 20;
-
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
 
 const char* NodeKind(const YAML::Node& node) {
   switch (node.Type()) {
@@ -182,12 +177,8 @@ bool YamlReader::ReadMap(const YAML::Node& node, const YAML::Mark& mark,
     bool known = false;
     for (const std::string& name : allowed) known = known || name == key;
     if (!known) {
-      std::string expected;
-      for (const std::string& name : allowed) {
-        expected += (expected.empty() ? "" : ", ") + name;
-      }
       Fail(key_node.Mark(), key_path,
-           "unknown key (expected one of: " + expected + ")");
+           "unknown key (expected one of: " + Join(allowed) + ")");
       continue;
     }
     if (!entries->emplace(key, YamlEntry{key_node.Mark(), value_node}).second) {
@@ -258,12 +249,13 @@ void YamlReader::ReadBounded(const YamlEntries& entries,
   if (!ok) {
     Fail(mark, JoinKeyPath(path, key),
          std::string(strict ? "must be > " : "must be >= ") +
-             FormatNumber(lower) + ", got " + FormatNumber(read));
+             FormatNumber(lower, 10) + ", got " + FormatNumber(read, 10));
     return;
   }
   if (!(read <= upper)) {
     Fail(mark, JoinKeyPath(path, key),
-         "must be <= " + FormatNumber(upper) + ", got " + FormatNumber(read));
+         "must be <= " + FormatNumber(upper, 10) + ", got " +
+             FormatNumber(read, 10));
     return;
   }
   *value = read;

@@ -28,6 +28,7 @@
 #include "Eigen/Eigenvalues"
 #include "glog/logging.h"
 #include "ifd/core/input_limits.h"
+#include "ifd/core/text.h"
 
 namespace ifd {
 namespace {
@@ -46,13 +47,6 @@ constexpr double kMaxForce = 1e12;                       // [N]
 // Non-dimensional coefficients: beyond this the forces of any state in the
 // speed range overflow the residual scales' meaning.
 constexpr double kMaxCoefficient = 1e6;  // |C| [-, per rad]
-
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
 
 // A coefficient's key in the file and its member in LinearAeroCoefficients.
 struct CoefficientKey {
@@ -159,9 +153,9 @@ void ReadInertia(const YamlEntries& root, YamlReader* reader,
               "the inertia matrix J_bar = [[Ixx, 0, -Ixz], [0, Iyy, 0], "
               "[-Ixz, 0, Izz]] is not positive definite within 1e-9 kg m^2 "
               ".. 1e15 kg m^2 (eigenvalues " +
-                  FormatNumber(eigenvalues[0]) + ", " +
-                  FormatNumber(eigenvalues[1]) + ", " +
-                  FormatNumber(eigenvalues[2]) +
+                  FormatNumber(eigenvalues[0], 10) + ", " +
+                  FormatNumber(eigenvalues[1], 10) + ", " +
+                  FormatNumber(eigenvalues[2], 10) +
                   " kg m^2; it needs Ixx, Iyy, Izz > 0 and "
                   "Ixz^2 < Ixx Izz)");
         } else {
@@ -188,10 +182,10 @@ void ReadFlightCondition(const YamlEntries& root, YamlReader* reader,
                              &altitude, &altitude_mark)) {
         if (!(altitude >= kMinAltitude && altitude <= kMaxAltitude)) {
           reader->Fail(altitude_mark, "flight_condition.altitude_m",
-                       "must be within " + FormatNumber(kMinAltitude) + ".." +
-                           FormatNumber(kMaxAltitude) +
+                       "must be within " + FormatNumber(kMinAltitude, 10) +
+                           ".." + FormatNumber(kMaxAltitude, 10) +
                            " m (the ISA troposphere), got " +
-                           FormatNumber(altitude));
+                           FormatNumber(altitude, 10));
         } else {
           body->altitude = altitude;
         }
@@ -242,8 +236,8 @@ void ReadControlLimits(const YamlEntries& root, YamlReader* reader,
     }
     if (!(bounds[0] < bounds[1])) {
       reader->Fail(key_mark, path,
-                   "lower " + FormatNumber(bounds[0]) + " >= upper " +
-                       FormatNumber(bounds[1]) +
+                   "lower " + FormatNumber(bounds[0], 10) + " >= upper " +
+                       FormatNumber(bounds[1], 10) +
                        ": a limit needs lower < upper");
       continue;
     }

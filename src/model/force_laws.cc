@@ -3,7 +3,9 @@
 #include <utility>
 
 #include "glog/logging.h"
+#include "ifd/core/name_table.h"
 #include "ifd/core/notation.h"
+#include "ifd/core/text.h"
 #include "ifd/model/aircraft_model_impl.h"
 #include "ifd/model/helicopter_data.h"
 #include "ifd/model/helicopter_law.h"
@@ -67,19 +69,10 @@ const std::vector<ForceLawInfo>& ForceLaws() {
 }
 
 const ForceLawInfo* FindForceLaw(const std::string& name) {
-  for (const ForceLawInfo& info : ForceLaws()) {
-    if (info.name == name) return &info;
-  }
-  return nullptr;
+  return FindByName(ForceLaws(), name);
 }
 
-std::string ForceLawNames() {
-  std::string names;
-  for (const ForceLawInfo& info : ForceLaws()) {
-    names += (names.empty() ? "" : ", ") + info.name;
-  }
-  return names;
-}
+std::string ForceLawNames() { return NamesOf(ForceLaws()); }
 
 bool ParseAircraftModel(const std::string& yaml_text, const std::string& source,
                         std::unique_ptr<AircraftModel>* model,
@@ -142,12 +135,13 @@ void ApplyControlLimits(const std::vector<ControlLimitEntry>& limits,
                         YamlReader* reader, AircraftModel* model) {
   for (const ControlLimitEntry& entry : limits) {
     int found = -1;
-    std::string known;
+    std::vector<std::string> keys;
     for (int k = 0; k < static_cast<int>(model->controls().size()); ++k) {
       const ControlInfo& control = model->controls()[k];
-      known += (known.empty() ? "" : ", ") + control.LimitKey();
+      keys.push_back(control.LimitKey());
       if (control.LimitKey() == entry.key) found = k;
     }
+    const std::string known = Join(keys);
     if (found < 0) {
       reader->Fail(
           entry.mark, "control_limits." + entry.key,

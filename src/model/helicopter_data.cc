@@ -11,6 +11,7 @@
 
 #include "glog/logging.h"
 #include "ifd/core/notation.h"
+#include "ifd/core/text.h"
 
 namespace ifd {
 namespace {
@@ -26,13 +27,6 @@ constexpr double kMaxAngle = 0.5;                      // |angles| [rad]
 constexpr double kMaxCoefficient = 1e9;                // [N], [N m]
 constexpr double kMaxInertia = 1e9;                    // [kg m^2]
 
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
-
 // An integer in [lower, upper].
 void ReadInteger(YamlReader* reader, const YamlEntries& entries,
                  const YAML::Mark& map_mark, const std::string& path,
@@ -43,7 +37,7 @@ void ReadInteger(YamlReader* reader, const YamlEntries& entries,
   if (!(read >= lower && read <= upper && read == std::floor(read))) {
     reader->Fail(mark, JoinKeyPath(path, key),
                  "must be an integer in " + std::to_string(lower) + ".." +
-                     std::to_string(upper) + ", got " + FormatNumber(read));
+                     std::to_string(upper) + ", got " + FormatNumber(read, 10));
     return;
   }
   *value = static_cast<int>(read);

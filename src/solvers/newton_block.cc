@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -15,6 +14,7 @@
 #include "ceres/manifold.h"
 #include "glog/logging.h"
 #include "ifd/core/notation.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/element/element_jacobian.h"
 
 #ifdef __linux__
@@ -758,7 +758,7 @@ bool SolveNewtonBlock(const NewtonLuOptions& options,
                       const PeriodicStructure& structure,
                       ResidualMaxNormMonitor* monitor,
                       ceres::Solver::Summary* summary, std::string* fallback) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   std::string reason;
   std::unique_ptr<SquareNewtonSystem> system =
       MakeElementBlockSystem(model, structure, options.num_threads, &reason);

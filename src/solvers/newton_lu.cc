@@ -4,7 +4,6 @@
 #include <suitesparse/umfpack.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -17,14 +16,10 @@
 #include "ceres/cost_function.h"
 #include "ceres/manifold.h"
 #include "glog/logging.h"
+#include "ifd/core/stopwatch.h"
 
 namespace ifd {
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 // The square system r(x) = 0 of a ceres::Problem, its Jacobian in the
 // tangent spaces in a fixed CSR pattern (rows: residuals in residual block
@@ -440,7 +435,7 @@ class SparseLuSystem : public SquareNewtonSystem {
 bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
                    ResidualMaxNormMonitor* monitor,
                    ceres::Solver::Summary* summary) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   *summary = ceres::Solver::Summary();
   summary->termination_type = ceres::FAILURE;
   SquareSystem system;
@@ -468,8 +463,7 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
 
 void SolveSquareNewton(const NewtonLuOptions& options,
                        SquareNewtonSystem* system,
-                       ResidualMaxNormMonitor* monitor,
-                       std::chrono::steady_clock::time_point start,
+                       ResidualMaxNormMonitor* monitor, TimePoint start,
                        ceres::Solver::Summary* summary) {
   *summary = ceres::Solver::Summary();  // its times default to -1
   summary->termination_type = ceres::FAILURE;
@@ -487,7 +481,7 @@ void SolveSquareNewton(const NewtonLuOptions& options,
 
   std::vector<double> r(n), r_trial(n), dx(n);
   auto timed_evaluate = [&](bool jacobian, double* out) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Now();
     const bool ok = system->Evaluate(jacobian, out);
     if (jacobian) {
       summary->jacobian_evaluation_time_in_seconds += SecondsSince(t0);
@@ -521,7 +515,7 @@ void SolveSquareNewton(const NewtonLuOptions& options,
       summary->message = system->name() + ": the Jacobian cannot be evaluated";
       break;
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Now();
     for (int i = 0; i < n; ++i) dx[i] = -r[i];
     const bool solved = system->Solve(dx.data(), &error);
     summary->linear_solver_time_in_seconds += SecondsSince(t0);

@@ -9,11 +9,11 @@
 #ifndef IFD_SOLVERS_NEWTON_LU_H_
 #define IFD_SOLVERS_NEWTON_LU_H_
 
-#include <chrono>
 #include <string>
 
 #include "ceres/problem.h"
 #include "ceres/solver.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/solvers/solver_util.h"
 
 namespace ifd {
@@ -68,8 +68,7 @@ class SquareNewtonSystem {
 // the loop counts as preprocessing). Fills *summary as SolveNewtonLu says.
 void SolveSquareNewton(const NewtonLuOptions& options,
                        SquareNewtonSystem* system,
-                       ResidualMaxNormMonitor* monitor,
-                       std::chrono::steady_clock::time_point start,
+                       ResidualMaxNormMonitor* monitor, TimePoint start,
                        ceres::Solver::Summary* summary);
 
 // Solves *problem from its current values until *monitor (built on

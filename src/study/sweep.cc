@@ -1,7 +1,6 @@
 #include "ifd/study/sweep.h"
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <map>
@@ -10,6 +9,7 @@
 #include "ceres/rotation.h"
 #include "glog/logging.h"
 #include "ifd/core/input_limits.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/core/text.h"
 #include "ifd/element/time_element.h"
 #include "ifd/inverse/periodic_scales.h"
@@ -86,11 +86,6 @@ Trajectory ContinuationStart(const Trajectory& trims,
 
 namespace {
 
-double SecondsFrom(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 // Copies the values of `from` into `to` in place (the problem's parameter
 // blocks point into `to`).
 void CopyValues(const Trajectory& from, Trajectory* to) {
@@ -120,7 +115,7 @@ bool SolveInverseFrom(const AircraftModel& model, const Maneuver& maneuver,
   CHECK(!starts.empty());
   *solution = InverseSolution();
   solution->tentative = tentative;
-  const auto solve_start = std::chrono::steady_clock::now();
+  const auto solve_start = Now();
   Trajectory& traj = solution->trajectory;
   traj = *starts[0];
   std::unique_ptr<PeriodicProblem> periodic =
@@ -144,7 +139,7 @@ bool SolveInverseFrom(const AircraftModel& model, const Maneuver& maneuver,
     return false;
   }
   solution->tentative_seconds = tentative.trim_seconds + tentative.fill_seconds;
-  solution->solve_seconds = SecondsFrom(solve_start);
+  solution->solve_seconds = SecondsSince(solve_start);
   return true;
 }
 
@@ -171,7 +166,7 @@ struct Predecessor {
 // calls `done` with the artifacts, and updates *previous.
 void SolveCase(const SweepContext& context, const SweepCase& c,
                Predecessor* previous, const CaseCallback& done) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   CaseResult result;
   result.index = c.index;
   result.chain = c.chain;
@@ -179,7 +174,7 @@ void SolveCase(const SweepContext& context, const SweepCase& c,
   result.start = "trims";
   auto fail = [&](const std::string& reason) {
     result.failure = reason;
-    result.seconds = SecondsFrom(start);
+    result.seconds = SecondsSince(start);
     previous->valid = false;
     done(result, nullptr);
   };
@@ -315,7 +310,7 @@ void SolveCase(const SweepContext& context, const SweepCase& c,
     result.deviation_position = validation.continuous.max_position;
     result.deviation_attitude = validation.continuous.max_attitude;
   }
-  result.seconds = SecondsFrom(start);
+  result.seconds = SecondsSince(start);
   previous->valid = true;
   previous->index = c.index;
   previous->trims = solution.tentative.trajectory;

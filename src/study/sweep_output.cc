@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "ifd/core/name_table.h"
 #include "ifd/core/notation.h"
 
 namespace ifd {
@@ -40,13 +41,9 @@ bool ResolveLimits(const SweepSpec& spec,
       known = known || control.name == limit.control;
     }
     if (!known) {
-      std::string names;
-      for (const ControlInfo& control : controls) {
-        names += (names.empty() ? "" : ", ") + control.name;
-      }
       *error = spec.source + ": limits." + limit.control +
-               ": the aircraft has no such control (its controls: " + names +
-               ")";
+               ": the aircraft has no such control (its controls: " +
+               NamesOf(controls) + ")";
       return false;
     }
   }
@@ -139,52 +136,6 @@ int CasesTable::Column(const std::string& name) const {
   }
   return -1;
 }
-
-std::string JoinCsvLine(const std::vector<std::string>& fields) {
-  std::string line;
-  for (size_t i = 0; i < fields.size(); ++i) {
-    if (i > 0) line += ",";
-    const std::string& f = fields[i];
-    if (f.find_first_of(",\"") == std::string::npos) {
-      line += f;
-    } else {
-      line += "\"";
-      for (const char c : f)
-        line += c == '"' ? std::string("\"\"") : std::string(1, c);
-      line += "\"";
-    }
-  }
-  return line;
-}
-
-namespace {
-
-bool SplitCsvLine(const std::string& line, std::vector<std::string>* fields) {
-  fields->assign(1, "");
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields->back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields->back() += c;
-      }
-    } else if (c == '"' && fields->back().empty()) {
-      quoted = true;
-    } else if (c == ',') {
-      fields->emplace_back();
-    } else {
-      fields->back() += c;
-    }
-  }
-  return !quoted;
-}
-
-}  // namespace
 
 bool ParseCasesCsv(const std::string& text, const std::string& source,
                    CasesTable* table, bool* dropped_partial,

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "ifd/io/csv.h"
 #include "ifd/model/aircraft_model.h"
 #include "ifd/report/report.h"
 #include "ifd/study/sweep.h"
@@ -53,7 +54,6 @@ struct CasesTable {
   std::map<int, std::vector<std::string>> rows;
   int Column(const std::string& name) const;  // -1 if absent
 };
-std::string JoinCsvLine(const std::vector<std::string>& fields);
 // Parses cases.csv text. A last line without its newline (a run killed
 // while writing it) is dropped; *dropped_partial says so. False with
 // *error naming `source` and the line on a malformed file.

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "ifd/core/text.h"
 #include "ifd/io/yaml_reader.h"
 
 namespace ifd {
@@ -570,11 +571,11 @@ bool FindNumberNode(const YAML::Node& document, const std::string& key_path,
     if (!found) {
       std::string there = NodeKind(current);
       if (current.IsMap()) {
-        std::string keys;
+        std::vector<std::string> keys;
         for (auto it = current.begin(); it != current.end(); ++it) {
-          keys += (keys.empty() ? "" : ", ") + it->first.Scalar();
+          keys.push_back(it->first.Scalar());
         }
-        there = "a mapping of " + keys;
+        there = "a mapping of " + Join(keys);
       }
       *error = "the " + what + " has no key " + key_path + " (" + parent +
                " is " + there + ")";

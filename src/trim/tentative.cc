@@ -1,20 +1,15 @@
 #include "ifd/trim/tentative.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 
 #include "glog/logging.h"
 #include "ifd/core/rotation.h"
+#include "ifd/core/stopwatch.h"
 #include "ifd/element/time_element.h"
 
 namespace ifd {
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 // Step 1: the trims of the distinct nodes t_0..t_{n-1}, by continuation
 // (the first from the model's DefaultTrimGuess), into tentative->trims and the
@@ -133,7 +128,7 @@ bool BuildTentativeSolution(const AircraftModel& model,
                             const std::vector<double>& t,
                             const TrimOptions& options,
                             TentativeSolution* tentative, std::string* error) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Now();
   const int n = static_cast<int>(t.size()) - 1;
   CHECK_GE(n, 1);
   const RigidBody& body = model.body();
@@ -159,7 +154,7 @@ bool BuildTentativeSolution(const AircraftModel& model,
   // 1. Trim every distinct node (node n is node 0), by continuation.
   if (!TrimNodes(model, maneuver, t, options, tentative, error)) return false;
   tentative->trim_seconds = SecondsSince(start);
-  const auto fill_start = std::chrono::steady_clock::now();
+  const auto fill_start = Now();
   FillFromTrims(body, reference, tentative);
   tentative->fill_seconds = SecondsSince(fill_start);
   return true;
