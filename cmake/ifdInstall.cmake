@@ -22,7 +22,7 @@ if(TARGET ifd_benchmark)
 endif()
 install(TARGETS ${ifd_tools} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-set(ifd_layer_targets ifd_residuals)
+set(ifd_layer_targets ifd_residuals ifd_testing)
 foreach(layer IN LISTS IFD_LAYERS)
   list(APPEND ifd_layer_targets ifd_${layer})
 endforeach()

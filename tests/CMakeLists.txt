@@ -17,7 +17,7 @@ foreach(folder IN LISTS ifd_test_folders)
   get_filename_component(layer ${folder} NAME)
   set(target ifd_${layer}_tests)
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE ifd_app GTest::gtest
+  target_link_libraries(${target} PRIVATE ifd_app ifd_testing GTest::gtest
     GTest::gtest_main GTest::gmock)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   # The same definitions in every executable, so that they share the

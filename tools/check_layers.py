@@ -20,6 +20,7 @@ LAYERS = [
     ("residuals/dynamics", "the element and trim equations"),
     ("residuals/constraints", "the constraint residuals"),
     ("residuals/soft", "weighting and regularization of the soft form"),
+    ("src/testing", "the contract check of residuals (GoogleTest)"),
     ("src/model", "aircraft data, the model interface, force laws"),
     ("src/element", "the time element and its Jacobian"),
     ("src/solvers", "Ceres settings, the stop, the square and KKT Newtons"),

@@ -16,6 +16,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::EigenMatrix;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -143,6 +145,26 @@ TEST(SideslipResidual, WritesEveryEntry) {
         SideslipAtVelocityResidual::Create(Eigen::Vector3d(190, 3, -4), beta,
                                            TestScales()));
     EXPECT_TRUE(CheckAllEntriesWritten(*trim, {q.data()}));
+  }
+}
+
+// The contract (src/testing/residual_contract.h): both forms, q on the
+// quaternion manifold, the momenta of A-4D-like speeds and rates.
+TEST(SideslipResidual, MeetsTheContract) {
+  const auto momenta =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        Eigen::Map<MomentumBlock>{block} =
+            MakeMomenta(RandomVector3(2e6, rng), RandomVector3(3e4, rng));
+      });
+  for (double beta : {0.0, 0.2}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        SideslipResidual::Create(beta, TestScales()));
+    EXPECT_TRUE(CheckResidualContract(
+        *cost, {ContractBlock::Attitude(), momenta}, {{1e-13, 1e-8}}));
+    std::unique_ptr<ceres::CostFunction> trim(
+        SideslipAtVelocityResidual::Create(Eigen::Vector3d(190, 3, -4), beta,
+                                           TestScales()));
+    EXPECT_TRUE(CheckResidualContract(*trim, {ContractBlock::Attitude()}));
   }
 }
 

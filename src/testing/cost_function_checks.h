@@ -1,4 +1,6 @@
-// Test helpers for functors (the project's style's four tests):
+// Checks of a ceres::CostFunction for GoogleTest (installed, for the tests
+// of ifd's residuals and of a user's own; src/testing/residual_contract.h
+// bundles them into one contract check):
 //   - CheckJacobians: analytic Jacobians of a ceres::CostFunction against
 //     Ridders-extrapolated central differences in the TANGENT space of each
 //     parameter block's manifold (ceres::QuaternionManifold for quaternions,
@@ -10,8 +12,8 @@
 //   - CheckAllEntriesWritten: residuals and Jacobians pre-filled with NaN,
 //     evaluated with no, all and each single Jacobian requested; every entry
 //     must come back finite.
-#ifndef IFD_TESTS_TESTING_JACOBIANS_H_
-#define IFD_TESTS_TESTING_JACOBIANS_H_
+#ifndef IFD_TESTING_COST_FUNCTION_CHECKS_H_
+#define IFD_TESTING_COST_FUNCTION_CHECKS_H_
 
 #include <algorithm>
 #include <cmath>
@@ -29,7 +31,7 @@
 #include "ceres/cost_function.h"
 #include "ceres/manifold.h"
 #include "gtest/gtest.h"
-#include "tests/testing/random.h"
+#include "ifd/testing/random_states.h"
 
 namespace ifd {
 namespace test {
@@ -294,4 +296,4 @@ inline ::testing::AssertionResult CheckAllEntriesWritten(
 }  // namespace test
 }  // namespace ifd
 
-#endif  // IFD_TESTS_TESTING_JACOBIANS_H_
+#endif  // IFD_TESTING_COST_FUNCTION_CHECKS_H_

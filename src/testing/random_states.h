@@ -1,8 +1,9 @@
-// Test helpers: seeded random numbers, unit quaternions and vectors,
-// conversions between our [w, x, y, z] storage and Eigen::Quaterniond, and
-// the parameter blocks of src/core/notation.h filled from physical quantities.
-#ifndef IFD_TESTS_TESTING_RANDOM_H_
-#define IFD_TESTS_TESTING_RANDOM_H_
+// Test helpers (installed): seeded random numbers, unit quaternions and
+// vectors, conversions between our [w, x, y, z] storage and Eigen::Quaterniond,
+// and the parameter blocks of src/core/notation.h filled from physical
+// quantities.
+#ifndef IFD_TESTING_RANDOM_STATES_H_
+#define IFD_TESTING_RANDOM_STATES_H_
 
 #include <algorithm>
 #include <cmath>
@@ -129,4 +130,4 @@ inline MomentumBlock MakeMomenta(const Eigen::Vector3d& lb,
 }  // namespace test
 }  // namespace ifd
 
-#endif  // IFD_TESTS_TESTING_RANDOM_H_
+#endif  // IFD_TESTING_RANDOM_STATES_H_
