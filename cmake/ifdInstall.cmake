@@ -16,11 +16,7 @@ set_target_properties(ifd_library PROPERTIES EXPORT_NAME ifd)
 
 set(IFD_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ifd)
 
-set(ifd_tools ifd ifd_refinement ifd_method_comparison ifd_helicopter_tables)
-if(TARGET ifd_benchmark)
-  list(APPEND ifd_tools ifd_benchmark)
-endif()
-install(TARGETS ${ifd_tools} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${IFD_INSTALLED_TOOLS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 set(ifd_layer_targets ifd_residuals ifd_testing)
 foreach(layer IN LISTS IFD_LAYERS)

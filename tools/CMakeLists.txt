@@ -5,6 +5,16 @@ add_executable(ifd ifd_main.cc)
 target_link_libraries(ifd PRIVATE ifd_app gflags)
 target_compile_definitions(ifd PRIVATE IFD_VERSION="${PROJECT_VERSION}")
 
+# The study tools, and ifd_tools: every executable cmake --install installs
+# (tools/demo.sh builds it, so that an install works after the demo).
+option(IFD_BUILD_TOOLS "Build the study tools besides ifd" ON)
+set(ifd_installed_tools ifd)
+if(NOT IFD_BUILD_TOOLS)
+  add_custom_target(ifd_tools DEPENDS ${ifd_installed_tools})
+  set(IFD_INSTALLED_TOOLS ${ifd_installed_tools} PARENT_SCOPE)
+  return()
+endif()
+
 add_executable(ifd_refinement refinement_study.cc)
 target_link_libraries(ifd_refinement PRIVATE ifd_app gflags)
 
@@ -31,3 +41,11 @@ add_dependencies(ifd_sweep_benchmark ifd)
 # from data).
 add_executable(ifd_round_trip trajectory_round_trip.cc)
 target_link_libraries(ifd_round_trip PRIVATE ifd_app gflags)
+
+list(APPEND ifd_installed_tools ifd_refinement ifd_method_comparison
+  ifd_helicopter_tables)
+if(TARGET ifd_benchmark)
+  list(APPEND ifd_installed_tools ifd_benchmark)
+endif()
+add_custom_target(ifd_tools DEPENDS ${ifd_installed_tools})
+set(IFD_INSTALLED_TOOLS ${ifd_installed_tools} PARENT_SCOPE)

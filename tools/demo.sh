@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
-cmake --build build --parallel "$(nproc)" --target ifd
+cmake --build build --parallel "$(nproc)" --target ifd_tools
 for maneuver in straight_roll helicoidal_roll; do
   echo "== ${maneuver}"
   build/bin/ifd --maneuver="${maneuver}" --output_dir="out/${maneuver}" --overwrite

@@ -198,55 +198,60 @@ class HelicopterLaw {
   }
   static double Value(const double& x) { return x; }
 
+  // The steps of Evaluate, in order (the notation at the top of the file).
+  // 1. The hub's velocity and the body rates in shaft axes.
   template <typename T>
-  bool Evaluate(const T* v_b, const T* omega_b, const T* delta, T* force_b,
-                T* moment_b, RotorState* state) const {
-    using std::abs;
-    using std::sqrt;
+  struct Shaft {
+    T us, vs, ws, ps, qs;
+  };
+  template <typename T>
+  Shaft<T> ShaftKinematics(const T* v_b, const T* omega_b) const {
     const MainRotorData& mr = data_.main_rotor;
-    const double rho = density_;
     const T& u = v_b[0];
     const T& v = v_b[1];
     const T& w = v_b[2];
     const T& p = omega_b[0];
     const T& q = omega_b[1];
     const T& r = omega_b[2];
-    const T& th0 = delta[0];
-    const T& th1s = delta[1];
-    const T& th1c = delta[2];
-    const T& th0T = delta[3];
-
-    // 1. Hub kinematics, r_h = (xh, 0, zh).
+    // r_h = (xh, 0, zh).
     const double xh = -mr.cg_ahead_of_hub, zh = -mr.hub_height;
     const T uh = u + q * zh;
     const T vh = v + r * xh - p * zh;
     const T wh = w - q * xh;
     const double cg = std::cos(mr.shaft_tilt), sg = std::sin(mr.shaft_tilt);
-    const T us = uh * cg + wh * sg;
-    const T vs = vh;
-    const T ws = -uh * sg + wh * cg;
-    const T ps = p * cg + r * sg;
-    const T qs = q;
+    return {uh * cg + wh * sg, vh, -uh * sg + wh * cg, p * cg + r * sg, q};
+  }
 
-    // 2.-3. One pass: flap equations A b = c + c_v v0 + c_g (v0 g) and the
-    // thrust's coefficients.
+  // 2. One quadrature pass: the flap equations A b = c + c_v v0 + c_g (v0 g)
+  // and the revolution averages the thrust needs.
+  template <typename T>
+  struct FlapTerms {
+    T A[3][3], c[3], c_v[3], c_g[3];
+    T s0, qc, q1, qg, qb[3];
+  };
+  template <typename T>
+  FlapTerms<T> AccumulateFlapTerms(const Shaft<T>& s, const T* delta) const {
+    const MainRotorData& mr = data_.main_rotor;
     const double omega = mr.rotor_speed;
-    const double K = 0.5 * rho * mr.chord * mr.lift_slope;
-    const double Kd = 0.5 * rho * mr.chord;
+    const double K = 0.5 * density_ * mr.chord * mr.lift_slope;
     const double inv_io2 =
         1.0 / (mr.flap_inertia * omega * omega);  // 1/(I_beta Omega^2)
     const double lb2 = 1.0 + mr.flap_stiffness * inv_io2;
-    T A[3][3], c[3], c_v[3], c_g[3];
+    const T& th0 = delta[0];
+    const T& th1s = delta[1];
+    const T& th1c = delta[2];
+    FlapTerms<T> f;
     for (int i = 0; i < 3; ++i) {
-      c[i] = c_v[i] = c_g[i] = T(0.0);
-      for (int j = 0; j < 3; ++j) A[i][j] = T(0.0);
+      f.c[i] = f.c_v[i] = f.c_g[i] = T(0.0);
+      for (int j = 0; j < 3; ++j) f.A[i][j] = T(0.0);
     }
-    T s0(0.0), qc(0.0), q1(0.0), qg(0.0), qb[3] = {T(0.0), T(0.0), T(0.0)};
+    f.s0 = f.qc = f.q1 = f.qg = T(0.0);
+    for (int j = 0; j < 3; ++j) f.qb[j] = T(0.0);
     for (const QuadraturePoint& pt : points_) {
       const double cp = pt.cos_psi, sp = pt.sin_psi;
-      const T ut = omega * pt.r + us * sp + vs * cp;
-      const T ur = us * cp - vs * sp;
-      const T pc = -ws - pt.r * (ps * sp + qs * cp);
+      const T ut = omega * pt.r + s.us * sp + s.vs * cp;
+      const T ur = s.us * cp - s.vs * sp;
+      const T pc = -s.ws - pt.r * (s.ps * sp + s.qs * cp);
       const T th = th0 + mr.twist * pt.rb + th1c * cp + th1s * sp;
       const T e[3] = {ur, cp * ur - pt.r * omega * sp,
                       sp * ur + pt.r * omega * cp};
@@ -257,74 +262,101 @@ class HelicopterLaw {
       const double h[3] = {1.0, 2.0 * cp, 2.0 * sp};
       for (int i = 0; i < 3; ++i) {
         const T hl = h[i] * lever;
-        for (int j = 0; j < 3; ++j) A[i][j] += hl * e[j];
-        c[i] += h[i] * forcing;
-        c_v[i] -= hl;
-        c_g[i] -= hl * evg;
+        for (int j = 0; j < 3; ++j) f.A[i][j] += hl * e[j];
+        f.c[i] += h[i] * forcing;
+        f.c_v[i] -= hl;
+        f.c_g[i] -= hl * evg;
       }
-      s0 += wut * ut * th;
-      qc += wut * pc;
-      q1 += wut;
-      qg += wut * evg;
-      for (int j = 0; j < 3; ++j) qb[j] += wut * e[j];
+      f.s0 += wut * ut * th;
+      f.qc += wut * pc;
+      f.q1 += wut;
+      f.qg += wut * evg;
+      for (int j = 0; j < 3; ++j) f.qb[j] += wut * e[j];
     }
-    A[0][0] += lb2;
-    A[1][1] += lb2 - 1.0;
-    A[2][2] += lb2 - 1.0;
-    c[1] += 2.0 * ps / omega;
-    c[2] -= 2.0 * qs / omega;
+    f.A[0][0] += lb2;
+    f.A[1][1] += lb2 - 1.0;
+    f.A[2][2] += lb2 - 1.0;
+    f.c[1] += 2.0 * s.ps / omega;
+    f.c[2] -= 2.0 * s.qs / omega;
+    return f;
+  }
 
-    // Flapping b = B (c + c_v v0 + c_g v0 g), B = A^-1 by the adjugate.
+  // 3. Flapping b = b_c + b_v v0 + b_g v0 g, B = A^-1 by the adjugate, and
+  // U(v0) = <U_T U_P> = u0 + u1 v0 + u2 v0 g.
+  template <typename T>
+  struct Flapping {
+    T b_c[3], b_v[3], b_g[3];
+    T u0, u1, u2;
+  };
+  template <typename T>
+  static Flapping<T> SolveFlapping(const FlapTerms<T>& f) {
     T adj[3][3];
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) {
         const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
         const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-        adj[i][j] = A[j1][i1] * A[j2][i2] - A[j1][i2] * A[j2][i1];
+        adj[i][j] = f.A[j1][i1] * f.A[j2][i2] - f.A[j1][i2] * f.A[j2][i1];
       }
     }
     const T det =
-        A[0][0] * adj[0][0] + A[0][1] * adj[1][0] + A[0][2] * adj[2][0];
-    T b_c[3], b_v[3], b_g[3];
+        f.A[0][0] * adj[0][0] + f.A[0][1] * adj[1][0] + f.A[0][2] * adj[2][0];
+    Flapping<T> b;
     for (int i = 0; i < 3; ++i) {
-      b_c[i] = b_v[i] = b_g[i] = T(0.0);
+      b.b_c[i] = b.b_v[i] = b.b_g[i] = T(0.0);
       for (int j = 0; j < 3; ++j) {
-        b_c[i] += adj[i][j] * c[j];
-        b_v[i] += adj[i][j] * c_v[j];
-        b_g[i] += adj[i][j] * c_g[j];
+        b.b_c[i] += adj[i][j] * f.c[j];
+        b.b_v[i] += adj[i][j] * f.c_v[j];
+        b.b_g[i] += adj[i][j] * f.c_g[j];
       }
-      b_c[i] /= det;
-      b_v[i] /= det;
-      b_g[i] /= det;
+      b.b_c[i] /= det;
+      b.b_v[i] /= det;
+      b.b_g[i] /= det;
     }
-    // U(v0) = <U_T U_P> = u0 + u1 v0 + u2 v0 g.
-    T u0 = qc, u1 = q1, u2 = qg;
+    b.u0 = f.qc;
+    b.u1 = f.q1;
+    b.u2 = f.qg;
     for (int j = 0; j < 3; ++j) {
-      u0 += qb[j] * b_c[j];
-      u1 += qb[j] * b_v[j];
-      u2 += qb[j] * b_g[j];
+      b.u0 += f.qb[j] * b.b_c[j];
+      b.u1 += f.qb[j] * b.b_v[j];
+      b.u2 += f.qb[j] * b.b_g[j];
     }
+    return b;
+  }
 
-    // 4. Inflow: F(v0) = T_G(v0) - Nb (K s0 - (K + Kd delta(T_G)) U(v0)).
+  // 4. The inflow: F(v0) = T_G(v0) - Nb (K s0 - (K + Kd delta(T_G)) U(v0))
+  // by kInflowNewtonSteps Newton steps; false where it has not converged.
+  template <typename T>
+  struct Inflow {
+    T v0, g, t_glauert, blade_delta;
+  };
+  template <typename T>
+  bool SolveInflow(const Shaft<T>& s, const T& s0, const Flapping<T>& b,
+                   Inflow<T>* inflow) const {
+    using std::abs;
+    using std::sqrt;
+    const MainRotorData& mr = data_.main_rotor;
+    const double rho = density_;
+    const double K = 0.5 * rho * mr.chord * mr.lift_slope;
+    const double Kd = 0.5 * rho * mr.chord;
     const double nb = mr.blades;
     const double area = kPi * mr.radius * mr.radius;
-    const double tip = omega * mr.radius;
+    const double tip = mr.rotor_speed * mr.radius;
     const double t_ref = rho * area * tip * tip;
     const double gradient_on =
         mr.inflow == InflowModel::kLinearGradient ? 1.0 : 0.0;
     // V_ip^2 plus a floor (kGlauertFloor Omega R)^2 that keeps
     // sqrt(V_ip^2 + W^2) differentiable at zero thrust in hover (the
     // relative change of v_0 is below 1e-14 elsewhere).
-    const T vip2 =
-        us * us + vs * vs + (kGlauertFloor * tip) * (kGlauertFloor * tip);
-    const T t_zero = nb * (K * s0 - (K + Kd * mr.drag_d0) * u0);
+    const T vip2 = s.us * s.us + s.vs * s.vs +
+                   (kGlauertFloor * tip) * (kGlauertFloor * tip);
+    const T t_zero = nb * (K * s0 - (K + Kd * mr.drag_d0) * b.u0);
     // Start: momentum theory at the no-inflow thrust, smooth in its sign.
     T v0 =
         t_zero / sqrt(2.0 * rho * area *
                       sqrt(t_zero * t_zero + (1e-3 * t_ref) * (1e-3 * t_ref)));
     T f_value(0.0), g(0.0), t_glauert(0.0), blade_delta(0.0);
     for (int step = 0; step < kInflowNewtonSteps; ++step) {
-      const T W = v0 - ws;
+      const T W = v0 - s.ws;
       const T S = sqrt(vip2 + W * W);
       g = gradient_on / (S + W);
       const T dg = -g * g * (W / S + 1.0);
@@ -333,8 +365,8 @@ class HelicopterLaw {
       const T ct = t_glauert / t_ref;
       blade_delta = mr.drag_d0 + mr.drag_d2 * ct * ct;
       const T d_delta = 2.0 * mr.drag_d2 * ct / t_ref * dt_glauert;
-      const T U = u0 + u1 * v0 + u2 * v0 * g;
-      const T dU = u1 + u2 * (g + v0 * dg);
+      const T U = b.u0 + b.u1 * v0 + b.u2 * v0 * g;
+      const T dU = b.u1 + b.u2 * (g + v0 * dg);
       f_value = t_glauert - nb * (K * s0 - (K + Kd * blade_delta) * U);
       const T df =
           dt_glauert + nb * (Kd * d_delta * U + (K + Kd * blade_delta) * dU);
@@ -343,59 +375,83 @@ class HelicopterLaw {
     if (!(abs(Value(f_value)) <= kInflowTolerance * t_ref)) return false;
     {
       // g, T and delta at the final v0.
-      const T W = v0 - ws;
+      const T W = v0 - s.ws;
       const T S = sqrt(vip2 + W * W);
       g = gradient_on / (S + W);
       t_glauert = 2.0 * rho * area * v0 * S;
       const T ct = t_glauert / t_ref;
       blade_delta = mr.drag_d0 + mr.drag_d2 * ct * ct;
     }
-    const T vg = v0 * g;
-    T b[3];
-    for (int i = 0; i < 3; ++i) b[i] = b_c[i] + b_v[i] * v0 + b_g[i] * vg;
+    *inflow = {v0, g, t_glauert, blade_delta};
+    return true;
+  }
 
-    // 5. Hub loads (second pass) at the solved v0, b.
-    T xs(0.0), ys(0.0), zs(0.0), torque(0.0);
+  // 5. The main rotor's hub loads (a second pass) at the solved v0 and b,
+  // in body axes about the centre of gravity; *torque is Q.
+  template <typename T>
+  void HubLoads(const Shaft<T>& s, const T* delta, const Inflow<T>& inflow,
+                const T* b, T* force, T* moment, T* torque) const {
+    const MainRotorData& mr = data_.main_rotor;
+    const double omega = mr.rotor_speed;
+    const double K = 0.5 * density_ * mr.chord * mr.lift_slope;
+    const double Kd = 0.5 * density_ * mr.chord;
+    const double nb = mr.blades;
+    const T& th0 = delta[0];
+    const T& th1s = delta[1];
+    const T& th1c = delta[2];
+    const T& v0 = inflow.v0;
+    const T vg = v0 * inflow.g;
+    T xs(0.0), ys(0.0), zs(0.0), q_rotor(0.0);
     for (const QuadraturePoint& pt : points_) {
       const double cp = pt.cos_psi, sp = pt.sin_psi;
-      const T ut = omega * pt.r + us * sp + vs * cp;
-      const T ur = us * cp - vs * sp;
+      const T ut = omega * pt.r + s.us * sp + s.vs * cp;
+      const T ur = s.us * cp - s.vs * sp;
       const T th = th0 + mr.twist * pt.rb + th1c * cp + th1s * sp;
       const T beta = b[0] + b[1] * cp + b[2] * sp;
       const T rbeta_dot = pt.r * omega * (b[2] * cp - b[1] * sp);
-      const T up = v0 + vg * pt.rb * ur - ws + rbeta_dot + beta * ur -
-                   pt.r * (ps * sp + qs * cp);
-      const T fn = K * ut * (ut * th - up) - Kd * blade_delta * ut * up;
-      const T ft = K * up * (ut * th - up) + Kd * blade_delta * ut * ut;
+      const T up = v0 + vg * pt.rb * ur - s.ws + rbeta_dot + beta * ur -
+                   pt.r * (s.ps * sp + s.qs * cp);
+      const T fn = K * ut * (ut * th - up) - Kd * inflow.blade_delta * ut * up;
+      const T ft = K * up * (ut * th - up) + Kd * inflow.blade_delta * ut * ut;
       xs += pt.weight * (fn * beta * cp - ft * sp);
       ys += pt.weight * (-fn * beta * sp - ft * cp);
       zs -= pt.weight * fn;
-      torque += pt.weight * pt.r * ft;
+      q_rotor += pt.weight * pt.r * ft;
     }
     xs *= nb;
     ys *= nb;
     zs *= nb;
-    torque *= nb;
+    q_rotor *= nb;
     const T ls = -0.5 * nb * mr.flap_stiffness * b[2];
     const T ms = -0.5 * nb * mr.flap_stiffness * b[1];
     // Shaft -> body: (a, b, c)_s -> (a cg - c sg, b, a sg + c cg).
-    const T fx = xs * cg - zs * sg;
-    const T fy = ys;
-    const T fz = xs * sg + zs * cg;
-    T mx = ls * cg - torque * sg;
-    T my = ms;
-    T mz = ls * sg + torque * cg;
+    const double cg = std::cos(mr.shaft_tilt), sg = std::sin(mr.shaft_tilt);
+    force[0] = xs * cg - zs * sg;
+    force[1] = ys;
+    force[2] = xs * sg + zs * cg;
+    moment[0] = ls * cg - q_rotor * sg;
+    moment[1] = ms;
+    moment[2] = ls * sg + q_rotor * cg;
     // + r_h x F, r_h = (xh, 0, zh).
-    mx += -zh * fy;
-    my += zh * fx - xh * fz;
-    mz += xh * fy;
+    const double xh = -mr.cg_ahead_of_hub, zh = -mr.hub_height;
+    moment[0] += -zh * force[1];
+    moment[1] += zh * force[0] - xh * force[2];
+    moment[2] += xh * force[1];
+    *torque = q_rotor;
+  }
 
-    // 6. Tail rotor: thrust along +y, hub at (-l_T, 0, -h_T).
+  // 6. The tail rotor's thrust Y_T along +y, hub at (-l_T, 0, -h_T), its
+  // inflow solved as the main rotor's; false where it has not converged.
+  template <typename T>
+  bool TailRotorThrust(const T* v_b, const T* omega_b, const T& th0T,
+                       T* y_tail) const {
+    using std::abs;
+    using std::sqrt;
     const TailRotorData& tr = data_.tail_rotor;
     const double tip_t = tr.rotor_speed * tr.radius;
-    const T ut_t = u - q * tr.height;
-    const T vt_t = v - r * tr.arm + p * tr.height;
-    const T wt_t = w + q * tr.arm;
+    const T ut_t = v_b[0] - omega_b[1] * tr.height;
+    const T vt_t = v_b[1] - omega_b[2] * tr.arm + omega_b[0] * tr.height;
+    const T wt_t = v_b[2] + omega_b[1] * tr.arm;
     const T mu2 = (ut_t * ut_t + wt_t * wt_t) / (tip_t * tip_t) +
                   kGlauertFloor * kGlauertFloor;
     const T muz = -vt_t / tip_t;
@@ -414,10 +470,26 @@ class HelicopterLaw {
     }
     if (!(abs(Value(ft_value)) <= kInflowTolerance)) return false;
     const T ct_tail = ct_zero - 0.5 * half_as * lambda;
-    const T y_tail =
-        ct_tail * (rho * kPi * tr.radius * tr.radius * tip_t * tip_t);
+    *y_tail =
+        ct_tail * (density_ * kPi * tr.radius * tr.radius * tip_t * tip_t);
+    return true;
+  }
 
-    // 7. Fuselage and empennage (small-angle products, no division by V).
+  // 7. Fuselage, tailplane and fin (small-angle products, no division by
+  // V): their forces X_f, Y_f, Z_f, Z_tp, Y_fn and moments M_f, N_f.
+  template <typename T>
+  struct Airframe {
+    T x_f, y_f, z_f, m_f, n_f, z_tp, y_fn;
+  };
+  template <typename T>
+  Airframe<T> AirframeLoads(const T* v_b, const T* omega_b) const {
+    const double rho = density_;
+    const T& u = v_b[0];
+    const T& v = v_b[1];
+    const T& w = v_b[2];
+    const T& p = omega_b[0];
+    const T& q = omega_b[1];
+    const T& r = omega_b[2];
     T speed, e[3];
     AirspeedAndDirection(v_b, &speed, e);
     const T v2 = u * u + v * v + w * w;
@@ -426,41 +498,65 @@ class HelicopterLaw {
                            (fu.reference_speed * fu.reference_speed);
     // V^2 sin^k(a) for sin(a) = w / V and sin(b) = v / V, k = 0..3.
     const T qa[4] = {v2, speed * w, w * w, w * w * e[2]};
-    const T qb_[4] = {v2, speed * v, v * v, v * v * e[1]};
-    T x_f(0.0), z_f(0.0), m_f(0.0), y_f(0.0);
+    const T qb[4] = {v2, speed * v, v * v, v * v * e[1]};
+    Airframe<T> a;
+    a.x_f = a.z_f = a.m_f = a.y_f = T(0.0);
     for (int k = 0; k < 4; ++k) {
-      x_f += fu.x[k] * qa[k];
-      z_f += fu.z[k] * qa[k];
-      m_f += fu.m[k] * qa[k];
-      y_f += fu.y[k] * qb_[k];
+      a.x_f += fu.x[k] * qa[k];
+      a.z_f += fu.z[k] * qa[k];
+      a.m_f += fu.m[k] * qa[k];
+      a.y_f += fu.y[k] * qb[k];
     }
-    x_f *= f_scale;
-    z_f *= f_scale;
-    m_f *= f_scale;
-    y_f *= f_scale;
-    const T n_f = f_scale * fu.n_beta * qb_[1];
+    a.x_f *= f_scale;
+    a.z_f *= f_scale;
+    a.m_f *= f_scale;
+    a.y_f *= f_scale;
+    a.n_f = f_scale * fu.n_beta * qb[1];
     const SurfaceData& tp = data_.tailplane;
-    const T z_tp = -0.5 * rho * tp.area * tp.lift_slope *
-                   (tp.incidence * v2 + speed * (w + q * tp.arm));
-    const SurfaceData& fn_ = data_.fin;
-    const T y_fn =
-        -0.5 * rho * fn_.area * fn_.lift_slope *
-        (fn_.incidence * v2 + speed * (v - r * fn_.arm + p * fn_.height));
+    a.z_tp = -0.5 * rho * tp.area * tp.lift_slope *
+             (tp.incidence * v2 + speed * (w + q * tp.arm));
+    const SurfaceData& fin = data_.fin;
+    a.y_fn = -0.5 * rho * fin.area * fin.lift_slope *
+             (fin.incidence * v2 + speed * (v - r * fin.arm + p * fin.height));
+    return a;
+  }
 
-    force_b[0] = fx + x_f;
-    force_b[1] = fy + y_tail + y_f + y_fn;
-    force_b[2] = fz + z_f + z_tp;
-    moment_b[0] = mx + tr.height * y_tail + fn_.height * y_fn;
-    moment_b[1] = my + m_f + tp.arm * z_tp;
-    moment_b[2] = mz - tr.arm * y_tail + n_f - fn_.arm * y_fn;
-
+  // The law: steps 1-7, then the sums about the centre of gravity.
+  template <typename T>
+  bool Evaluate(const T* v_b, const T* omega_b, const T* delta, T* force_b,
+                T* moment_b, RotorState* state) const {
+    const Shaft<T> shaft = ShaftKinematics(v_b, omega_b);
+    const FlapTerms<T> terms = AccumulateFlapTerms(shaft, delta);
+    const Flapping<T> flapping = SolveFlapping(terms);
+    Inflow<T> inflow;
+    if (!SolveInflow(shaft, terms.s0, flapping, &inflow)) return false;
+    const T vg = inflow.v0 * inflow.g;
+    T b[3];
+    for (int i = 0; i < 3; ++i) {
+      b[i] =
+          flapping.b_c[i] + flapping.b_v[i] * inflow.v0 + flapping.b_g[i] * vg;
+    }
+    T rotor_force[3], rotor_moment[3], torque;
+    HubLoads(shaft, delta, inflow, b, rotor_force, rotor_moment, &torque);
+    T y_tail;
+    if (!TailRotorThrust(v_b, omega_b, delta[3], &y_tail)) return false;
+    const Airframe<T> a = AirframeLoads(v_b, omega_b);
+    const TailRotorData& tr = data_.tail_rotor;
+    const SurfaceData& tp = data_.tailplane;
+    const SurfaceData& fin = data_.fin;
+    force_b[0] = rotor_force[0] + a.x_f;
+    force_b[1] = rotor_force[1] + y_tail + a.y_f + a.y_fn;
+    force_b[2] = rotor_force[2] + a.z_f + a.z_tp;
+    moment_b[0] = rotor_moment[0] + tr.height * y_tail + fin.height * a.y_fn;
+    moment_b[1] = rotor_moment[1] + a.m_f + tp.arm * a.z_tp;
+    moment_b[2] = rotor_moment[2] - tr.arm * y_tail + a.n_f - fin.arm * a.y_fn;
     if (state != nullptr) {
-      state->inflow = Value(v0);
-      state->gradient = Value(g);
+      state->inflow = Value(inflow.v0);
+      state->gradient = Value(inflow.g);
       state->b0 = Value(b[0]);
       state->b1c = Value(b[1]);
       state->b1s = Value(b[2]);
-      state->thrust = Value(t_glauert);
+      state->thrust = Value(inflow.t_glauert);
       state->torque = Value(torque);
       state->tail_thrust = Value(y_tail);
     }

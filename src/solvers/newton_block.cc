@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <thread>
 
@@ -16,31 +14,11 @@
 #include "ifd/core/notation.h"
 #include "ifd/core/stopwatch.h"
 #include "ifd/element/element_jacobian.h"
-
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "ifd/solvers/element_block_system.h"
 
 namespace ifd {
+namespace internal {
 namespace {
-
-using C = ElementColumns;
-
-constexpr int kGroupRows = 25;  // 21 element equations + 4 constraints
-constexpr int kNodeSize = C::kNodeSize;
-// A group's block: the 37 tangent columns and the right-hand side.
-constexpr int kWidth = C::kSize + 1;
-constexpr int kRhs = C::kSize;
-constexpr int kElementSize = ElementLayout::kSize;
-// The cycle's work rows: [z_i | z_{i+1} | z_0 | rhs].
-constexpr int kChainWidth = 3 * kNodeSize + 1;
-constexpr int kChainRhs = 3 * kNodeSize;
-constexpr int kMaxBlocks = 4;  // parameter blocks of a constraint term
-constexpr int kElementTerms =
-    4;  // (a)+(b), (c), (d), (e): a group's first terms
 
 // Gaussian elimination with partial pivoting of the first kPivots columns
 // of the kRows x kCols row-major matrix a (the right-hand side is one of its
@@ -113,343 +91,7 @@ void BackSolveColumns(const double* u, double* out) {
   }
 }
 
-// An uninitialized array of doubles for the groups' maps (5 kB per
-// element: 500 MB at n = 100001), on transparent huge pages where Linux
-// offers them: measured, the first-touch page faults of 4 kB pages took 13 %
-// of a solve at n = 10001 on the reference machine.
-class LargeBuffer {
- public:
-  LargeBuffer() = default;
-  LargeBuffer(const LargeBuffer&) = delete;
-  LargeBuffer& operator=(const LargeBuffer&) = delete;
-  ~LargeBuffer() { std::free(data_); }
-  void Allocate(size_t count) {
-    constexpr size_t kHugePage = size_t{2} << 20;
-    const size_t bytes =
-        (count * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
-    data_ = static_cast<double*>(std::aligned_alloc(kHugePage, bytes));
-    CHECK(data_ != nullptr) << "out of memory (" << bytes << " bytes)";
-#ifdef MADV_HUGEPAGE
-    madvise(data_, bytes, MADV_HUGEPAGE);  // a hint; failure is harmless
-#endif
-  }
-  double* data() { return data_; }
-
- private:
-  double* data_ = nullptr;
-};
-
-// One residual block as the group evaluates it.
-// (Small integers: 56 bytes a term, 8 terms an element.)
-struct Term {
-  const ceres::CostFunction* cost = nullptr;
-  std::array<double*, kMaxBlocks> parameters{};
-  // Per parameter: the first tangent column within the group (-1: held),
-  // its ambient size, and whether it is a quaternion (PlusJacobian).
-  std::array<int8_t, kMaxBlocks> column{};
-  std::array<int8_t, kMaxBlocks> size{};
-  std::array<bool, kMaxBlocks> quaternion{};
-  int8_t num_parameters = 0;
-  int8_t row = 0;  // first row within the group
-  int8_t num_residuals = 0;
-};
-
-class ElementBlockSystem : public SquareNewtonSystem {
- public:
-  ElementBlockSystem(const AircraftModel& model, Trajectory* trajectory,
-                     int num_threads)
-      : model_(model),
-        trajectory_(trajectory),
-        n_(trajectory->num_elements()),
-        num_threads_(num_threads) {}
-
-  // Classifies the problem's residual blocks into groups; false with
-  // *reason where the problem does not fit.
-  bool Init(const PeriodicStructure& structure, std::string* reason);
-
-  std::string name() const override { return "newton_block"; }
-  int size() const override { return kGroupRows * n_; }
-  bool Evaluate(bool linearize, double* residuals) override;
-  bool Solve(double* b, std::string* error) override;
-  void Save() override;
-  bool Update(const double* dx, double alpha) override;
-  void Restore() override;
-
- private:
-  // Group i's residuals into residuals[25 i ..]; with g, also its 25 x 38
-  // block (Jacobian columns; the right-hand side column is left alone).
-  bool EvaluateGroup(int i, double* residuals, double* g, double* scratch);
-  // The forward elimination of group i's block g (right-hand side -r
-  // already in it) into its factor rows; false with factor_error_ set.
-  bool Factor(int i, double* g);
-  // Group i's node map (12 x 25: z_i = m - Z1 z_{i+1} - Z0 z_0, row-major
-  // [Z1 | Z0 | m]) and element map (13 x 25: e_i = m - A z_i - B z_{i+1},
-  // [A | B | m]); the node map of group 0 is unused (z_0 is the closing
-  // block's).
-  double* NodeMap(int i) { return factors_.data() + i * kFactorSize; }
-  double* ElementMap(int i) { return NodeMap(i) + kNodeMapSize; }
-  // dst[0..count) := src[0..count) (dst 16-byte aligned, count even).
-  void StoreRows(const double* src, int count, double* dst) const {
-#if defined(__SSE2__)
-    if (stream_) {
-      for (int k = 0; k < count; k += 2) {
-        _mm_stream_pd(dst + k, _mm_loadu_pd(src + k));
-      }
-      return;
-    }
-#endif
-    std::copy(src, src + count, dst);
-  }
-
-  // Per group the two maps of the back substitution, solved for while the
-  // pivot rows are in cache (5 kB per element: the pivot rows themselves,
-  // kept before, were 7.5 kB, and their triangles were solved again in
-  // every back substitution).
-  static constexpr int kMapWidth = 2 * kNodeSize + 1;
-  static constexpr int kNodeMapSize = kNodeSize * kMapWidth;        // 300
-  static constexpr int kElementMapSize = kElementSize * kMapWidth;  // 325
-  static constexpr int kFactorSize = kNodeMapSize + kElementMapSize + 1;
-  static_assert(kFactorSize % 2 == 0 && kNodeMapSize % 2 == 0,
-                "StoreRows streams pairs of doubles to 16-byte boundaries");
-  static_assert(C::kNextNode == C::kNode + kNodeSize &&
-                    kRhs == C::kNextNode + kNodeSize,
-                "the element map's columns are contiguous in a group block");
-  static constexpr size_t kStreamAboveBytes = size_t{32} << 20;
-
-  const AircraftModel& model_;
-  Trajectory* trajectory_;
-  const int n_;
-  const int num_threads_;
-  const ceres::Manifold* quaternion_manifold_ = nullptr;
-  ceres::QuaternionManifold own_quaternion_;  // a listed problem's
-  std::vector<Term> terms_;                   // by group, in row order
-  std::vector<int> group_begin_;              // n + 1 offsets into terms_
-  LargeBuffer factors_;                       // n groups of kFactorSize
-  // The cycle's carried rows during the forward pass, [z_i | - | z_0 | rhs].
-  std::array<double, kNodeSize * kChainWidth> carried_{};
-  Eigen::PartialPivLU<Eigen::Matrix<double, kNodeSize, kNodeSize>> closing_;
-  Eigen::Matrix<double, kNodeSize, 1> closing_rhs_;
-  std::vector<double> folded_;  // the -r folded into the factorization
-  std::string factor_error_;    // a singular pivot found by Evaluate
-  bool stream_ = false;         // StoreRows past the cache
-  std::vector<double> dz_;      // node steps, n x 12
-  std::vector<double> saved_;
-};
-
-bool ElementBlockSystem::Init(const PeriodicStructure& s, std::string* reason) {
-  Trajectory& traj = *trajectory_;
-  const int n = n_;
-  if (static_cast<int>(traj.nodes.size()) != n + 1 || n < 3) {
-    *reason = "the trajectory is not a periodic grid";
-    return false;
-  }
-  // Where each parameter block sits: (kind, index), found from its address
-  // in the trajectory's arrays (no hashing: this set-up ran at 16 % of a
-  // solve at n = 10001 with hash maps).
-  enum Kind { kElement, kAttitude, kMomenta, kPosition, kNone };
-  struct Where {
-    Kind kind;
-    int index;
-  };
-  const double* element_base = traj.elements[0].data();
-  auto locate = [&](const double* block) -> Where {
-    const std::ptrdiff_t e = block - element_base;
-    if (e >= 0 && e < static_cast<std::ptrdiff_t>(n) * kElementSize &&
-        e % kElementSize == 0) {
-      return {kElement, static_cast<int>(e / kElementSize)};
-    }
-    const NodeMember m = FindNodeMember(traj, block);
-    if (m.node < 0) return {kNone, -1};
-    if (m.part == NodePart::kPosition) return {kPosition, m.node};
-    if (m.node == n) return {kNone, -1};  // node n's are node 0's
-    return {m.part == NodePart::kAttitude ? kAttitude : kMomenta, m.node};
-  };
-  // A ceres::Problem's parameter blocks must be the grid's, with the
-  // layout above; a listed problem has that layout by construction.
-  if (s.problem != nullptr) {
-    ceres::Problem& problem = *s.problem;
-    std::vector<double*> blocks;
-    problem.GetParameterBlocks(&blocks);
-    // Every grid block once: e_i, q_i, pb_i for i < n and x_0..x_n.
-    if (static_cast<int>(blocks.size()) != 4 * n + 1) {
-      *reason = "the problem has parameter blocks that are not the grid's";
-      return false;
-    }
-    for (double* block : blocks) {
-      const Where w = locate(block);
-      if (w.kind == kNone) {
-        *reason = "a parameter block is not one of the grid's";
-        return false;
-      }
-      const bool held = w.kind == kPosition && w.index == 0;
-      if (problem.IsParameterBlockConstant(block) != held) {
-        *reason = held ? "x_0 (the translation gauge) is not held"
-                       : "a parameter block other than x_0 is held";
-        return false;
-      }
-      const ceres::Manifold* manifold = problem.GetManifold(block);
-      if (w.kind == kAttitude) {
-        if (dynamic_cast<const ceres::QuaternionManifold*>(manifold) ==
-            nullptr) {
-          *reason = "an attitude is not on ceres::QuaternionManifold";
-          return false;
-        }
-        quaternion_manifold_ = manifold;
-      } else if (manifold != nullptr) {
-        *reason = "a block other than the attitudes has a manifold";
-        return false;
-      }
-    }
-  } else {
-    CHECK(s.listed != nullptr) << "a periodic structure without a problem";
-    quaternion_manifold_ = &own_quaternion_;
-  }
-  if (s.element_equations == nullptr ||
-      static_cast<int>(s.element_equations->size()) != n) {
-    *reason = "the element equations are not listed";
-    return false;
-  }
-  const ResidualLookup lookup =
-      s.problem != nullptr ? LookupIn(*s.problem) : s.listed->Lookup();
-  ResidualBlockView view;
-
-  // The column of a block in group i (-1: held; -2: not in the group).
-  auto column_in = [&](int i, const Where& w) {
-    const int next = (i + 1) % n;
-    if (w.kind == kElement) return w.index == i ? C::kElement : -2;
-    if (w.kind == kPosition) {
-      if (w.index == 0) return i == 0 ? -1 : -2;
-      if (w.index == i) return C::kNode + C::kPosition;
-      if (w.index == i + 1) return C::kNextNode + C::kPosition;
-      return -2;
-    }
-    const int offset = w.kind == kAttitude ? C::kAttitude : C::kMomenta;
-    if (w.index == i) return C::kNode + offset;
-    if (w.index == next) return C::kNextNode + offset;
-    return -2;
-  };
-  auto make_term = [&](int i, ceres::ResidualBlockId id, Term* term) {
-    lookup(id, &view);
-    const std::vector<double*>& parameters = view.parameters;
-    term->cost = view.cost;
-    if (term->cost->num_residuals() > kGroupRows) return false;
-    term->num_residuals = static_cast<int8_t>(term->cost->num_residuals());
-    if (static_cast<int>(parameters.size()) > kMaxBlocks) return false;
-    term->num_parameters = static_cast<int8_t>(parameters.size());
-    for (int p = 0; p < term->num_parameters; ++p) {
-      const Where w = locate(parameters[p]);
-      term->parameters[p] = parameters[p];
-      term->column[p] = static_cast<int8_t>(column_in(i, w));
-      term->size[p] =
-          static_cast<int8_t>(term->cost->parameter_block_sizes()[p]);
-      term->quaternion[p] = w.kind == kAttitude;
-      if (term->column[p] == -2) return false;
-    }
-    return true;
-  };
-  // The constraints' groups first (in the order added), then every term
-  // written in place: group i's four element equations, then its
-  // constraints (no lists to merge: the set-up's memory is fresh pages,
-  // which cost more than the work on them).
-  std::vector<ceres::ResidualBlockId> element_ids;
-  element_ids.reserve(4 * static_cast<size_t>(n));
-  for (const ElementEquationIds& e : *s.element_equations) {
-    for (ceres::ResidualBlockId id :
-         {e.momentum, e.position, e.rotation, e.angular}) {
-      if (id == nullptr) {
-        *reason = "the element equations do not match the grid";
-        return false;
-      }
-      element_ids.push_back(id);
-    }
-  }
-  std::sort(element_ids.begin(), element_ids.end());
-  std::vector<ceres::ResidualBlockId> ids;
-  if (s.problem != nullptr) {
-    s.problem->GetResidualBlocks(&ids);
-  } else {
-    ids.resize(s.listed->blocks().size());
-    for (size_t k = 0; k < ids.size(); ++k) ids[k] = s.listed->IdOf(k);
-  }
-  std::vector<std::pair<ceres::ResidualBlockId, int>> constraints;
-  constraints.reserve(ids.size() - std::min(ids.size(), element_ids.size()));
-  std::vector<int> count(n, kElementTerms);
-  for (ceres::ResidualBlockId id : ids) {
-    if (std::binary_search(element_ids.begin(), element_ids.end(), id)) {
-      continue;
-    }
-    lookup(id, &view);
-    const std::vector<double*>& parameters = view.parameters;
-    // The group: the element's, else the node's (a position alone: the
-    // group that has it as node i+1).
-    int group = -1;
-    bool positions_only = true;
-    int node = -1;
-    bool one_node = true;
-    for (double* p : parameters) {
-      const Where w = locate(p);
-      if (w.kind == kElement) group = w.index;
-      if (w.kind != kPosition) positions_only = false;
-      if (node >= 0 && w.index != node) one_node = false;
-      node = w.index;
-    }
-    if (group < 0) {
-      if (parameters.empty() || !one_node) {
-        *reason = "a constraint spans more than one node and no element";
-        return false;
-      }
-      group = positions_only ? node - 1 : node;
-      if (group < 0 || group >= n) {
-        *reason = "a constraint acts on the held position x_0 alone";
-        return false;
-      }
-    }
-    constraints.emplace_back(id, group);
-    ++count[group];
-  }
-  group_begin_.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i) group_begin_[i + 1] = group_begin_[i] + count[i];
-  terms_.assign(group_begin_[n], Term());
-  for (int i = 0; i < n; ++i) {
-    const ElementEquationIds& e = (*s.element_equations)[i];
-    int k = group_begin_[i];
-    for (ceres::ResidualBlockId id :
-         {e.momentum, e.position, e.rotation, e.angular}) {
-      if (!make_term(i, id, &terms_[k++])) {
-        *reason = "the element equations do not match the grid";
-        return false;
-      }
-    }
-    count[i] = kElementTerms;  // now the next free slot of the group
-  }
-  for (const auto& [id, group] : constraints) {
-    if (!make_term(group, id, &terms_[group_begin_[group] + count[group]++])) {
-      *reason = "a constraint spans more than one element and its two nodes";
-      return false;
-    }
-  }
-  // Rows: exactly 25 per group, and element equations of 21.
-  for (int i = 0; i < n; ++i) {
-    const int begin = group_begin_[i];
-    int row = 0;
-    for (int k = begin; k < group_begin_[i + 1]; ++k) {
-      terms_[k].row = static_cast<int8_t>(row);
-      row += terms_[k].num_residuals;
-    }
-    if (terms_[begin + 3].row + terms_[begin + 3].num_residuals !=
-        kElementEquationRows) {
-      *reason = "the element equations do not have 21 rows";
-      return false;
-    }
-    if (row != kGroupRows) {
-      *reason = "element " + std::to_string(i) + " gets " +
-                std::to_string(row) +
-                " rows (equations and constraints), not 25";
-      return false;
-    }
-  }
-  return true;
-}
+}  // namespace
 
 bool ElementBlockSystem::EvaluateGroup(int i, double* residuals, double* g,
                                        double* scratch) {
@@ -740,14 +382,14 @@ void ElementBlockSystem::Restore() {
   }
 }
 
-}  // namespace
+}  // namespace internal
 
 std::unique_ptr<SquareNewtonSystem> MakeElementBlockSystem(
     const AircraftModel& model, const PeriodicStructure& structure,
     int num_threads, std::string* reason) {
   CHECK(structure.trajectory != nullptr &&
         (structure.problem != nullptr || structure.listed != nullptr));
-  auto system = std::make_unique<ElementBlockSystem>(
+  auto system = std::make_unique<internal::ElementBlockSystem>(
       model, structure.trajectory, num_threads);
   if (!system->Init(structure, reason)) return nullptr;
   return system;
