@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Runs build/bin/ifd_benchmark one case per process (so that peak memory is
-the case's own) and prints the README's performance tables in Markdown, with
-the machine, the command and the date.
+the case's own) and prints the performance tables of docs/performance.md (not
+the README) in Markdown, with the machine, the command and the date: the
+scaling of the default path, the solver comparison, the square Newton and the
+direct problem, in that order, each to go under this command in that file.
 
   tools/benchmark_table.py                 # the scaling table + comparisons
   tools/benchmark_table.py --quick         # n <= 10001 only
@@ -108,6 +110,7 @@ def main():
                  "--target ifd_benchmark")
     scaling = [n for n in SCALING if not (args.quick and n > 10001)]
     results = {}
+    print("Tables for docs/performance.md (sections 2-5).\n")
     print("Machine: %s. Date: %s. Command: `tools/benchmark_table.py%s`. "
           "Medians of 5 runs (3 at n = 10001, 1 at n = 100001), Release, "
           "straight roll, tolerance 1e-10.\n"
