@@ -16,6 +16,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -110,6 +112,22 @@ TEST(AirspeedResidual, WritesEveryEntry) {
       AirspeedResidual::Create(193.2432, TestScales()));
   const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {e.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): speeds of 50-250 m/s in
+// any direction, references from rest to above the speed range.
+TEST(AirspeedResidual, MeetsTheContract) {
+  const auto element =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        const double speed = test::RandomUniform(50.0, 250.0, rng);
+        Eigen::Map<ElementBlock>{block} =
+            Element(speed * RandomVector3(1.0, rng).normalized(), rng);
+      });
+  for (double speed_ref : {0.0, 193.2432, 300.0}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        AirspeedResidual::Create(speed_ref, TestScales()));
+    EXPECT_TRUE(CheckResidualContract(*cost, {element}));
+  }
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
 using test::RandomVector3;
@@ -64,6 +66,20 @@ TEST(AltitudeResidual, WritesEveryEntry) {
       AltitudeResidual::Create(50.0, kLength));
   const Eigen::Vector3d x(10, -20, -45);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {x.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): node positions within a
+// few kilometres of the origin, references on the ground and aloft.
+TEST(AltitudeResidual, MeetsTheContract) {
+  const auto position =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        Eigen::Map<Eigen::Vector3d>{block} = RandomVector3(5e3, rng);
+      });
+  for (double h_ref : {0.0, 4572.0}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        AltitudeResidual::Create(h_ref, kLength));
+    EXPECT_TRUE(CheckResidualContract(*cost, {position}));
+  }
 }
 
 }  // namespace

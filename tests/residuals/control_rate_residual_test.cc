@@ -15,6 +15,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -61,6 +63,23 @@ TEST(ControlRateResidual, JacobiansAtRandomPoints) {
         Element(test::RandomVector(4, -0.5, 0.5, &rng), &rng);
     EXPECT_TRUE(CheckJacobians(*cost, {a.data(), b.data()}, kManifolds));
     EXPECT_TRUE(CheckAllEntriesWritten(*cost, {a.data(), b.data()}));
+  }
+}
+
+// The contract (src/testing/residual_contract.h): each control, the
+// surfaces within a few tenths of a radian and the throttle in [0, 1], on
+// both elements.
+TEST(ControlRateResidual, MeetsTheContract) {
+  const auto element =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        Eigen::Vector4d delta = test::RandomVector(4, -0.3, 0.3, rng);
+        delta[3] = test::RandomUniform(0.0, 1.0, rng);
+        Eigen::Map<ElementBlock>{block} = Element(delta, rng);
+      });
+  for (int k = 0; k < kNumControls; ++k) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        ControlRateResidual::Create(k, 0.1, 0.5));
+    EXPECT_TRUE(CheckResidualContract(*cost, {element, element}));
   }
 }
 

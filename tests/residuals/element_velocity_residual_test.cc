@@ -15,6 +15,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -83,6 +85,20 @@ TEST(ElementVelocityResidual, WritesEveryEntry) {
       Eigen::Vector3d(193.2432, 0, 0), TestScales()));
   const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {e.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): element velocities of
+// 50-250 m/s in any direction against a reference of the same range.
+TEST(ElementVelocityResidual, MeetsTheContract) {
+  const auto element =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        const double speed = test::RandomUniform(50.0, 250.0, rng);
+        Eigen::Map<ElementBlock>{block} =
+            Element(speed * RandomVector3(1.0, rng).normalized(), rng);
+      });
+  std::unique_ptr<ceres::CostFunction> cost(ElementVelocityResidual::Create(
+      Eigen::Vector3d(193.2432, 5.0, -10.0), TestScales()));
+  EXPECT_TRUE(CheckResidualContract(*cost, {element}));
 }
 
 }  // namespace

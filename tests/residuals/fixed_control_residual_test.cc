@@ -14,6 +14,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -70,6 +72,22 @@ TEST(FixedControlResidual, WritesEveryEntry) {
       FixedControlResidual::Create(1, -0.02));
   const ElementBlock e = Element(Eigen::Vector4d(0, 0.1, 0, 0.5), &rng);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {e.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): each control, the
+// surfaces within a few tenths of a radian and the throttle in [0, 1].
+TEST(FixedControlResidual, MeetsTheContract) {
+  const auto element =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        Eigen::Vector4d delta = test::RandomVector(4, -0.3, 0.3, rng);
+        delta[3] = test::RandomUniform(0.0, 1.0, rng);
+        Eigen::Map<ElementBlock>{block} = Element(delta, rng);
+      });
+  for (int k = 0; k < kNumControls; ++k) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        FixedControlResidual::Create(k, 0.1));
+    EXPECT_TRUE(CheckResidualContract(*cost, {element}));
+  }
 }
 
 }  // namespace

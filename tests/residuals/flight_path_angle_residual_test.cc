@@ -19,6 +19,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -159,6 +161,22 @@ TEST(FlightPathAngleResidual, WritesEveryEntry) {
       FlightPathAngleResidual::Create(0.1, Scales()));
   const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {e.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): speeds of 50-250 m/s in
+// any direction, level and climbing references.
+TEST(FlightPathAngleResidual, MeetsTheContract) {
+  const auto element =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        const double speed = RandomUniform(50.0, 250.0, rng);
+        Eigen::Map<ElementBlock>{block} =
+            Element(speed * RandomVector3(1.0, rng).normalized(), rng);
+      });
+  for (double gamma_ref : {0.0, 0.3}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        FlightPathAngleResidual::Create(gamma_ref, Scales()));
+    EXPECT_TRUE(CheckResidualContract(*cost, {element}));
+  }
 }
 
 }  // namespace

@@ -17,6 +17,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
 using test::RandomVector3;
@@ -75,6 +77,18 @@ TEST(NodePositionResidual, WritesEveryEntry) {
       NodePositionResidual::Create(Helix(1.0), 23.0));
   const Eigen::Vector3d x = Helix(1.1);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {x.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): node positions within a
+// few kilometres of the origin against a point of the helicoidal path.
+TEST(NodePositionResidual, MeetsTheContract) {
+  const auto position =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        Eigen::Map<Eigen::Vector3d>{block} = RandomVector3(3e3, rng);
+      });
+  std::unique_ptr<ceres::CostFunction> cost(
+      NodePositionResidual::Create(Helix(3.0), 23.0));
+  EXPECT_TRUE(CheckResidualContract(*cost, {position}));
 }
 
 }  // namespace
