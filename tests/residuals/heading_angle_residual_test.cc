@@ -17,6 +17,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::EvaluateResidual;
 using test::Quaternion;
 using test::RandomUniform;
@@ -85,6 +87,16 @@ TEST(HeadingAngleResidual, WritesEveryEntry) {
       HeadingAngleResidual::Create(0.7, Scales()));
   const Eigen::Vector4d q = RandomUnitQuaternion(&rng);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {q.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): references of either
+// sign, their wrap cut away from the identity.
+TEST(HeadingAngleResidual, MeetsTheContract) {
+  for (double psi_ref : {0.0, 0.5, -2.5}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        HeadingAngleResidual::Create(psi_ref, Scales()));
+    EXPECT_TRUE(CheckResidualContract(*cost, {ContractBlock::Attitude()}));
+  }
 }
 
 }  // namespace

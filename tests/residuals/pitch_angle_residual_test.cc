@@ -17,6 +17,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::EvaluateResidual;
 using test::Quaternion;
 using test::RandomUniform;
@@ -79,6 +81,16 @@ TEST(PitchAngleResidual, IdentitySignFlipAndPureRollOrYaw) {
     EXPECT_TRUE(CheckJacobians(*cost, {identity.data()}, kManifolds));
     EXPECT_NEAR(Residual(theta_ref, Attitude(2.5, 0, 0)), -theta_ref, 1e-14);
     EXPECT_NEAR(Residual(theta_ref, Attitude(0, 0, -3.0)), -theta_ref, 1e-14);
+  }
+}
+
+// The contract (src/testing/residual_contract.h): level and nose-up
+// references.
+TEST(PitchAngleResidual, MeetsTheContract) {
+  for (double theta_ref : {0.0, 0.5}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        PitchAngleResidual::Create(theta_ref, Scales()));
+    EXPECT_TRUE(CheckResidualContract(*cost, {ContractBlock::Attitude()}));
   }
 }
 

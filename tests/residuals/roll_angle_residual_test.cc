@@ -17,6 +17,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::EvaluateResidual;
 using test::Quaternion;
 using test::RandomUniform;
@@ -139,6 +141,16 @@ TEST(RollAngleResidual, WritesEveryEntry) {
   const Eigen::Vector4d identity(1, 0, 0, 0);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {q.data()}));
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {identity.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): wings-level and banked
+// references, their wrap cut away from the identity.
+TEST(RollAngleResidual, MeetsTheContract) {
+  for (double phi_ref : {0.0, 1.0}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        RollAngleResidual::Create(phi_ref, Scales()));
+    EXPECT_TRUE(CheckResidualContract(*cost, {ContractBlock::Attitude()}));
+  }
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::EigenMatrix;
 using test::EvaluateResidual;
 using test::Quaternion;
@@ -96,6 +98,14 @@ TEST(SymmetricFlightResidual, WritesEveryEntry) {
   const Eigen::Vector4d identity(1, 0, 0, 0);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {q.data()}));
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {identity.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): an A-4D-like prescribed
+// velocity with some side and vertical speed.
+TEST(SymmetricFlightResidual, MeetsTheContract) {
+  std::unique_ptr<ceres::CostFunction> cost(SymmetricFlightResidual::Create(
+      Eigen::Vector3d(190, 3, -4), TestScales()));
+  EXPECT_TRUE(CheckResidualContract(*cost, {ContractBlock::Attitude()}));
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::EvaluateResidual;
 using test::Quaternion;
 using test::RandomUniform;
@@ -104,6 +106,16 @@ TEST(WingAxisResidual, WritesEveryEntry) {
   const Eigen::Vector4d identity(1, 0, 0, 0);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {q.data()}));
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {identity.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): the helicoidal roll's
+// e_0 at the start and a quarter turn in.
+TEST(WingAxisResidual, MeetsTheContract) {
+  for (double chi : {0.0, 0.9, kPi / 2}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        WingAxisResidual::Create(E0(chi)));
+    EXPECT_TRUE(CheckResidualContract(*cost, {ContractBlock::Attitude()}));
+  }
 }
 
 }  // namespace
