@@ -17,6 +17,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::EigenMatrix;
 using test::ElementBlock;
 using test::Euclidean;
@@ -200,6 +202,25 @@ TEST(AngularMomentumResidual, WritesEveryEntry) {
   c.q_next = c.q_i;
   c.element = ElementBlock::Zero();
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, c.Parameters()));
+}
+
+// The contract (src/testing/residual_contract.h): the A-4D's inertia,
+// elements of 50-250 m/s, rates of about 1 rad/s and momenta of its size.
+TEST(AngularMomentumResidual, MeetsTheContract) {
+  const RigidBody body = test::A4DBody();
+  const auto element =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        const double speed = test::RandomUniform(50.0, 250.0, rng);
+        Eigen::Map<ElementBlock>{block} =
+            MakeElement(speed * RandomVector3(1.0, rng).normalized(),
+                        RandomVector3(1.0, rng), RandomVector3(4e4, rng),
+                        test::RandomVector(4, -0.1, 0.5, rng));
+      });
+  std::unique_ptr<ceres::CostFunction> cost(
+      AngularMomentumResidual::Create(body.inertia, test::A4DScales()));
+  EXPECT_TRUE(CheckResidualContract(
+      *cost, {element, ContractBlock::Attitude(), ContractBlock::Attitude()},
+      {kTolerance}));
 }
 
 }  // namespace

@@ -18,7 +18,9 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
 using test::ConstantLaw;
+using test::ContractBlock;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -391,6 +393,46 @@ TEST(MomentumBalanceResidual, WritesEveryEntry) {
   EXPECT_TRUE(CheckAllEntriesWritten(*zero, at_rest.Parameters()));
   EXPECT_TRUE(CheckAllEntriesWritten(
       *probe, RandomState(body, kDt, &rng).Parameters()));
+}
+
+// The contract (src/testing/residual_contract.h) with the zero, probe and
+// A-4D linear aerodynamic laws: elements of 50-250 m/s, rates of about
+// 1 rad/s and controls of a few tenths, nodal momenta of the A-4D's mass
+// and inertia.
+TEST(MomentumBalanceResidual, MeetsTheContract) {
+  const RigidBody body = test::A4DBody();
+  const auto element =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        const double speed = test::RandomUniform(50.0, 250.0, rng);
+        Eigen::Vector4d delta = test::RandomVector(4, -0.3, 0.3, rng);
+        delta[3] = test::RandomUniform(0.0, 1.0, rng);
+        Eigen::Map<ElementBlock>{block} = MakeElement(
+            speed * RandomVector3(1.0, rng).normalized(),
+            RandomVector3(1.0, rng), RandomVector3(4e4, rng), delta);
+      });
+  const auto momenta =
+      ContractBlock::Euclidean([&body](std::mt19937* rng, double* block) {
+        const double speed = test::RandomUniform(50.0, 250.0, rng);
+        Eigen::Map<MomentumBlock>{block} = MakeMomenta(
+            body.mass * speed * RandomVector3(1.0, rng).normalized(),
+            RandomVector3(4e4, rng));
+      });
+  const std::vector<ContractBlock> blocks = {element, ContractBlock::Attitude(),
+                                             momenta, momenta};
+  for (double dt : {kDt, 0.7}) {
+    std::unique_ptr<ceres::CostFunction> zero(
+        MomentumBalanceResidual<ZeroForceLaw>::Create(ZeroForceLaw(), body, dt,
+                                                      test::A4DScales()));
+    EXPECT_TRUE(CheckResidualContract(*zero, blocks, {kTolerance}));
+    std::unique_ptr<ceres::CostFunction> probe(
+        MomentumBalanceResidual<ProbeLaw>::Create(ProbeLaw(), body, dt,
+                                                  test::A4DScales()));
+    EXPECT_TRUE(CheckResidualContract(*probe, blocks, {kTolerance}));
+    std::unique_ptr<ceres::CostFunction> aero(
+        MomentumBalanceResidual<LinearAeroLaw>::Create(A4DLaw(), body, dt,
+                                                       test::A4DScales()));
+    EXPECT_TRUE(CheckResidualContract(*aero, blocks, {kTolerance}));
+  }
 }
 
 }  // namespace

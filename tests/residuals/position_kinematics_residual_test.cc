@@ -14,6 +14,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -105,6 +107,27 @@ TEST(PositionKinematicsResidual, WritesEveryEntry) {
   const Eigen::Vector3d x_next = RandomVector3(5e3, &rng);
   EXPECT_TRUE(
       CheckAllEntriesWritten(*cost, {e.data(), x_i.data(), x_next.data()}));
+}
+
+// The contract (src/testing/residual_contract.h): elements of 50-250 m/s,
+// node positions within a few kilometres of the origin, short and long
+// steps.
+TEST(PositionKinematicsResidual, MeetsTheContract) {
+  const auto element =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        const double speed = test::RandomUniform(50.0, 250.0, rng);
+        Eigen::Map<ElementBlock>{block} =
+            Element(speed * RandomVector3(1.0, rng).normalized(), rng);
+      });
+  const auto position =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        Eigen::Map<Eigen::Vector3d>{block} = RandomVector3(5e3, rng);
+      });
+  for (double dt : {6.0 / 61.0, 2.0}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        PositionKinematicsResidual::Create(dt, TestScales()));
+    EXPECT_TRUE(CheckResidualContract(*cost, {element, position, position}));
+  }
 }
 
 }  // namespace

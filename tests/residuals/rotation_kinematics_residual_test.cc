@@ -16,6 +16,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -192,6 +194,22 @@ TEST(RotationKinematicsResidual, WritesEveryEntry) {
   c.q_i = Eigen::Vector4d(1, 0, 0, 0);
   c.q_next = c.q_i;
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, c.Parameters()));
+}
+
+// The contract (src/testing/residual_contract.h): elements of rates of
+// about 1 rad/s, short and long steps.
+TEST(RotationKinematicsResidual, MeetsTheContract) {
+  const auto element =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        Eigen::Map<ElementBlock>{block} = Element(RandomVector3(1.0, rng), rng);
+      });
+  for (double dt : {6.0 / 61.0, 1.0}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        RotationKinematicsResidual::Create(dt, Scales()));
+    EXPECT_TRUE(CheckResidualContract(
+        *cost,
+        {element, ContractBlock::Attitude(), ContractBlock::Attitude()}));
+  }
 }
 
 }  // namespace

@@ -24,7 +24,9 @@ namespace {
 using test::AngleAxisWxyz;
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
 using test::ConstantLaw;
+using test::ContractBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
 using test::ProbeLaw;
@@ -270,6 +272,44 @@ TEST(TrimEquilibriumResidual, WritesEveryEntry) {
   const Eigen::Vector4d identity(1, 0, 0, 0);
   EXPECT_TRUE(CheckAllEntriesWritten(*aero, {q.data(), delta.data()}));
   EXPECT_TRUE(CheckAllEntriesWritten(*zero, {identity.data(), delta.data()}));
+}
+
+// The contract (src/testing/residual_contract.h) with the probe law at a
+// random A-4D-like velocity and rate, and with the A-4D linear aerodynamic
+// law at the level trim's and the helicoidal roll's velocity and rate;
+// controls of a few tenths, the throttle in [0, 1].
+TEST(TrimEquilibriumResidual, MeetsTheContract) {
+  const RigidBody body = test::A4DBody();
+  const auto delta =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        Eigen::Map<Eigen::Vector4d> d(block);
+        d = test::RandomVector(4, -0.3, 0.3, rng);
+        d[3] = test::RandomUniform(0.0, 1.0, rng);
+      });
+  const std::vector<ContractBlock> blocks = {ContractBlock::Attitude(), delta};
+  std::mt19937 rng(503);
+  const Eigen::Vector3d v_probe =
+      Eigen::Vector3d(190.0, 0, 0) + RandomVector3(20.0, &rng);
+  const Eigen::Vector3d omega_probe = RandomVector3(1.0, &rng);
+  std::unique_ptr<ceres::CostFunction> probe(
+      TrimEquilibriumResidual<ProbeLaw>::Create(
+          ProbeLaw(), body, v_probe, omega_probe, test::A4DScales()));
+  EXPECT_TRUE(CheckResidualContract(*probe, blocks, {kTolerance}));
+  const double T = 12.0, R = 15.24, p = 2318.9184, chi = 1.0;
+  const double chi_dot = 2.0 * kPi / T;
+  const Eigen::Vector3d v_roll(p / T, -R * chi_dot * std::sin(chi),
+                               R * chi_dot * std::cos(chi));
+  struct Flight {
+    Eigen::Vector3d v_i, omega_i;
+  };
+  for (const Flight& flight :
+       {Flight{Eigen::Vector3d(193.2432, 0, 0), Eigen::Vector3d::Zero()},
+        Flight{v_roll, Eigen::Vector3d(chi_dot, 0, 0)}}) {
+    std::unique_ptr<ceres::CostFunction> aero(
+        TrimEquilibriumResidual<LinearAeroLaw>::Create(
+            A4DLaw(), body, flight.v_i, flight.omega_i, test::A4DScales()));
+    EXPECT_TRUE(CheckResidualContract(*aero, blocks, {kTolerance}));
+  }
 }
 
 }  // namespace
