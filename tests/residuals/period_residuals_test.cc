@@ -19,6 +19,8 @@ namespace {
 
 using test::CheckAllEntriesWritten;
 using test::CheckJacobians;
+using test::CheckResidualContract;
+using test::ContractBlock;
 using test::ElementBlock;
 using test::Euclidean;
 using test::EvaluateResidual;
@@ -194,6 +196,86 @@ TEST(RotationKinematicsPeriodResidual, ZeroOnTheExactRotation) {
                   *cost, {s.element.data(), s.q_i.data(), s.q_next.data(), &T})
                   .lpNorm<Eigen::Infinity>(),
               1e-12);
+  }
+}
+
+// Samplers of the contract (src/testing/residual_contract.h): elements of
+// 50-250 m/s in any direction, rates of about 1 rad/s, controls of a few
+// tenths; periods of 0.8-12 s.
+ContractBlock ContractElement() {
+  return ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+    const double speed = test::RandomUniform(50.0, 250.0, rng);
+    Eigen::Map<ElementBlock>{block} = MakeElement(
+        speed * RandomVector3(1.0, rng).normalized(), RandomVector3(1.0, rng),
+        RandomVector3(4e4, rng), test::RandomVector(4, -0.1, 0.5, rng));
+  });
+}
+ContractBlock ContractPeriod() {
+  return ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+    block[0] = test::RandomUniform(0.8, 12.0, rng);
+  });
+}
+
+// The contract (src/testing/residual_contract.h) of (a), (b) with the
+// period an unknown, probe law: the samplers above, nodal momenta of the
+// A-4D's mass and inertia.
+// DISABLED: fails at this file's tolerance {1e-13, 1e-8}, fraction 1/61
+// (T = 1.1738 s drawn), the point "identity, point 1": "1 Jacobian entries
+// out of tolerance (atol 1e-13, rtol 1e-08); worst: block 1 (tangent),
+// residual 2, column 2: analytic 1.9609136610432818e-07, numeric
+// 1.960912109323118e-07, |diff| 1.5517201638376685e-13, allowed
+// 1.0196091210932312e-13, Ridders error estimate 2.4640491927532598e-13".
+// (Fraction 0.1 passes.) A long-double central difference of the functor
+// at that point gives 1.96091369e-07, 3e-15 from the analytic entry: the
+// Ridders reference is at its noise floor (that residual entry is 1.75),
+// not the residual; left for review rather than loosened.
+TEST(MomentumBalancePeriodResidual, DISABLED_MeetsTheContract) {
+  const RigidBody body = test::A4DBody();
+  const auto momenta =
+      ContractBlock::Euclidean([&body](std::mt19937* rng, double* block) {
+        const double speed = test::RandomUniform(50.0, 250.0, rng);
+        Eigen::Map<MomentumBlock>{block} = MakeMomenta(
+            body.mass * speed * RandomVector3(1.0, rng).normalized(),
+            RandomVector3(4e4, rng));
+      });
+  for (double fraction : {1.0 / 61.0, 0.1}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        MomentumBalancePeriodResidual<ProbeLaw>::Create(
+            ProbeLaw(), body, fraction, test::A4DScales()));
+    EXPECT_TRUE(
+        CheckResidualContract(*cost,
+                              {ContractElement(), ContractBlock::Attitude(),
+                               momenta, momenta, ContractPeriod()},
+                              {kTolerance}));
+  }
+}
+
+// The contract of (c) with the period an unknown: the samplers above, node
+// positions within a few kilometres of the origin.
+TEST(PositionKinematicsPeriodResidual, MeetsTheContract) {
+  const auto position =
+      ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
+        Eigen::Map<Eigen::Vector3d>{block} = RandomVector3(5e3, rng);
+      });
+  const double T0 = 6.0, fraction = 1.0 / 61.0;
+  std::unique_ptr<ceres::CostFunction> cost(
+      PositionKinematicsPeriodResidual::Create(fraction, T0 * fraction,
+                                               test::A4DScales()));
+  EXPECT_TRUE(CheckResidualContract(
+      *cost, {ContractElement(), position, position, ContractPeriod()},
+      {kTolerance}));
+}
+
+// The contract of (d) with the period an unknown: the samplers above.
+TEST(RotationKinematicsPeriodResidual, MeetsTheContract) {
+  for (double fraction : {1.0 / 101.0, 0.2}) {
+    std::unique_ptr<ceres::CostFunction> cost(
+        RotationKinematicsPeriodResidual::Create(fraction, test::A4DScales()));
+    EXPECT_TRUE(
+        CheckResidualContract(*cost,
+                              {ContractElement(), ContractBlock::Attitude(),
+                               ContractBlock::Attitude(), ContractPeriod()},
+                              {kTolerance}));
   }
 }
 
