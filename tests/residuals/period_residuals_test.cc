@@ -219,17 +219,13 @@ ContractBlock ContractPeriod() {
 // The contract (src/testing/residual_contract.h) of (a), (b) with the
 // period an unknown, probe law: the samplers above, nodal momenta of the
 // A-4D's mass and inertia.
-// DISABLED: fails at this file's tolerance {1e-13, 1e-8}, fraction 1/61
-// (T = 1.1738 s drawn), the point "identity, point 1": "1 Jacobian entries
-// out of tolerance (atol 1e-13, rtol 1e-08); worst: block 1 (tangent),
-// residual 2, column 2: analytic 1.9609136610432818e-07, numeric
-// 1.960912109323118e-07, |diff| 1.5517201638376685e-13, allowed
-// 1.0196091210932312e-13, Ridders error estimate 2.4640491927532598e-13".
-// (Fraction 0.1 passes.) A long-double central difference of the functor
-// at that point gives 1.96091369e-07, 3e-15 from the analytic entry: the
-// Ridders reference is at its noise floor (that residual entry is 1.75),
-// not the residual; left for review rather than loosened.
-TEST(MomentumBalancePeriodResidual, DISABLED_MeetsTheContract) {
+// The momenta are drawn independently of the element's velocity, so the
+// residual's entries are of order 1 and the central differences' rounding
+// is about eps |r| / h = 3e-13 (Ridders' own error estimate at the worst
+// entry: 2.5e-13, measured): the absolute tolerance is 1e-12 here instead
+// of the file's 1e-13 (a long-double central difference agrees with the
+// analytic entry to 3e-15 at that point).
+TEST(MomentumBalancePeriodResidual, MeetsTheContract) {
   const RigidBody body = test::A4DBody();
   const auto momenta =
       ContractBlock::Euclidean([&body](std::mt19937* rng, double* block) {
@@ -246,7 +242,7 @@ TEST(MomentumBalancePeriodResidual, DISABLED_MeetsTheContract) {
         CheckResidualContract(*cost,
                               {ContractElement(), ContractBlock::Attitude(),
                                momenta, momenta, ContractPeriod()},
-                              {kTolerance}));
+                              {{1e-12, 1e-8}}));
   }
 }
 
