@@ -1,22 +1,18 @@
-// --sweep=FILE: parse -> load -> solve (the cases, in parallel) -> report;
-// --merge=DIR,...: join the folders of a sweep's shards into one.
+// --sweep=FILE: parse -> load -> solve (the cases, in parallel) -> report
+// (--merge, the join of a sweep's shards, is src/app/run_merge.cc).
 //
 // A sweep folder is a journal rather than an all-or-nothing output folder:
 // sweep.json is written first (its description, "complete": false),
 // cases.csv grows by one complete row per finished case, so that a run
 // that is stopped can be continued with --resume, and at the end cases.csv
 // is rewritten in case order, the feasibility map drawn and sweep.json
-// marked complete. Bad input is still found before anything is written. A
-// merged folder, a pure function of complete shards, is written through
-// OutputFolder (all or nothing).
-#include <glob.h>
+// marked complete. Bad input is still found before anything is written.
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
-#include <set>
 #include <thread>
 
 #include "ifd/app/run_common.h"
@@ -26,9 +22,10 @@
 #include "ifd/maneuvers/files/maneuver_file.h"
 #include "ifd/maneuvers/registry.h"
 #include "ifd/model/force_laws.h"
-#include "ifd/report/plots.h"
 #include "ifd/report/report.h"
+#include "ifd/study/key_path.h"
 #include "ifd/study/sweep.h"
+#include "ifd/study/sweep_folder.h"
 #include "ifd/study/sweep_output.h"
 #include "ifd/study/sweep_spec.h"
 
@@ -36,27 +33,6 @@ namespace ifd {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The names a sweep writes into its folder.
-bool IsSweepOutputName(const std::string& name) {
-  return name == "cases.csv" || name == "sweep.json" ||
-         name.compare(0, 11, "feasibility") == 0 ||
-         name.compare(0, 5, "case_") == 0;
-}
-
-bool ReadJsonFile(const fs::path& path, Json* json, std::string* error) {
-  std::string text;
-  if (!ReadTextFile(path.string(), "sweep description", &text, error)) {
-    return false;
-  }
-  *json = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (json->is_discarded() || !json->is_object() ||
-      !json->contains("description") || !json->contains("complete")) {
-    *error = path.string() + ": not a sweep.json written by ifd --sweep";
-    return false;
-  }
-  return true;
-}
 
 // Everything a sweep needs, checked before any work.
 struct SweepSetup {
@@ -159,8 +135,9 @@ bool ResolveManeuver(const RunOptions& options, const SweepSpec& spec,
   return true;
 }
 
-bool ParseSweepSetup(const RunOptions& options, SweepSetup* s,
-                     std::string* error) {
+// The flags a sweep takes and refuses: an output folder, no --period or
+// --elements (the sweep file gives them).
+bool CheckSweepFlags(const RunOptions& options, std::string* error) {
   if (options.output_dir.empty()) {
     *error = "--output_dir is required with --sweep";
     return false;
@@ -171,35 +148,14 @@ bool ParseSweepSetup(const RunOptions& options, SweepSetup* s,
              "elements:)";
     return false;
   }
-  if (!ReadSweepFile(options.sweep, &s->spec, error)) return false;
-  if (!options.shard.empty() &&
-      !ParseShard(options.shard, &s->shard_k, &s->shard_n, error)) {
-    return false;
-  }
-  const int cores = static_cast<int>(std::thread::hardware_concurrency());
-  s->jobs = options.jobs > 0 ? options.jobs : std::max(1, cores);
-  SweepContext& c = s->context;
-  c.spec = &s->spec;
-  double default_period = 0;
-  int default_elements = 0;
-  if (!ResolveManeuver(options, s->spec, &c, &default_period, &default_elements,
-                       error)) {
-    return false;
-  }
-  c.period = s->spec.period > 0 ? s->spec.period : default_period;
-  c.elements = s->spec.elements > 0 ? s->spec.elements : default_elements;
-  c.aircraft_path =
-      s->spec.aircraft.empty() ? options.aircraft : s->spec.aircraft;
-  if (!ReadTextFile(c.aircraft_path, "aircraft file", &c.aircraft_text,
-                    error)) {
-    return false;
-  }
-  std::unique_ptr<AircraftModel> model;
-  if (!ParseAircraftModel(c.aircraft_text, c.aircraft_path, &model, error)) {
-    return false;
-  }
-  // Every file key: present and a plain number, before any solve.
-  for (const SweepParameter& p : s->spec.parameters) {
+  return true;
+}
+
+// Every file key of the sweep: present and a plain number, before any
+// solve; a maneuver.<key> needs a maneuver file.
+bool CheckFileKeys(const RunOptions& options, const SweepSpec& spec,
+                   const SweepContext& c, std::string* error) {
+  for (const SweepParameter& p : spec.parameters) {
     double value = 0;
     if (p.kind == SweepParameterKind::kAircraftKey &&
         !ReadYamlNumber(c.aircraft_text, p.key, &value, error)) {
@@ -226,20 +182,72 @@ bool ParseSweepSetup(const RunOptions& options, SweepSetup* s,
       return false;
     }
   }
+  return true;
+}
+
+// The solver settings of every case: one thread per case (the cases run
+// in parallel), no iteration table.
+bool SweepSolverOptions(const RunOptions& options, InverseOptions* solver,
+                        std::string* error) {
+  solver->tolerance = options.tolerance;
+  solver->max_iterations = options.max_iterations;
+  solver->threads = 1;  // one thread per case, cases in parallel
+  solver->sequencing_above = options.sequencing_above;
+  solver->coarsening = options.coarsening;
+  solver->print_iterations = false;
+  return ParseTrustRegion(options.trust_region, &solver->trust_region, error) &&
+         ParseLinearSolver(options.linear_solver, &solver->linear_solver,
+                           error) &&
+         ParseSparseLibrary(options.sparse_library, &solver->sparse_library,
+                            error);
+}
+
+// The sweep's aircraft file, read and loaded (the controls and their
+// limits, the columns of cases.csv).
+bool LoadSweepAircraft(const RunOptions& options, SweepSetup* s,
+                       std::string* error) {
+  SweepContext& c = s->context;
+  c.aircraft_path =
+      s->spec.aircraft.empty() ? options.aircraft : s->spec.aircraft;
+  if (!ReadTextFile(c.aircraft_path, "aircraft file", &c.aircraft_text,
+                    error)) {
+    return false;
+  }
+  std::unique_ptr<AircraftModel> model;
+  if (!ParseAircraftModel(c.aircraft_text, c.aircraft_path, &model, error) ||
+      !CheckFileKeys(options, s->spec, c, error)) {
+    return false;
+  }
   s->controls = model->controls();
   if (!ResolveLimits(s->spec, s->controls, &s->limits, error)) return false;
   s->columns = CasesColumns(s->spec, s->controls, s->limits);
-  InverseOptions& solver = c.solver;
-  solver.tolerance = options.tolerance;
-  solver.max_iterations = options.max_iterations;
-  solver.threads = 1;  // one thread per case, cases in parallel
-  solver.sequencing_above = options.sequencing_above;
-  solver.coarsening = options.coarsening;
-  solver.print_iterations = false;
-  if (!ParseTrustRegion(options.trust_region, &solver.trust_region, error) ||
-      !ParseLinearSolver(options.linear_solver, &solver.linear_solver, error) ||
-      !ParseSparseLibrary(options.sparse_library, &solver.sparse_library,
-                          error)) {
+  return true;
+}
+
+bool ParseSweepSetup(const RunOptions& options, SweepSetup* s,
+                     std::string* error) {
+  if (!CheckSweepFlags(options, error) ||
+      !ReadSweepFile(options.sweep, &s->spec, error)) {
+    return false;
+  }
+  if (!options.shard.empty() &&
+      !ParseShard(options.shard, &s->shard_k, &s->shard_n, error)) {
+    return false;
+  }
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  s->jobs = options.jobs > 0 ? options.jobs : std::max(1, cores);
+  SweepContext& c = s->context;
+  c.spec = &s->spec;
+  double default_period = 0;
+  int default_elements = 0;
+  if (!ResolveManeuver(options, s->spec, &c, &default_period, &default_elements,
+                       error)) {
+    return false;
+  }
+  c.period = s->spec.period > 0 ? s->spec.period : default_period;
+  c.elements = s->spec.elements > 0 ? s->spec.elements : default_elements;
+  if (!LoadSweepAircraft(options, s, error) ||
+      !SweepSolverOptions(options, &c.solver, error)) {
     return false;
   }
   c.validate = options.validate;
@@ -295,79 +303,95 @@ class Progress {
   bool tty_ = false;
 };
 
+// --resume: the folder holds this sweep's slice (its sweep.json's shard
+// and description); *done the complete rows of its cases.csv, which is
+// rewritten without a partial last row.
+bool ResumeSweepFolder(const RunOptions& options, const SweepSetup& s,
+                       CasesTable* done, std::string* error) {
+  const fs::path dir(options.output_dir);
+  const std::string flag = "--output_dir=" + options.output_dir;
+  Json previous;
+  if (!ReadSweepJson((dir / "sweep.json").string(), &previous, error)) {
+    *error = flag + ": --resume: " + *error;
+    return false;
+  }
+  if (previous["shard"] != ShardJson(s)) {
+    *error = flag + ": --resume: the folder holds shard " +
+             previous["shard"].dump() + ", not " + ShardJson(s).dump();
+    return false;
+  }
+  for (const auto& [key, value] : s.description.items()) {
+    if (previous["description"][key] != value) {
+      *error = flag + ": --resume: the folder holds another sweep (its " + key +
+               " differs); give a new folder";
+      return false;
+    }
+  }
+  std::string text;
+  bool partial = false;
+  const std::string cases_path = (dir / "cases.csv").string();
+  if (ReadTextFile(cases_path, "cases file", &text, error)) {
+    if (!ParseCasesCsv(text, cases_path, done, &partial, error)) {
+      return false;
+    }
+    if (done->columns != s.columns) {
+      *error = cases_path + ": other columns than this sweep's";
+      return false;
+    }
+  }
+  // Only complete rows stay (a partial last row is dropped).
+  return WriteFiles(dir.string(), {{"cases.csv", CasesCsvText(*done)}}, error);
+}
+
+// --overwrite: the folder is emptied, only if it is a sweep's (it holds a
+// sweep.json and nothing a sweep does not write).
+bool ClearSweepFolder(const RunOptions& options, std::string* error) {
+  const fs::path dir(options.output_dir);
+  const std::string flag = "--output_dir=" + options.output_dir;
+  std::error_code ec;
+  if (!options.overwrite) {
+    *error = flag +
+             ": the folder is not empty; give a new folder, --resume to "
+             "continue this sweep, or --overwrite to replace it";
+    return false;
+  }
+  if (!fs::exists(dir / "sweep.json", ec)) {
+    *error = flag +
+             ": --overwrite: the folder holds no sweep.json, so it "
+             "is not a sweep's folder; it is left as it is";
+    return false;
+  }
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!IsSweepOutputName(name)) {
+      *error = flag + ": --overwrite: the folder holds " + name +
+               ", which a sweep does not write; it is left as it is";
+      return false;
+    }
+  }
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    fs::remove_all(entry.path(), ec);
+  }
+  return true;
+}
+
 // The output folder of a fresh run or a resumed one: *done the cases
 // already in its cases.csv.
 bool OpenSweepFolder(const RunOptions& options, const SweepSetup& s,
                      CasesTable* done, std::string* error) {
   const fs::path dir(options.output_dir);
-  const std::string flag = "--output_dir=" + options.output_dir;
   std::error_code ec;
   const bool exists = fs::exists(dir, ec);
   if (exists && !fs::is_directory(dir, ec)) {
-    *error = flag + ": not a folder";
+    *error = "--output_dir=" + options.output_dir + ": not a folder";
     return false;
   }
   const bool empty = !exists || fs::is_empty(dir, ec);
   done->columns = s.columns;
   if (!empty && options.resume) {
-    Json previous;
-    if (!ReadJsonFile(dir / "sweep.json", &previous, error)) {
-      *error = flag + ": --resume: " + *error;
-      return false;
-    }
-    if (previous["shard"] != ShardJson(s)) {
-      *error = flag + ": --resume: the folder holds shard " +
-               previous["shard"].dump() + ", not " + ShardJson(s).dump();
-      return false;
-    }
-    for (const auto& [key, value] : s.description.items()) {
-      if (previous["description"][key] != value) {
-        *error = flag + ": --resume: the folder holds another sweep (its " +
-                 key + " differs); give a new folder";
-        return false;
-      }
-    }
-    std::string text;
-    bool partial = false;
-    const std::string cases_path = (dir / "cases.csv").string();
-    if (ReadTextFile(cases_path, "cases file", &text, error)) {
-      if (!ParseCasesCsv(text, cases_path, done, &partial, error)) {
-        return false;
-      }
-      if (done->columns != s.columns) {
-        *error = cases_path + ": other columns than this sweep's";
-        return false;
-      }
-    }
-    // Only complete rows stay (a partial last row is dropped).
-    return WriteFiles(dir.string(), {{"cases.csv", CasesCsvText(*done)}},
-                      error);
+    return ResumeSweepFolder(options, s, done, error);
   }
-  if (!empty) {
-    if (!options.overwrite) {
-      *error = flag +
-               ": the folder is not empty; give a new folder, --resume to "
-               "continue this sweep, or --overwrite to replace it";
-      return false;
-    }
-    if (!fs::exists(dir / "sweep.json", ec)) {
-      *error = flag +
-               ": --overwrite: the folder holds no sweep.json, so it "
-               "is not a sweep's folder; it is left as it is";
-      return false;
-    }
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      const std::string name = entry.path().filename().string();
-      if (!IsSweepOutputName(name)) {
-        *error = flag + ": --overwrite: the folder holds " + name +
-                 ", which a sweep does not write; it is left as it is";
-        return false;
-      }
-    }
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      fs::remove_all(entry.path(), ec);
-    }
-  }
+  if (!empty && !ClearSweepFolder(options, error)) return false;
   Json sweep = {{"ifd_sweep", 1},
                 {"complete", false},
                 {"shard", ShardJson(s)},
@@ -381,71 +405,7 @@ bool OpenSweepFolder(const RunOptions& options, const SweepSetup& s,
                     error);
 }
 
-// The feasibility files and their plot, into `dir`; a gnuplot failure is a
-// warning.
-bool WriteFeasibility(const std::string& dir, const SweepSpec& spec,
-                      const CasesTable& table, bool plots, Json* map,
-                      std::string* error) {
-  std::string why;
-  const OutputFiles files = FeasibilityFiles(spec, table, &why);
-  if (files.empty()) {
-    (*map)["png"] = nullptr;
-    (*map)["why_not"] = why;
-    return true;
-  }
-  if (!WriteFiles(dir, files, error)) return false;
-  (*map)["data"] = "feasibility.dat";
-  (*map)["script"] = "feasibility.gp";
-  (*map)["png"] = nullptr;
-  if (plots) {
-    std::string plot_error;
-    if (RunGnuplot(dir, "feasibility.gp", &plot_error)) {
-      (*map)["png"] = "feasibility.png";
-    } else {
-      Warn(plot_error);
-    }
-  }
-  (*map)["boundary"] = DescribeFeasibility(spec, table);
-  return true;
-}
-
-Json SummaryJson(const CasesTable& table, double seconds, int run) {
-  int converged = 0, failed = 0, infeasible = 0, warm = 0;
-  long iterations = 0, warm_iterations = 0;
-  const int c_converged = table.Column("converged");
-  const int c_iterations = table.Column("iterations");
-  const int c_start = table.Column("start");
-  const int c_peak = table.Column("peak_use");
-  for (const auto& [index, f] : table.rows) {
-    if (f[c_converged] == "1") {
-      ++converged;
-      const int it = std::atoi(f[c_iterations].c_str());
-      iterations += it;
-      if (f[c_start] != "trims") {
-        ++warm;
-        warm_iterations += it;
-      }
-      if (c_peak >= 0 && std::strtod(f[c_peak].c_str(), nullptr) > 1) {
-        ++infeasible;
-      }
-    } else {
-      ++failed;
-    }
-  }
-  return Json{
-      {"cases", table.rows.size()},
-      {"converged", converged},
-      {"failed", failed},
-      {"beyond_a_limit", infeasible},
-      {"newton_iterations", iterations},
-      {"continued_cases", warm},
-      {"continued_iterations", warm_iterations},
-      {"cases_run_now", run},
-      {"seconds_now", seconds},
-      {"cases_per_second_now", run / std::max(seconds, 1e-9)},
-  };
-}
-
+// The summary of the sweep and its feasibility boundary on stdout.
 void PrintSummary(const std::string& dir, const Json& summary,
                   const Json& map) {
   std::printf(
@@ -468,28 +428,48 @@ void PrintSummary(const std::string& dir, const Json& summary,
               map["png"].is_string() ? ", feasibility.png" : "");
 }
 
-}  // namespace
+// --keep_cases: a solved case's inverse-run files in case_<index>/ (a
+// failure to write them is a warning).
+void WriteCaseFolder(const RunOptions& case_options, const SweepSetup& setup,
+                     const CaseResult& result, const CaseArtifacts& artifacts) {
+  RunOptions o = case_options;
+  o.period = artifacts.period;
+  o.elements = artifacts.elements;
+  o.aircraft = setup.context.aircraft_path;
+  o.maneuver_file = setup.context.maneuver_path;
+  o.output_dir = (fs::path(case_options.output_dir) /
+                  ("case_" + std::to_string(result.index)))
+                     .string();
+  InverseReport report;
+  report.options = &o;
+  report.model = artifacts.model;
+  report.maneuver = artifacts.maneuver;
+  report.elements = artifacts.elements;
+  report.period = artifacts.period;
+  report.solution = artifacts.solution;
+  report.validation = artifacts.validation;
+  report.extremes = result.extremes;
+  OutputFolder folder;
+  Json summary = InverseSummaryJson(report, result.seconds);
+  std::string case_error;
+  if (!folder.Open(o.output_dir, /*overwrite=*/true, {}, &case_error) ||
+      !WriteOutput(&folder, InverseFiles(report, summary), false,
+                   &case_error)) {
+    Warn("case " + std::to_string(result.index) + ": " + case_error);
+  }
+}
 
-int RunSweep(const RunOptions& options) {
-  const auto start = Now();
-  std::string error;
-  // Parse and load.
-  SweepSetup setup;
-  if (!ParseSweepSetup(options, &setup, &error)) {
-    return Fail(kExitBadInput, error);
-  }
-  CasesTable table;
-  if (!OpenSweepFolder(options, setup, &table, &error)) {
-    return Fail(kExitBadInput, error);
-  }
-  const std::string dir = options.output_dir;
-  // Solve: the cases not done yet, rows appended as they finish.
+// Solves the cases of the slice not in *table yet, each row appended to
+// cases.csv and added to *table as it finishes; *run the cases run.
+int SolveSweepCases(const RunOptions& options, const SweepSetup& setup,
+                    CasesTable* table, int* run) {
   std::vector<bool> skip(setup.total_cases, false);
-  for (const auto& [index, fields] : table.rows) {
+  for (const auto& [index, fields] : table->rows) {
     if (index < setup.total_cases) skip[index] = true;
   }
-  const int already = static_cast<int>(table.rows.size());
-  const std::string cases_path = (fs::path(dir) / "cases.csv").string();
+  const int already = static_cast<int>(table->rows.size());
+  const std::string cases_path =
+      (fs::path(options.output_dir) / "cases.csv").string();
   FILE* cases_file = std::fopen(cases_path.c_str(), "a");
   if (cases_file == nullptr) {
     return Fail(kExitFailure, cases_path + ": cannot open for appending");
@@ -497,7 +477,6 @@ int RunSweep(const RunOptions& options) {
   std::mutex mutex;
   Progress progress(static_cast<int>(setup.cases.size()), already);
   bool write_failed = false;
-  int run = 0;
   RunOptions case_options = options;
   case_options.quiet = true;
   case_options.plots = false;
@@ -505,39 +484,16 @@ int RunSweep(const RunOptions& options) {
     const std::vector<std::string> fields =
         CasesCsvFields(result, setup.controls, setup.limits);
     const std::string row = JoinCsvLine(fields);
-    std::string case_error;
     if (options.keep_cases && artifacts != nullptr) {
-      RunOptions o = case_options;
-      o.period = artifacts->period;
-      o.elements = artifacts->elements;
-      o.aircraft = setup.context.aircraft_path;
-      o.maneuver_file = setup.context.maneuver_path;
-      o.output_dir =
-          (fs::path(dir) / ("case_" + std::to_string(result.index))).string();
-      InverseReport report;
-      report.options = &o;
-      report.model = artifacts->model;
-      report.maneuver = artifacts->maneuver;
-      report.elements = artifacts->elements;
-      report.period = artifacts->period;
-      report.solution = artifacts->solution;
-      report.validation = artifacts->validation;
-      report.extremes = result.extremes;
-      OutputFolder folder;
-      Json summary = InverseSummaryJson(report, result.seconds);
-      if (!folder.Open(o.output_dir, /*overwrite=*/true, {}, &case_error) ||
-          !WriteOutput(&folder, InverseFiles(report, summary), false,
-                       &case_error)) {
-        Warn("case " + std::to_string(result.index) + ": " + case_error);
-      }
+      WriteCaseFolder(case_options, setup, result, *artifacts);
     }
     std::lock_guard<std::mutex> lock(mutex);
-    ++run;
+    ++*run;
     if (std::fputs((row + "\n").c_str(), cases_file) < 0 ||
         std::fflush(cases_file) != 0) {
       write_failed = true;
     }
-    table.rows.emplace(result.index, fields);
+    table->rows.emplace(result.index, fields);
     progress.CaseDone(!result.failure.empty());
   };
   RunSweepCases(setup.context, setup.cases, setup.jobs, skip, done);
@@ -545,14 +501,23 @@ int RunSweep(const RunOptions& options) {
   if (std::fclose(cases_file) != 0 || write_failed) {
     return Fail(kExitFailure, cases_path + ": cannot write the rows");
   }
-  const double seconds = SecondsSince(start);
-  // Report: cases.csv in case order, the map, sweep.json complete.
+  return kExitOk;
+}
+
+// The report: cases.csv in case order, the map, sweep.json complete, and
+// the summary on stdout.
+int ReportSweep(const RunOptions& options, const SweepSetup& setup,
+                const CasesTable& table, double seconds, int run) {
+  const std::string& dir = options.output_dir;
+  std::string error, plot_warning;
   Json map = Json::object();
   if (!WriteFiles(dir, {{"cases.csv", CasesCsvText(table)}}, &error) ||
-      !WriteFeasibility(dir, setup.spec, table, options.plots, &map, &error)) {
+      !WriteFeasibility(dir, setup.spec, table, options.plots, &map,
+                        &plot_warning, &error)) {
     return Fail(kExitFailure, error);
   }
-  const Json summary = SummaryJson(table, seconds, run);
+  if (!plot_warning.empty()) Warn(plot_warning);
+  const Json summary = SweepSummaryJson(table, seconds, run);
   Json sweep = {{"ifd_sweep", 1},
                 {"complete", true},
                 {"shard", ShardJson(setup)},
@@ -570,177 +535,21 @@ int RunSweep(const RunOptions& options) {
   return kExitOk;
 }
 
-namespace {
-
-// The folders of --merge: comma-separated, each a folder or a glob pattern.
-bool MergeFolders(const std::string& merge, std::vector<std::string>* dirs,
-                  std::string* error) {
-  size_t begin = 0;
-  while (begin <= merge.size()) {
-    const size_t comma = merge.find(',', begin);
-    const std::string item = merge.substr(begin, comma - begin);
-    begin = comma == std::string::npos ? merge.size() + 1 : comma + 1;
-    if (item.empty()) continue;
-    if (item.find_first_of("*?[") == std::string::npos) {
-      dirs->push_back(item);
-      continue;
-    }
-    glob_t matches;
-    const int code = ::glob(item.c_str(), GLOB_ONLYDIR, nullptr, &matches);
-    if (code == 0) {
-      for (size_t i = 0; i < matches.gl_pathc; ++i) {
-        dirs->push_back(matches.gl_pathv[i]);
-      }
-    }
-    ::globfree(&matches);
-    if (code != 0) {
-      *error =
-          "--merge=" + merge + ": the pattern " + item + " matches no folder";
-      return false;
-    }
-  }
-  if (dirs->empty()) {
-    *error = "--merge=" + merge + ": no folders";
-    return false;
-  }
-  return true;
-}
-
-std::string ShardName(int k, int n) {
-  return std::to_string(k) + "/" + std::to_string(n);
-}
-
 }  // namespace
 
-int RunMerge(const RunOptions& options) {
+int RunSweep(const RunOptions& options) {
+  const auto start = Now();
   std::string error;
-  if (options.output_dir.empty()) {
-    return Fail(kExitBadInput, "--output_dir is required with --merge");
-  }
-  std::vector<std::string> dirs;
-  if (!MergeFolders(options.merge, &dirs, &error)) {
+  SweepSetup setup;
+  CasesTable table;
+  if (!ParseSweepSetup(options, &setup, &error) ||
+      !OpenSweepFolder(options, setup, &table, &error)) {
     return Fail(kExitBadInput, error);
   }
-  // Every shard complete, of one sweep, each once, none missing.
-  Json first;
-  std::map<int, std::string> shard_dirs;
-  int n = 0;
-  for (const std::string& dir : dirs) {
-    Json sweep;
-    if (!ReadJsonFile(fs::path(dir) / "sweep.json", &sweep, &error)) {
-      return Fail(kExitBadInput, "--merge: " + dir + ": " + error);
-    }
-    const int k = sweep["shard"].value("k", -1);
-    const int shard_n = sweep["shard"].value("n", 0);
-    if (sweep["complete"] != true) {
-      return Fail(kExitBadInput,
-                  "--merge: " + dir + ": shard " + ShardName(k, shard_n) +
-                      " is incomplete (run it again with --resume)");
-    }
-    if (first.is_null()) {
-      first = sweep;
-      n = shard_n;
-    } else if (sweep["description"] != first["description"]) {
-      return Fail(kExitBadInput, "--merge: " + dir + ": another sweep than " +
-                                     dirs[0] +
-                                     " (their sweep.json descriptions differ)");
-    }
-    if (shard_n != n || k < 0 || k >= n) {
-      return Fail(kExitBadInput, "--merge: " + dir + ": shard " +
-                                     ShardName(k, shard_n) + ", not of " +
-                                     std::to_string(n) + " shards as " +
-                                     dirs[0]);
-    }
-    if (!shard_dirs.emplace(k, dir).second) {
-      return Fail(kExitBadInput, "--merge: shard " + ShardName(k, n) +
-                                     " is given twice: " + shard_dirs[k] +
-                                     " and " + dir);
-    }
-  }
-  for (int k = 0; k < n; ++k) {
-    if (shard_dirs.count(k) == 0) {
-      return Fail(kExitBadInput, "--merge: shard " + ShardName(k, n) +
-                                     " is missing (no folder of --merge=" +
-                                     options.merge + " holds it)");
-    }
-  }
-  const Json& description = first["description"];
-  SweepSpec spec;
-  if (!ParseSweep(description["sweep_text"].get<std::string>(),
-                  first["sweep_file"].get<std::string>(), &spec, &error)) {
-    return Fail(kExitBadInput, error);
-  }
-  const std::vector<SweepCase> cases = MakeSweepCases(spec);
-  CasesTable merged;
-  for (const auto& [k, dir] : shard_dirs) {
-    const std::string path = (fs::path(dir) / "cases.csv").string();
-    std::string text;
-    CasesTable table;
-    bool partial = false;
-    if (!ReadTextFile(path, "cases file", &text, &error) ||
-        !ParseCasesCsv(text, path, &table, &partial, &error)) {
-      return Fail(kExitBadInput, "--merge: " + error);
-    }
-    if (merged.columns.empty()) merged.columns = table.columns;
-    if (table.columns != merged.columns) {
-      return Fail(kExitBadInput, "--merge: " + path + ": other columns");
-    }
-    for (const SweepCase& c : cases) {
-      if (InShard(c, k, n) && table.rows.count(c.index) == 0) {
-        return Fail(kExitBadInput, "--merge: " + path + ": case " +
-                                       std::to_string(c.index) + " of shard " +
-                                       ShardName(k, n) + " is missing");
-      }
-    }
-    for (const auto& [index, fields] : table.rows) {
-      if (index >= static_cast<int>(cases.size()) ||
-          !InShard(cases[index], k, n)) {
-        return Fail(kExitBadInput, "--merge: " + path + ": case " +
-                                       std::to_string(index) +
-                                       " is not of shard " + ShardName(k, n));
-      }
-      merged.rows.emplace(index, fields);
-    }
-  }
-  // Report, all or nothing.
-  OutputFolder folder;
-  std::vector<std::string> inputs;
-  for (const std::string& dir : dirs) inputs.push_back(dir + "/sweep.json");
-  if (!folder.Open(options.output_dir, options.overwrite, inputs, &error)) {
-    return Fail(kExitBadInput, error);
-  }
-  if (!folder.Write({{"cases.csv", CasesCsvText(merged)}}, &error)) {
-    return Fail(kExitFailure, error);
-  }
-  Json map = Json::object();
-  if (!WriteFeasibility(folder.staging(), spec, merged, options.plots, &map,
-                        &error)) {
-    return Fail(kExitFailure, error);
-  }
-  Json summary = SummaryJson(merged, 0, 0);
-  Json from = Json::array();
-  for (const auto& [k, dir] : shard_dirs) from.push_back(dir);
-  Json sweep = {{"ifd_sweep", 1},
-                {"complete", true},
-                {"shard", Json{{"k", 0}, {"n", 1}}},
-                {"merged_from", from},
-                {"sweep_file", first["sweep_file"]},
-                {"aircraft_file", first["aircraft_file"]},
-                {"maneuver_file", first.value("maneuver_file", "")},
-                {"summary", summary},
-                {"map", map},
-                {"description", description}};
-  if (!folder.Write({{"sweep.json", sweep.dump(2) + "\n"}}, &error) ||
-      !folder.Commit(&error)) {
-    return Fail(kExitFailure, error);
-  }
-  if (!options.quiet) {
-    std::printf("merged %d shards: %d cases into %s/cases.csv%s\n", n,
-                static_cast<int>(merged.rows.size()),
-                options.output_dir.c_str(),
-                map["png"].is_string() ? ", feasibility.png" : "");
-  }
-  return kExitOk;
+  int run = 0;
+  const int solved = SolveSweepCases(options, setup, &table, &run);
+  if (solved != kExitOk) return solved;
+  return ReportSweep(options, setup, table, SecondsSince(start), run);
 }
 
 }  // namespace ifd

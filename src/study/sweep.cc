@@ -18,6 +18,7 @@
 #include "ifd/maneuvers/registry.h"
 #include "ifd/model/force_laws.h"
 #include "ifd/solvers/solver_util.h"
+#include "ifd/study/key_path.h"
 #include "ifd/trim/tentative.h"
 
 namespace ifd {
@@ -162,6 +163,200 @@ struct Predecessor {
   Trajectory trims, solution;
 };
 
+// The inputs of one case: its period and n (the sweep's, else the
+// maneuver file's), and the files' texts with the case's values patched in.
+struct CaseInputs {
+  double period = 0;
+  double elements = 0;
+  bool period_set = false, elements_set = false;  // by the sweep's keys
+  std::string aircraft_text, maneuver_text;
+  // "key = value, ..." of each file, for the loaders' messages.
+  std::string patches, maneuver_patches;
+};
+
+// The case's parameter values (`values`, effective) into *in: the sweep's
+// period and n, the files' patched texts. False with *failure when a file
+// has no plain number at a key.
+bool PatchCase(const SweepContext& context, const SweepCase& c,
+               const std::vector<double>& values, CaseInputs* in,
+               std::string* failure) {
+  in->period = context.period;
+  in->elements = context.elements;
+  in->aircraft_text = context.aircraft_text;
+  in->maneuver_text = context.maneuver_text;
+  const SweepSpec& spec = *context.spec;
+  for (size_t p = 0; p < spec.parameters.size(); ++p) {
+    const SweepParameter& parameter = spec.parameters[p];
+    const double value = values[p];
+    if (parameter.kind == SweepParameterKind::kPeriod) {
+      in->period = value;
+      in->period_set = !std::isnan(c.values[p]);
+    }
+    if (parameter.kind == SweepParameterKind::kElements) {
+      in->elements = value;
+      in->elements_set = !std::isnan(c.values[p]);
+    }
+    const bool aircraft = parameter.kind == SweepParameterKind::kAircraftKey;
+    if ((aircraft || parameter.kind == SweepParameterKind::kManeuverKey) &&
+        !std::isnan(c.values[p])) {
+      std::string error;
+      std::string& patched = aircraft ? in->aircraft_text : in->maneuver_text;
+      if (!PatchYamlNumber(patched, parameter.key, value, &patched, &error,
+                           aircraft ? "aircraft file" : "maneuver file")) {
+        *failure = parameter.name + " = " + SweepNumber(value) + ": " + error;
+        return false;
+      }
+      std::string& list = aircraft ? in->patches : in->maneuver_patches;
+      list += (list.empty() ? "" : ", ") + parameter.key + " = " +
+              SweepNumber(value);
+    }
+  }
+  return true;
+}
+
+// A maneuver file's header, before the aircraft: its period_s and elements,
+// patched or not, are the case's unless the sweep gives them (ParseSweep
+// refuses both). *file stays null for a registered maneuver.
+bool ParseCaseManeuverFile(const SweepContext& context, CaseInputs* in,
+                           std::unique_ptr<ManeuverFile>* file,
+                           std::string* failure) {
+  if (context.maneuver_path.empty()) return true;
+  const std::string source =
+      context.maneuver_path +
+      (in->maneuver_patches.empty() ? "" : " with " + in->maneuver_patches);
+  *file = ManeuverFile::Parse(in->maneuver_text, source,
+                              context.maneuver_directory, failure);
+  if (*file == nullptr) return false;
+  const SweepSpec& spec = *context.spec;
+  if (!in->period_set && spec.period == 0) in->period = (*file)->period();
+  if (!in->elements_set && spec.elements == 0) {
+    in->elements = (*file)->elements();
+  }
+  return true;
+}
+
+// The case's grid: n an odd integer in range, the period and the element
+// length in range; *n the number of elements.
+bool CheckCaseGrid(const CaseInputs& in, int* n, std::string* failure) {
+  const double elements = in.elements, period = in.period;
+  if (!(elements == std::floor(elements) && elements >= 3 &&
+        elements <= limits::kMaxElements)) {
+    *failure = "elements = " + SweepNumber(elements) +
+               ": must be an odd integer in [3, " +
+               std::to_string(limits::kMaxElements) + "]";
+    return false;
+  }
+  *n = static_cast<int>(elements);
+  if (!(period >= limits::kMinPeriod && period <= limits::kMaxPeriod)) {
+    *failure = "period = " + SweepNumber(period) + ": must be in [" +
+               SweepNumber(limits::kMinPeriod) + ", " +
+               SweepNumber(limits::kMaxPeriod) + "] s";
+    return false;
+  }
+  std::string error;
+  if (!CheckPeriodicGrid(*n, period, &error) || !CheckProblemSize(*n, &error)) {
+    *failure = "elements = " + std::to_string(*n) + ": " + error;
+    return false;
+  }
+  const double dt = period / *n;
+  if (!(dt >= limits::kMinStep && dt <= limits::kMaxStep)) {
+    *failure = "the element length " + SweepNumber(dt) + " s is outside [" +
+               SweepNumber(limits::kMinStep) + ", " +
+               SweepNumber(limits::kMaxStep) + "] s";
+    return false;
+  }
+  return true;
+}
+
+// The case's aircraft from its patched text, and its maneuver (from the
+// file, or the registered one) with the speeds checked.
+bool LoadCase(const SweepContext& context, const CaseInputs& in,
+              const ManeuverFile* file, std::unique_ptr<AircraftModel>* model,
+              std::unique_ptr<Maneuver>* maneuver, std::string* failure) {
+  const std::string source =
+      context.aircraft_path + (in.patches.empty() ? "" : " with " + in.patches);
+  if (!ParseAircraftModel(in.aircraft_text, source, model, failure)) {
+    return false;
+  }
+  if (file != nullptr) {
+    *maneuver = file->Make(**model, in.period, failure);
+    if (*maneuver == nullptr) return false;
+  } else {
+    const ManeuverInfo* info = FindManeuver(context.maneuver);
+    CHECK(info != nullptr);
+    *maneuver = info->make(**model, in.period);
+  }
+  return CheckManeuverSpeeds(**maneuver, failure);
+}
+
+// The solve: the trims, then the periodic problem from the closer of the
+// trims and the chain predecessor's continuation (result->start and
+// start_residual say which); by SolveInverse where mesh sequencing applies.
+bool SolveCasePeriodic(const SweepContext& context, const AircraftModel& model,
+                       const Maneuver& maneuver, int n, double period,
+                       const Predecessor& previous, InverseSolution* solution,
+                       CaseResult* result, std::string* failure) {
+  const InverseOptions& options = context.solver;
+  if (options.sequencing_above > 0 && n > options.sequencing_above) {
+    return SolveInverse(model, maneuver, n, options, solution, failure);
+  }
+  TentativeSolution tentative;
+  if (!BuildTentativeSolution(model, maneuver, UniformGrid(period, n),
+                              TrimOptionsOf(options), &tentative, failure)) {
+    return false;
+  }
+  std::vector<const Trajectory*> starts = {&tentative.trajectory};
+  Trajectory continued;
+  if (context.continuation && previous.valid &&
+      previous.trims.num_elements() == n) {
+    continued = ContinuationStart(tentative.trajectory, previous.trims,
+                                  previous.solution, model.body().inertia);
+    starts.push_back(&continued);
+  }
+  int chosen = 0;
+  if (!SolveInverseFrom(model, maneuver, tentative, starts, options, solution,
+                        &chosen, &result->start_residual, failure)) {
+    return false;
+  }
+  if (chosen == 1) result->start = "case " + std::to_string(previous.index);
+  return true;
+}
+
+// The solve's figures into *result; false with *failure if it did not
+// converge.
+bool RecordSolve(const InverseSolution& solution, double tolerance,
+                 CaseResult* result, std::string* failure) {
+  result->converged = solution.converged;
+  result->iterations = solution.iterations;
+  result->final_residual = solution.final_residual_max_norm;
+  result->extremes = FindControlExtremes(solution.trajectory);
+  if (!solution.converged) {
+    *failure = "did not converge: scaled residual max-norm " +
+               FormatNumber(solution.final_residual_max_norm) +
+               " > tolerance " + FormatNumber(tolerance) + " after " +
+               std::to_string(solution.iterations) + " iterations";
+    return false;
+  }
+  return true;
+}
+
+// With --validate, the controls flown by the continuous 6-DOF equations
+// and the deviations into *result.
+bool ValidateCase(const SweepContext& context, const AircraftModel& model,
+                  const InverseSolution& solution, ValidationReport* validation,
+                  CaseResult* result, std::string* failure) {
+  if (!context.validate) return true;
+  std::string error;
+  if (!ValidateByFlying(model, solution.trajectory, validation, &error)) {
+    *failure = "validation: " + error;
+    return false;
+  }
+  result->validated = true;
+  result->deviation_position = validation->continuous.max_position;
+  result->deviation_attitude = validation->continuous.max_attitude;
+  return true;
+}
+
 // One case: patch, load, trim, solve, validate. Fills *result; on success
 // calls `done` with the artifacts, and updates *previous.
 void SolveCase(const SweepContext& context, const SweepCase& c,
@@ -178,137 +373,24 @@ void SolveCase(const SweepContext& context, const SweepCase& c,
     previous->valid = false;
     done(result, nullptr);
   };
-  // Parameters: the sweep's period and n, the files' patched texts.
-  double period = context.period;
-  double elements = context.elements;
-  bool period_set = false, elements_set = false;  // by the sweep's keys
-  std::string text = context.aircraft_text;
-  std::string maneuver_text = context.maneuver_text;
-  std::string patches, maneuver_patches;
-  const SweepSpec& spec = *context.spec;
-  for (size_t p = 0; p < spec.parameters.size(); ++p) {
-    const SweepParameter& parameter = spec.parameters[p];
-    const double value = result.values[p];
-    if (parameter.kind == SweepParameterKind::kPeriod) {
-      period = value;
-      period_set = !std::isnan(c.values[p]);
-    }
-    if (parameter.kind == SweepParameterKind::kElements) {
-      elements = value;
-      elements_set = !std::isnan(c.values[p]);
-    }
-    const bool aircraft = parameter.kind == SweepParameterKind::kAircraftKey;
-    if ((aircraft || parameter.kind == SweepParameterKind::kManeuverKey) &&
-        !std::isnan(c.values[p])) {
-      std::string error;
-      std::string& patched = aircraft ? text : maneuver_text;
-      if (!PatchYamlNumber(patched, parameter.key, value, &patched, &error,
-                           aircraft ? "aircraft file" : "maneuver file")) {
-        return fail(parameter.name + " = " + SweepNumber(value) + ": " + error);
-      }
-      std::string& list = aircraft ? patches : maneuver_patches;
-      list += (list.empty() ? "" : ", ") + parameter.key + " = " +
-              SweepNumber(value);
-    }
-  }
-  // A maneuver file: its header now (its period_s and elements, patched or
-  // not, are the case's unless the sweep gives them; ParseSweep refuses
-  // both), the maneuver after the aircraft.
-  std::string error;
+  std::string failure;
+  CaseInputs in;
   std::unique_ptr<ManeuverFile> file;
-  if (!context.maneuver_path.empty()) {
-    const std::string source =
-        context.maneuver_path +
-        (maneuver_patches.empty() ? "" : " with " + maneuver_patches);
-    file = ManeuverFile::Parse(maneuver_text, source,
-                               context.maneuver_directory, &error);
-    if (file == nullptr) return fail(error);
-    if (!period_set && spec.period == 0) period = file->period();
-    if (!elements_set && spec.elements == 0) elements = file->elements();
-  }
-  if (!(elements == std::floor(elements) && elements >= 3 &&
-        elements <= limits::kMaxElements)) {
-    return fail("elements = " + SweepNumber(elements) +
-                ": must be an odd integer in [3, " +
-                std::to_string(limits::kMaxElements) + "]");
-  }
-  const int n = static_cast<int>(elements);
-  if (!(period >= limits::kMinPeriod && period <= limits::kMaxPeriod)) {
-    return fail("period = " + SweepNumber(period) + ": must be in [" +
-                SweepNumber(limits::kMinPeriod) + ", " +
-                SweepNumber(limits::kMaxPeriod) + "] s");
-  }
-  if (!CheckPeriodicGrid(n, period, &error) || !CheckProblemSize(n, &error)) {
-    return fail("elements = " + std::to_string(n) + ": " + error);
-  }
-  const double dt = period / n;
-  if (!(dt >= limits::kMinStep && dt <= limits::kMaxStep)) {
-    return fail("the element length " + SweepNumber(dt) + " s is outside [" +
-                SweepNumber(limits::kMinStep) + ", " +
-                SweepNumber(limits::kMaxStep) + "] s");
-  }
-  // Load.
+  int n = 0;
   std::unique_ptr<AircraftModel> model;
-  const std::string source =
-      context.aircraft_path + (patches.empty() ? "" : " with " + patches);
-  if (!ParseAircraftModel(text, source, &model, &error)) return fail(error);
   std::unique_ptr<Maneuver> maneuver;
-  if (file != nullptr) {
-    maneuver = file->Make(*model, period, &error);
-    if (maneuver == nullptr) return fail(error);
-  } else {
-    const ManeuverInfo* info = FindManeuver(context.maneuver);
-    CHECK(info != nullptr);
-    maneuver = info->make(*model, period);
-  }
-  if (!CheckManeuverSpeeds(*maneuver, &error)) return fail(error);
-  // Solve: the trims, then the periodic problem from the closer start.
   InverseSolution solution;
-  const InverseOptions& options = context.solver;
-  if (options.sequencing_above > 0 && n > options.sequencing_above) {
-    if (!SolveInverse(*model, *maneuver, n, options, &solution, &error)) {
-      return fail(error);
-    }
-  } else {
-    TentativeSolution tentative;
-    if (!BuildTentativeSolution(*model, *maneuver, UniformGrid(period, n),
-                                TrimOptionsOf(options), &tentative, &error)) {
-      return fail(error);
-    }
-    std::vector<const Trajectory*> starts = {&tentative.trajectory};
-    Trajectory continued;
-    if (context.continuation && previous->valid &&
-        previous->trims.num_elements() == n) {
-      continued = ContinuationStart(tentative.trajectory, previous->trims,
-                                    previous->solution, model->body().inertia);
-      starts.push_back(&continued);
-    }
-    int chosen = 0;
-    if (!SolveInverseFrom(*model, *maneuver, tentative, starts, options,
-                          &solution, &chosen, &result.start_residual, &error)) {
-      return fail(error);
-    }
-    if (chosen == 1) result.start = "case " + std::to_string(previous->index);
-  }
-  result.converged = solution.converged;
-  result.iterations = solution.iterations;
-  result.final_residual = solution.final_residual_max_norm;
-  result.extremes = FindControlExtremes(solution.trajectory);
-  if (!solution.converged) {
-    return fail("did not converge: scaled residual max-norm " +
-                FormatNumber(solution.final_residual_max_norm) +
-                " > tolerance " + FormatNumber(options.tolerance) + " after " +
-                std::to_string(solution.iterations) + " iterations");
-  }
-  // Validate.
   ValidationReport validation;
-  if (context.validate) {
-    if (!ValidateByFlying(*model, solution.trajectory, &validation, &error)) {
-      return fail("validation: " + error);
-    }
-    result.validated = true;
-    result.deviation_position = validation.continuous.max_position;
-    result.deviation_attitude = validation.continuous.max_attitude;
+  if (!PatchCase(context, c, result.values, &in, &failure) ||
+      !ParseCaseManeuverFile(context, &in, &file, &failure) ||
+      !CheckCaseGrid(in, &n, &failure) ||
+      !LoadCase(context, in, file.get(), &model, &maneuver, &failure) ||
+      !SolveCasePeriodic(context, *model, *maneuver, n, in.period, *previous,
+                         &solution, &result, &failure) ||
+      !RecordSolve(solution, context.solver.tolerance, &result, &failure) ||
+      !ValidateCase(context, *model, solution, &validation, &result,
+                    &failure)) {
+    return fail(failure);
   }
   result.seconds = SecondsSince(start);
   previous->valid = true;
@@ -321,7 +403,7 @@ void SolveCase(const SweepContext& context, const SweepCase& c,
   artifacts.solution = &solution;
   artifacts.validation = context.validate ? &validation : nullptr;
   artifacts.elements = n;
-  artifacts.period = period;
+  artifacts.period = in.period;
   done(result, &artifacts);
 }
 

@@ -227,42 +227,46 @@ std::string Quoted(const std::string& s) {
 
 }  // namespace
 
-std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
-                                                    const CasesTable& table,
-                                                    std::string* why) {
-  std::map<std::string, std::string> files;
-  if (spec.axes.empty() || spec.axes.size() > 2) {
-    *why = spec.axes.empty() ? "no vary: axes" : "more than two vary: axes";
-    return files;
-  }
-  const std::vector<std::string> controls = UseControls(table);
-  if (controls.empty()) {
-    *why = "no control has a reference limit";
-    return files;
-  }
-  const std::string x_name = spec.parameters[spec.axes[0].parameter].name;
-  const bool two = spec.axes.size() == 2;
-  const std::string y_name =
-      two ? spec.parameters[spec.axes[1].parameter].name : "";
-  const int nx = static_cast<int>(spec.axes[0].values.size());
-  const int ny = two ? static_cast<int>(spec.axes[1].values.size()) : 1;
-  // feasibility.dat: x y peak_use <control>_use... failed, blocks by x.
-  // Which use columns (peak first) have values on both sides of 1, i.e. a
-  // contour at 1, and whether any case failed: gnuplot warns of the
-  // curves it would draw from nothing.
-  std::vector<bool> below(controls.size() + 1, false),
-      above(controls.size() + 1, false);
+namespace {
+
+const char* const kColours[] = {"#1f77b4", "#2ca02c", "#9467bd",
+                                "#ff7f0e", "#8c564b", "#e377c2"};
+
+// The map's axes (the first one or two of the product) and the controls
+// with a use column.
+struct FeasibilityGrid {
+  std::string x_name, y_name;
+  bool two = false;
+  int nx = 0, ny = 1;
+  std::vector<std::string> controls;
+};
+
+// What the data hold: which use columns (peak first) have values on both
+// sides of 1, i.e. a contour at 1, and whether any case failed (gnuplot
+// warns of the curves it would draw from nothing).
+struct FeasibilityContent {
+  std::vector<bool> below, above;
   bool any_failed = false;
+};
+
+// feasibility.dat: x y peak_use <control>_use... failed, blocks by x.
+std::string FeasibilityData(const SweepSpec& spec, const CasesTable& table,
+                            const FeasibilityGrid& grid,
+                            FeasibilityContent* content) {
+  const std::vector<std::string>& controls = grid.controls;
+  content->below.assign(controls.size() + 1, false);
+  content->above.assign(controls.size() + 1, false);
   std::ostringstream dat;
-  dat << "# " << x_name << (two ? " " + y_name : "") << " peak_use";
+  dat << "# " << grid.x_name << (grid.two ? " " + grid.y_name : "")
+      << " peak_use";
   for (const std::string& c : controls) dat << " " << c << "_use";
   dat << " failed\n";
-  for (int i = 0; i < nx; ++i) {
-    for (int j = 0; j < ny; ++j) {
-      const int index = i * ny + j;
+  for (int i = 0; i < grid.nx; ++i) {
+    for (int j = 0; j < grid.ny; ++j) {
+      const int index = i * grid.ny + j;
       const auto row = table.rows.find(index);
       dat << SweepNumber(spec.axes[0].values[i]);
-      if (two) dat << " " << SweepNumber(spec.axes[1].values[j]);
+      if (grid.two) dat << " " << SweepNumber(spec.axes[1].values[j]);
       const std::vector<std::string>* fields =
           row == table.rows.end() ? nullptr : &row->second;
       auto value = [&](const std::string& column, size_t k) {
@@ -270,8 +274,8 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
                              ? std::nan("")
                              : NumberField(table, *fields, column);
         if (std::isfinite(v)) {
-          below[k] = below[k] || v < 1;
-          above[k] = above[k] || v > 1;
+          content->below[k] = content->below[k] || v < 1;
+          content->above[k] = content->above[k] || v > 1;
         }
         return std::isfinite(v) ? SweepNumber(v) : std::string("nan");
       };
@@ -281,14 +285,95 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
       }
       const bool failed =
           fields == nullptr || !(*fields)[table.Column("failure")].empty();
-      any_failed = any_failed || failed;
+      content->any_failed = content->any_failed || failed;
       dat << " " << (failed ? 1 : 0) << "\n";
     }
-    if (two) dat << "\n";
+    if (grid.two) dat << "\n";
   }
-  files["feasibility.dat"] = dat.str();
-  const char* colours[] = {"#1f77b4", "#2ca02c", "#9467bd",
-                           "#ff7f0e", "#8c564b", "#e377c2"};
+  return dat.str();
+}
+
+// The 1-based column of feasibility.dat's failed flag.
+int FailedColumn(const FeasibilityGrid& grid) {
+  return (grid.two ? 3 : 2) + 1 + static_cast<int>(grid.controls.size());
+}
+
+// Two axes: a colour map of peak_use, the contours at 1 of the peak and of
+// each control that crosses 1, failed cases crossed.
+void MapScript(const SweepSpec& spec, const FeasibilityGrid& grid,
+               const FeasibilityContent& content, std::ostringstream* gp) {
+  const std::vector<std::string>& controls = grid.controls;
+  *gp << "set ylabel " << Quoted(grid.y_name) << "\n"
+      << "set cblabel 'peak use (> 1: beyond a reference limit)'\n"
+      << "set cbrange [0:2]\n"
+      << "set palette defined (0 '#1a9850', 0.5 '#a6d96a', 0.95 '#ffffbf', "
+         "1.0 '#f46d43', 1.5 '#d73027', 2 '#67001f')\n"
+      << "set contour base\nunset surface\nset view map\n"
+      << "set cntrparam levels discrete 1\n";
+  std::vector<std::string> curves = {
+      "'feasibility.dat' using 1:2:($3 > 2 ? 2 : $3) with image notitle"};
+  for (size_t k = 0; k <= controls.size(); ++k) {
+    if (!content.below[k] || !content.above[k]) continue;  // no contour at 1
+    const std::string name = k == 0 ? "peak" : controls[k - 1];
+    const std::string file = "feasibility_contour_" + name + ".dat";
+    *gp << "set table '" << file << "'\n"
+        << "splot 'feasibility.dat' using 1:2:" << 3 + k << " with lines\n";
+    curves.push_back(
+        "'" + file + "' with lines " +
+        (k == 0 ? std::string("lw 3 lc rgb 'black' title 'peak use = 1'")
+                : "lw 2 dt 2 lc rgb '" + std::string(kColours[(k - 1) % 6]) +
+                      "' title " + Quoted(name + " use = 1")));
+  }
+  if (content.any_failed) {
+    curves.push_back("'feasibility.dat' using 1:(column(" +
+                     std::to_string(FailedColumn(grid)) +
+                     ") > 0 ? $2 : NaN) with points pt 2 ps 1.5 lc rgb "
+                     "'black' title 'failed'");
+  }
+  *gp << "unset table\nunset contour\n"
+      << "set output 'feasibility.png'\n"
+      << "set key outside right top box opaque\n"
+      << "set xrange [" << SweepNumber(spec.axes[0].values.front()) << ":"
+      << SweepNumber(spec.axes[0].values.back()) << "]\n"
+      << "set yrange [" << SweepNumber(spec.axes[1].values.front()) << ":"
+      << SweepNumber(spec.axes[1].values.back()) << "]\n"
+      << "plot ";
+  for (size_t k = 0; k < curves.size(); ++k) {
+    *gp << (k ? ", \\\n  " : "") << curves[k];
+  }
+  *gp << "\n";
+}
+
+// One axis: each control's use against the parameter, the region above 1
+// shaded, failed cases crossed.
+void LineScript(const FeasibilityGrid& grid, const FeasibilityContent& content,
+                std::ostringstream* gp) {
+  const std::vector<std::string>& controls = grid.controls;
+  *gp << "set ylabel 'use (|control| / reference limit)'\n"
+      << "set output 'feasibility.png'\n"
+      << "set key outside right top box\n"
+      << "set object 1 rect from graph 0, first 1 to graph 1, graph 1 "
+         "behind fc rgb '#fde0dd' fs solid noborder\n"
+      << "set yrange [0:*]\n"
+      << "plot 1 with lines lw 2 lc rgb 'black' title 'limit'";
+  for (size_t k = 0; k < controls.size(); ++k) {
+    *gp << ", \\\n  'feasibility.dat' using 1:" << 3 + k
+        << " with linespoints lw 2 lc rgb '" << kColours[k % 6] << "' title "
+        << Quoted(controls[k]);
+  }
+  if (content.any_failed) {
+    *gp << ", \\\n  'feasibility.dat' using 1:(column(" << FailedColumn(grid)
+        << ") > 0 ? 0 : NaN) with points pt 2 ps 1.5 lc rgb 'black' "
+           "title 'failed'";
+  }
+  *gp << "\n";
+}
+
+// feasibility.gp: the terminal, the title and the x label, then the map or
+// the lines.
+std::string FeasibilityScript(const SweepSpec& spec,
+                              const FeasibilityGrid& grid,
+                              const FeasibilityContent& content) {
   std::ostringstream gp;
   const std::string title =
       (!spec.name.empty() ? spec.name
@@ -299,71 +384,40 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
   gp << "set terminal pngcairo size 900,650 font 'Sans,11' noenhanced\n"
      << "set datafile missing 'nan'\n"
      << "set title " << Quoted(title) << "\n"
-     << "set xlabel " << Quoted(x_name) << "\n";
-  const int failed_column =
-      (two ? 3 : 2) + 1 + static_cast<int>(controls.size());
-  if (two) {
-    gp << "set ylabel " << Quoted(y_name) << "\n"
-       << "set cblabel 'peak use (> 1: beyond a reference limit)'\n"
-       << "set cbrange [0:2]\n"
-       << "set palette defined (0 '#1a9850', 0.5 '#a6d96a', 0.95 '#ffffbf', "
-          "1.0 '#f46d43', 1.5 '#d73027', 2 '#67001f')\n"
-       << "set contour base\nunset surface\nset view map\n"
-       << "set cntrparam levels discrete 1\n";
-    std::vector<std::string> curves = {
-        "'feasibility.dat' using 1:2:($3 > 2 ? 2 : $3) with image notitle"};
-    for (size_t k = 0; k <= controls.size(); ++k) {
-      if (!below[k] || !above[k]) continue;  // no contour at 1
-      const std::string name = k == 0 ? "peak" : controls[k - 1];
-      const std::string file = "feasibility_contour_" + name + ".dat";
-      gp << "set table '" << file << "'\n"
-         << "splot 'feasibility.dat' using 1:2:" << 3 + k << " with lines\n";
-      curves.push_back(
-          "'" + file + "' with lines " +
-          (k == 0 ? std::string("lw 3 lc rgb 'black' title 'peak use = 1'")
-                  : "lw 2 dt 2 lc rgb '" + std::string(colours[(k - 1) % 6]) +
-                        "' title " + Quoted(name + " use = 1")));
-    }
-    if (any_failed) {
-      curves.push_back("'feasibility.dat' using 1:(column(" +
-                       std::to_string(failed_column) +
-                       ") > 0 ? $2 : NaN) with points pt 2 ps 1.5 lc rgb "
-                       "'black' title 'failed'");
-    }
-    gp << "unset table\nunset contour\n"
-       << "set output 'feasibility.png'\n"
-       << "set key outside right top box opaque\n"
-       << "set xrange [" << SweepNumber(spec.axes[0].values.front()) << ":"
-       << SweepNumber(spec.axes[0].values.back()) << "]\n"
-       << "set yrange [" << SweepNumber(spec.axes[1].values.front()) << ":"
-       << SweepNumber(spec.axes[1].values.back()) << "]\n"
-       << "plot ";
-    for (size_t k = 0; k < curves.size(); ++k) {
-      gp << (k ? ", \\\n  " : "") << curves[k];
-    }
-    gp << "\n";
+     << "set xlabel " << Quoted(grid.x_name) << "\n";
+  if (grid.two) {
+    MapScript(spec, grid, content, &gp);
   } else {
-    gp << "set ylabel 'use (|control| / reference limit)'\n"
-       << "set output 'feasibility.png'\n"
-       << "set key outside right top box\n"
-       << "set object 1 rect from graph 0, first 1 to graph 1, graph 1 "
-          "behind fc rgb '#fde0dd' fs solid noborder\n"
-       << "set yrange [0:*]\n"
-       << "plot 1 with lines lw 2 lc rgb 'black' title 'limit'";
-    for (size_t k = 0; k < controls.size(); ++k) {
-      gp << ", \\\n  'feasibility.dat' using 1:" << 3 + k
-         << " with linespoints lw 2 lc rgb '" << colours[k % 6] << "' title "
-         << Quoted(controls[k]);
-    }
-    if (any_failed) {
-      gp << ", \\\n  'feasibility.dat' using 1:(column(" << failed_column
-         << ") > 0 ? 0 : NaN) with points pt 2 ps 1.5 lc rgb 'black' "
-            "title 'failed'";
-    }
-    gp << "\n";
+    LineScript(grid, content, &gp);
   }
   gp << "unset output\n";
-  files["feasibility.gp"] = gp.str();
+  return gp.str();
+}
+
+}  // namespace
+
+std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
+                                                    const CasesTable& table,
+                                                    std::string* why) {
+  std::map<std::string, std::string> files;
+  if (spec.axes.empty() || spec.axes.size() > 2) {
+    *why = spec.axes.empty() ? "no vary: axes" : "more than two vary: axes";
+    return files;
+  }
+  FeasibilityGrid grid;
+  grid.controls = UseControls(table);
+  if (grid.controls.empty()) {
+    *why = "no control has a reference limit";
+    return files;
+  }
+  grid.x_name = spec.parameters[spec.axes[0].parameter].name;
+  grid.two = spec.axes.size() == 2;
+  grid.y_name = grid.two ? spec.parameters[spec.axes[1].parameter].name : "";
+  grid.nx = static_cast<int>(spec.axes[0].values.size());
+  grid.ny = grid.two ? static_cast<int>(spec.axes[1].values.size()) : 1;
+  FeasibilityContent content;
+  files["feasibility.dat"] = FeasibilityData(spec, table, grid, &content);
+  files["feasibility.gp"] = FeasibilityScript(spec, grid, content);
   return files;
 }
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "ifd/core/text.h"
 #include "ifd/io/yaml_reader.h"
@@ -34,31 +36,80 @@ bool NumberAt(const YAML::Node& node, const std::string& path,
   return true;
 }
 
-// The values of a list or a range at `node`.
-bool ReadValues(const YAML::Node& node, const std::string& path,
-                YamlReader* reader, std::vector<double>* values) {
-  values->clear();
-  if (node.IsSequence()) {
-    if (node.size() == 0) {
-      reader->Fail(node.Mark(), path, "the list of values is empty");
-      return false;
-    }
-    bool ok = true;
-    for (size_t i = 0; i < node.size(); ++i) {
-      double v = 0;
-      ok =
-          NumberAt(node[i], path + "[" + std::to_string(i) + "]", reader, &v) &&
-          ok;
-      values->push_back(v);
-    }
-    return ok;
+// The values of a list [a, b, ...] at `node`.
+bool ReadList(const YAML::Node& node, const std::string& path,
+              YamlReader* reader, std::vector<double>* values) {
+  if (node.size() == 0) {
+    reader->Fail(node.Mark(), path, "the list of values is empty");
+    return false;
   }
-  if (node.IsScalar()) {  // a single value
+  bool ok = true;
+  for (size_t i = 0; i < node.size(); ++i) {
     double v = 0;
-    if (!NumberAt(node, path, reader, &v)) return false;
+    ok = NumberAt(node[i], path + "[" + std::to_string(i) + "]", reader, &v) &&
+         ok;
     values->push_back(v);
-    return true;
   }
+  return ok;
+}
+
+// The values of {from, to, step}: from + k step up to `to`, which is
+// included when it is on the grid within 1e-9 of a step.
+bool ReadStepValues(const YAML::Node& node, const std::string& path,
+                    const YamlEntries& entries, double from, double to,
+                    YamlReader* reader, std::vector<double>* values) {
+  double step = 0;
+  YAML::Mark mark;
+  if (!reader->ReadNumber(entries, node.Mark(), path, "step", &step, &mark)) {
+    return false;
+  }
+  if (!(step != 0) || (to - from) * step < 0) {
+    reader->Fail(mark, JoinKeyPath(path, "step"),
+                 "must be non-zero with the sign of to - from, got " +
+                     SweepNumber(step));
+    return false;
+  }
+  const double steps = std::floor((to - from) / step + 1e-9);
+  if (!(steps < kMaxSweepCases)) {
+    reader->Fail(
+        mark, JoinKeyPath(path, "step"),
+        "gives more than " + std::to_string(kMaxSweepCases) + " values");
+    return false;
+  }
+  for (int k = 0; k <= static_cast<int>(steps); ++k) {
+    values->push_back(from + k * step);
+  }
+  return true;
+}
+
+// The values of {from, to, count}: count evenly spaced values, ends
+// included.
+bool ReadCountValues(const YAML::Node& node, const std::string& path,
+                     const YamlEntries& entries, double from, double to,
+                     YamlReader* reader, std::vector<double>* values) {
+  double count = 0;
+  YAML::Mark mark;
+  if (!reader->ReadNumber(entries, node.Mark(), path, "count", &count, &mark)) {
+    return false;
+  }
+  if (!(count >= 1 && count <= kMaxSweepCases && count == std::floor(count)) ||
+      (count == 1 && from != to)) {
+    reader->Fail(mark, JoinKeyPath(path, "count"),
+                 "must be an integer in [1, " + std::to_string(kMaxSweepCases) +
+                     "] (1 only when from = to), got " + SweepNumber(count));
+    return false;
+  }
+  const int n = static_cast<int>(count);
+  for (int k = 0; k < n; ++k) {
+    values->push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
+  }
+  return true;
+}
+
+// The values of a range at `node`: its ends, then exactly one of step and
+// count.
+bool ReadRange(const YAML::Node& node, const std::string& path,
+               YamlReader* reader, std::vector<double>* values) {
   YamlEntries entries;
   if (!reader->ReadMap(node, node.Mark(), path, {"from", "to", "step", "count"},
                        &entries)) {
@@ -77,45 +128,23 @@ bool ReadValues(const YAML::Node& node, const std::string& path,
     return false;
   }
   if (!has_ends) return false;
-  if (has_step) {
-    double step = 0;
-    if (!reader->ReadNumber(entries, node.Mark(), path, "step", &step, &mark)) {
-      return false;
-    }
-    if (!(step != 0) || (to - from) * step < 0) {
-      reader->Fail(mark, JoinKeyPath(path, "step"),
-                   "must be non-zero with the sign of to - from, got " +
-                       SweepNumber(step));
-      return false;
-    }
-    const double steps = std::floor((to - from) / step + 1e-9);
-    if (!(steps < kMaxSweepCases)) {
-      reader->Fail(
-          mark, JoinKeyPath(path, "step"),
-          "gives more than " + std::to_string(kMaxSweepCases) + " values");
-      return false;
-    }
-    for (int k = 0; k <= static_cast<int>(steps); ++k) {
-      values->push_back(from + k * step);
-    }
+  return has_step
+             ? ReadStepValues(node, path, entries, from, to, reader, values)
+             : ReadCountValues(node, path, entries, from, to, reader, values);
+}
+
+// The values of a list, a single value or a range at `node`.
+bool ReadValues(const YAML::Node& node, const std::string& path,
+                YamlReader* reader, std::vector<double>* values) {
+  values->clear();
+  if (node.IsSequence()) return ReadList(node, path, reader, values);
+  if (node.IsScalar()) {  // a single value
+    double v = 0;
+    if (!NumberAt(node, path, reader, &v)) return false;
+    values->push_back(v);
     return true;
   }
-  double count = 0;
-  if (!reader->ReadNumber(entries, node.Mark(), path, "count", &count, &mark)) {
-    return false;
-  }
-  if (!(count >= 1 && count <= kMaxSweepCases && count == std::floor(count)) ||
-      (count == 1 && from != to)) {
-    reader->Fail(mark, JoinKeyPath(path, "count"),
-                 "must be an integer in [1, " + std::to_string(kMaxSweepCases) +
-                     "] (1 only when from = to), got " + SweepNumber(count));
-    return false;
-  }
-  const int n = static_cast<int>(count);
-  for (int k = 0; k < n; ++k) {
-    values->push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
-  }
-  return true;
+  return ReadRange(node, path, reader, values);
 }
 
 // The parameter named `name`, added to spec->parameters if new; -1 (with
@@ -159,6 +188,7 @@ int ParameterIndex(const std::string& name, const YAML::Mark& mark,
   return static_cast<int>(spec->parameters.size()) - 1;
 }
 
+// limits:, the reference limits of the controls in display units.
 void ReadLimits(const YAML::Node& node, const std::string& path,
                 YamlReader* reader, SweepSpec* spec) {
   if (!node.IsMap()) {
@@ -241,6 +271,173 @@ int SweepSpec::ProductSize() const {
   return static_cast<int>(size);
 }
 
+namespace {
+
+// A path of the sweep file, resolved from the sweep file's folder.
+std::string FromSweepFolder(const std::string& source,
+                            const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  return p.is_absolute() ? path : (fs::path(source).parent_path() / p).string();
+}
+
+// maneuver: or maneuver_file:, exactly one.
+void ReadManeuver(const YamlEntries& top, const YAML::Mark& top_mark,
+                  YamlReader* reader, SweepSpec* spec) {
+  if (top.count("maneuver") == top.count("maneuver_file")) {
+    reader->Fail(top.count("maneuver_file") ? top.at("maneuver_file").key_mark
+                                            : top_mark,
+                 "maneuver",
+                 "give exactly one of maneuver: (a registered maneuver or a "
+                 "shipped maneuver file's name) and maneuver_file: (a "
+                 "maneuver file)");
+  } else if (top.count("maneuver")) {
+    spec->maneuver.line = top.at("maneuver").key_mark.line + 1;
+    reader->ReadString(top, top_mark, "", "maneuver", &spec->maneuver.name);
+  } else {
+    spec->maneuver.line = top.at("maneuver_file").key_mark.line + 1;
+    std::string file;
+    if (reader->ReadString(top, top_mark, "", "maneuver_file", &file)) {
+      // A plain name (no folder, no extension) is a shipped file's.
+      spec->maneuver.file = file.find_first_of("/\\.") == std::string::npos
+                                ? file
+                                : FromSweepFolder(spec->source, file);
+    }
+  }
+}
+
+// aircraft:, period: and elements:, the values every case shares.
+void ReadFixedValues(const YamlEntries& top, const YAML::Mark& top_mark,
+                     YamlReader* reader, SweepSpec* spec) {
+  if (top.count("aircraft")) {
+    std::string path;
+    if (reader->ReadString(top, top_mark, "", "aircraft", &path)) {
+      spec->aircraft = FromSweepFolder(spec->source, path);
+    }
+  }
+  YAML::Mark mark;
+  if (top.count("period")) {
+    reader->ReadNumber(top, top_mark, "", "period", &spec->period, &mark);
+  }
+  if (top.count("elements")) {
+    double elements = 0;
+    if (reader->ReadNumber(top, top_mark, "", "elements", &elements, &mark)) {
+      if (elements != std::floor(elements) || elements < 0 || elements > 1e7) {
+        reader->Fail(mark, "elements", "must be a non-negative integer");
+      } else {
+        spec->elements = static_cast<int>(elements);
+      }
+    }
+  }
+}
+
+// vary:, the axes of the product in file order.
+void ReadVary(const YAML::Node& vary, YamlReader* reader, SweepSpec* spec) {
+  if (!vary.IsMap()) {
+    reader->Fail(vary.Mark(), "vary",
+                 "must be a mapping of parameters to values");
+    return;
+  }
+  // In file order: the order of the product.
+  for (auto it = vary.begin(); it != vary.end(); ++it) {
+    const YAML::Node key = it->first, value = it->second;
+    const std::string path = JoinKeyPath("vary", key.Scalar());
+    const int p = ParameterIndex(key.Scalar(), key.Mark(), path, reader, spec);
+    if (p < 0) continue;
+    for (const SweepAxis& axis : spec->axes) {
+      if (axis.parameter == p) reader->Fail(key.Mark(), path, "duplicate");
+    }
+    SweepAxis axis;
+    axis.parameter = p;
+    if (ReadValues(value, path, reader, &axis.values)) {
+      spec->axes.push_back(axis);
+    }
+  }
+}
+
+// One explicit case at `path`: its (parameter, value) pairs, the
+// parameters added to spec->parameters; false if it is not a mapping.
+bool ReadCase(const YAML::Node& c, const std::string& path, YamlReader* reader,
+              SweepSpec* spec, std::vector<std::pair<int, double>>* values) {
+  if (!c.IsMap() || c.size() == 0) {
+    reader->Fail(c.Mark(), path,
+                 "must be a non-empty mapping of parameters to values");
+    return false;
+  }
+  for (auto it = c.begin(); it != c.end(); ++it) {
+    const YAML::Node key = it->first, value = it->second;
+    const std::string key_path = JoinKeyPath(path, key.Scalar());
+    const int p =
+        ParameterIndex(key.Scalar(), key.Mark(), key_path, reader, spec);
+    double v = 0;
+    if (p < 0 || !NumberAt(value, key_path, reader, &v)) continue;
+    for (const auto& [q, unused] : *values) {
+      if (q == p) reader->Fail(key.Mark(), key_path, "duplicate key");
+    }
+    values->emplace_back(p, v);
+  }
+  return true;
+}
+
+// cases:, the explicit cases, each a row over all the parameters (read
+// after all of them are known).
+void ReadCases(const YAML::Node& cases, YamlReader* reader, SweepSpec* spec) {
+  if (!cases.IsSequence()) {
+    reader->Fail(cases.Mark(), "cases", "must be a list of mappings");
+    return;
+  }
+  std::vector<std::vector<std::pair<int, double>>> read;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    std::vector<std::pair<int, double>> values;
+    if (ReadCase(cases[i], "cases[" + std::to_string(i) + "]", reader, spec,
+                 &values)) {
+      read.push_back(values);
+    }
+  }
+  for (const auto& values : read) {
+    std::vector<double> row(spec->parameters.size(), kNaN);
+    for (const auto& [p, v] : values) row[p] = v;
+    spec->explicit_cases.push_back(row);
+  }
+}
+
+// The period and n given twice: by the sweep and by the maneuver file's
+// key.
+void CheckGivenTwice(const SweepSpec& spec, YamlReader* reader) {
+  for (const SweepParameter& p : spec.parameters) {
+    if (p.kind != SweepParameterKind::kManeuverKey ||
+        (p.key != "period_s" && p.key != "elements")) {
+      continue;
+    }
+    const std::string sweep_key = p.key == "period_s" ? "period" : "elements";
+    bool given = sweep_key == "period" ? spec.period != 0 : spec.elements != 0;
+    for (const SweepParameter& q : spec.parameters) {
+      given = given || q.name == sweep_key;
+    }
+    if (given) {
+      YAML::Mark where;
+      where.line = p.line - 1;
+      reader->Fail(where, p.path,
+                   "the sweep also gives " + sweep_key + ": give either " +
+                       sweep_key + " or " + p.name + ", not both");
+    }
+  }
+}
+
+// At least one case, at most kMaxSweepCases.
+void CheckNumCases(const SweepSpec& spec, const YAML::Mark& top_mark,
+                   YamlReader* reader) {
+  if (reader->ok() && spec.NumCases() == 0) {
+    reader->Fail(top_mark, "", "no cases: give vary: or cases:");
+  }
+  if (reader->ok() && spec.NumCases() > kMaxSweepCases) {
+    reader->Fail(top_mark, "vary",
+                 "more than " + std::to_string(kMaxSweepCases) + " cases");
+  }
+}
+
+}  // namespace
+
 bool ParseSweep(const std::string& text, const std::string& source,
                 SweepSpec* spec, std::string* error) {
   *spec = SweepSpec();
@@ -261,143 +458,15 @@ bool ParseSweep(const std::string& text, const std::string& source,
   if (top.count("name")) {
     reader.ReadString(top, top_mark, "", "name", &spec->name);
   }
-  namespace fs = std::filesystem;
-  const auto resolve = [&](const std::string& path) {
-    const fs::path p(path);
-    return p.is_absolute() ? path
-                           : (fs::path(source).parent_path() / p).string();
-  };
-  if (top.count("maneuver") == top.count("maneuver_file")) {
-    reader.Fail(top.count("maneuver_file") ? top.at("maneuver_file").key_mark
-                                           : top_mark,
-                "maneuver",
-                "give exactly one of maneuver: (a registered maneuver or a "
-                "shipped maneuver file's name) and maneuver_file: (a "
-                "maneuver file)");
-  } else if (top.count("maneuver")) {
-    spec->maneuver.line = top.at("maneuver").key_mark.line + 1;
-    reader.ReadString(top, top_mark, "", "maneuver", &spec->maneuver.name);
-  } else {
-    spec->maneuver.line = top.at("maneuver_file").key_mark.line + 1;
-    std::string file;
-    if (reader.ReadString(top, top_mark, "", "maneuver_file", &file)) {
-      // A plain name (no folder, no extension) is a shipped file's.
-      spec->maneuver.file = file.find_first_of("/\\.") == std::string::npos
-                                ? file
-                                : resolve(file);
-    }
-  }
-  if (top.count("aircraft")) {
-    std::string path;
-    if (reader.ReadString(top, top_mark, "", "aircraft", &path)) {
-      spec->aircraft = resolve(path);
-    }
-  }
-  YAML::Mark mark;
-  if (top.count("period")) {
-    reader.ReadNumber(top, top_mark, "", "period", &spec->period, &mark);
-  }
-  if (top.count("elements")) {
-    double elements = 0;
-    if (reader.ReadNumber(top, top_mark, "", "elements", &elements, &mark)) {
-      if (elements != std::floor(elements) || elements < 0 || elements > 1e7) {
-        reader.Fail(mark, "elements", "must be a non-negative integer");
-      } else {
-        spec->elements = static_cast<int>(elements);
-      }
-    }
-  }
-  if (top.count("vary")) {
-    const YAML::Node vary = top.at("vary").value;
-    if (!vary.IsMap()) {
-      reader.Fail(vary.Mark(), "vary",
-                  "must be a mapping of parameters to values");
-    } else {
-      // In file order: the order of the product.
-      for (auto it = vary.begin(); it != vary.end(); ++it) {
-        const YAML::Node key = it->first, value = it->second;
-        const std::string path = JoinKeyPath("vary", key.Scalar());
-        const int p =
-            ParameterIndex(key.Scalar(), key.Mark(), path, &reader, spec);
-        if (p < 0) continue;
-        for (const SweepAxis& axis : spec->axes) {
-          if (axis.parameter == p) reader.Fail(key.Mark(), path, "duplicate");
-        }
-        SweepAxis axis;
-        axis.parameter = p;
-        if (ReadValues(value, path, &reader, &axis.values)) {
-          spec->axes.push_back(axis);
-        }
-      }
-    }
-  }
-  if (top.count("cases")) {
-    const YAML::Node cases = top.at("cases").value;
-    if (!cases.IsSequence()) {
-      reader.Fail(cases.Mark(), "cases", "must be a list of mappings");
-    } else {
-      std::vector<std::vector<std::pair<int, double>>> read;
-      for (size_t i = 0; i < cases.size(); ++i) {
-        const std::string path = "cases[" + std::to_string(i) + "]";
-        const YAML::Node c = cases[i];
-        if (!c.IsMap() || c.size() == 0) {
-          reader.Fail(c.Mark(), path,
-                      "must be a non-empty mapping of parameters to values");
-          continue;
-        }
-        std::vector<std::pair<int, double>> values;
-        for (auto it = c.begin(); it != c.end(); ++it) {
-          const YAML::Node key = it->first, value = it->second;
-          const std::string key_path = JoinKeyPath(path, key.Scalar());
-          const int p =
-              ParameterIndex(key.Scalar(), key.Mark(), key_path, &reader, spec);
-          double v = 0;
-          if (p < 0 || !NumberAt(value, key_path, &reader, &v)) continue;
-          for (const auto& [q, unused] : values) {
-            if (q == p) reader.Fail(key.Mark(), key_path, "duplicate key");
-          }
-          values.emplace_back(p, v);
-        }
-        read.push_back(values);
-      }
-      for (const auto& values : read) {
-        std::vector<double> row(spec->parameters.size(), kNaN);
-        for (const auto& [p, v] : values) row[p] = v;
-        spec->explicit_cases.push_back(row);
-      }
-    }
-  }
+  ReadManeuver(top, top_mark, &reader, spec);
+  ReadFixedValues(top, top_mark, &reader, spec);
+  if (top.count("vary")) ReadVary(top.at("vary").value, &reader, spec);
+  if (top.count("cases")) ReadCases(top.at("cases").value, &reader, spec);
   if (top.count("limits")) {
     ReadLimits(top.at("limits").value, "limits", &reader, spec);
   }
-  // The period and n given twice: by the sweep and by the maneuver file's
-  // key.
-  for (const SweepParameter& p : spec->parameters) {
-    if (p.kind != SweepParameterKind::kManeuverKey ||
-        (p.key != "period_s" && p.key != "elements")) {
-      continue;
-    }
-    const std::string sweep_key = p.key == "period_s" ? "period" : "elements";
-    bool given =
-        sweep_key == "period" ? spec->period != 0 : spec->elements != 0;
-    for (const SweepParameter& q : spec->parameters) {
-      given = given || q.name == sweep_key;
-    }
-    if (given) {
-      YAML::Mark where;
-      where.line = p.line - 1;
-      reader.Fail(where, p.path,
-                  "the sweep also gives " + sweep_key + ": give either " +
-                      sweep_key + " or " + p.name + ", not both");
-    }
-  }
-  if (reader.ok() && spec->NumCases() == 0) {
-    reader.Fail(top_mark, "", "no cases: give vary: or cases:");
-  }
-  if (reader.ok() && spec->NumCases() > kMaxSweepCases) {
-    reader.Fail(top_mark, "vary",
-                "more than " + std::to_string(kMaxSweepCases) + " cases");
-  }
+  CheckGivenTwice(*spec, &reader);
+  CheckNumCases(*spec, top_mark, &reader);
   if (!reader.ok()) {
     *error = reader.ErrorText();
     return false;
@@ -471,168 +540,6 @@ bool ParseShard(const std::string& text, int* k, int* n, std::string* error) {
 }
 
 bool InShard(const SweepCase& c, int k, int n) { return c.chain % n == k; }
-
-namespace {
-
-// One step of a key path: a key of a mapping, or (index >= 0) an item of a
-// list.
-struct KeyStep {
-  std::string key;
-  int index = -1;
-};
-
-bool SplitKeyPath(const std::string& key_path, std::vector<KeyStep>* steps,
-                  std::string* error) {
-  steps->clear();
-  const auto bad = [&](const std::string& why) {
-    *error = "'" + key_path + "' is not a key path (" + why +
-             "; keys are joined by dots, list items written [k], e.g. "
-             "motion.position[1].cosine_bump.amplitude)";
-    return false;
-  };
-  size_t i = 0;
-  while (true) {
-    // A key, then its items.
-    const size_t end = key_path.find_first_of(".[]", i);
-    const std::string key = key_path.substr(i, end - i);
-    if (key.empty()) return bad("an empty key");
-    steps->push_back(KeyStep{key, -1});
-    i = end;
-    while (i < key_path.size() && key_path[i] == '[') {
-      const size_t close = key_path.find(']', i);
-      const std::string digits = close == std::string::npos
-                                     ? ""
-                                     : key_path.substr(i + 1, close - i - 1);
-      if (digits.empty() || digits.size() > 6 ||
-          digits.find_first_not_of("0123456789") != std::string::npos) {
-        return bad("an item must be [k] with k a whole number from 0");
-      }
-      steps->push_back(KeyStep{"", std::stoi(digits)});
-      i = close + 1;
-    }
-    if (i >= key_path.size()) return true;
-    if (key_path[i] != '.') return bad("']' or '[' out of place");
-    ++i;
-  }
-}
-
-// The path of the first `count` steps, as written.
-std::string StepsPath(const std::vector<KeyStep>& steps, size_t count) {
-  std::string path;
-  for (size_t k = 0; k < count; ++k) {
-    if (steps[k].index >= 0) {
-      path += "[" + std::to_string(steps[k].index) + "]";
-    } else {
-      path += (path.empty() ? "" : ".") + steps[k].key;
-    }
-  }
-  return path;
-}
-
-std::string NodeKind(const YAML::Node& node) {
-  if (node.IsMap()) return "a mapping";
-  if (node.IsSequence()) {
-    return "a list of " + std::to_string(node.size()) + " items";
-  }
-  if (node.IsScalar()) {
-    return (node.Tag() == "!" ? "the quoted text '" : "'") + node.Scalar() +
-           "'";
-  }
-  return "empty";
-}
-
-// The node at `key_path` of `document`, which must be a plain number; false
-// with *error saying what is there instead.
-bool FindNumberNode(const YAML::Node& document, const std::string& key_path,
-                    const std::string& what, YAML::Node* node,
-                    std::string* error) {
-  std::vector<KeyStep> steps;
-  if (!SplitKeyPath(key_path, &steps, error)) return false;
-  YAML::Node current = document;
-  for (size_t k = 0; k < steps.size(); ++k) {
-    const KeyStep& step = steps[k];
-    const std::string parent = k == 0 ? "the top level" : StepsPath(steps, k);
-    YAML::Node next;
-    bool found = false;
-    if (step.index >= 0) {
-      if (current.IsSequence() &&
-          step.index < static_cast<int>(current.size())) {
-        next.reset(current[step.index]);
-        found = true;
-      }
-    } else if (current.IsMap()) {
-      for (auto it = current.begin(); it != current.end() && !found; ++it) {
-        if (it->first.IsScalar() && it->first.Scalar() == step.key) {
-          next.reset(it->second);
-          found = true;
-        }
-      }
-    }
-    if (!found) {
-      std::string there = NodeKind(current);
-      if (current.IsMap()) {
-        std::vector<std::string> keys;
-        for (auto it = current.begin(); it != current.end(); ++it) {
-          keys.push_back(it->first.Scalar());
-        }
-        there = "a mapping of " + Join(keys);
-      }
-      *error = "the " + what + " has no key " + key_path + " (" + parent +
-               " is " + there + ")";
-      return false;
-    }
-    current.reset(next);  // (operator= would assign through)
-  }
-  double value = 0;
-  if (!current.IsScalar() || current.Tag() != "?" ||
-      !ParseYamlDouble(current.Scalar(), &value).empty() ||
-      !std::isfinite(value)) {
-    *error = "the " + what + "'s " + key_path +
-             " is not a plain number (it is " + NodeKind(current) + ")";
-    return false;
-  }
-  node->reset(current);
-  return true;
-}
-
-}  // namespace
-
-bool CheckKeyPath(const std::string& key_path, std::string* error) {
-  std::vector<KeyStep> steps;
-  return SplitKeyPath(key_path, &steps, error);
-}
-
-bool ReadYamlNumber(const std::string& text, const std::string& key_path,
-                    double* value, std::string* error,
-                    const std::string& what) {
-  YAML::Node document, node;
-  if (!ParseYamlText(text, what, &document, error) ||
-      !FindNumberNode(document, key_path, what, &node, error)) {
-    return false;
-  }
-  ParseYamlDouble(node.Scalar(), value);
-  return true;
-}
-
-bool PatchYamlNumber(const std::string& text, const std::string& key_path,
-                     double value, std::string* patched, std::string* error,
-                     const std::string& what) {
-  YAML::Node document, node;
-  if (!ParseYamlText(text, what, &document, error) ||
-      !FindNumberNode(document, key_path, what, &node, error)) {
-    return false;
-  }
-  const size_t pos = static_cast<size_t>(node.Mark().pos);
-  const std::string& scalar = node.Scalar();
-  if (text.compare(pos, scalar.size(), scalar) != 0) {
-    *error = "the " + what + "'s " + key_path +
-             " is not written as a plain number on one line";
-    return false;
-  }
-  *patched = text.substr(0, pos) + SweepNumber(value) +
-             text.substr(pos + scalar.size());
-  return true;
-}
 
 std::string SweepNumber(double value) {
   char buffer[32];

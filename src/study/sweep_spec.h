@@ -1,4 +1,5 @@
-// A parameter sweep (issue 14): the sweep file, its cases and their slices.
+// A parameter sweep (README "Sweeps"): the sweep file, its cases and their
+// slices.
 //
 // The sweep file (strict YAML through src/io/yaml_reader.h; every problem is
 // reported as "<file>:<line>: <key>: <problem>"):
@@ -47,6 +48,10 @@
 
 #include <string>
 #include <vector>
+
+// The parameters' key paths (SweepParameter::key) and their reading and
+// patching of a file's text.
+#include "ifd/study/key_path.h"
 
 namespace ifd {
 
@@ -157,24 +162,6 @@ int NumChains(const std::vector<SweepCase>& cases);
 bool ParseShard(const std::string& text, int* k, int* n, std::string* error);
 // The K-th of N deterministic slices: the cases whose chain % N == K.
 bool InShard(const SweepCase& c, int k, int n);
-
-// A key path: keys joined by dots, list items by [k] (from 0), e.g.
-// flight_condition.airspeed_m_s or motion.position[1].cosine_bump.amplitude.
-// False with *error if `key_path` is not of that form.
-bool CheckKeyPath(const std::string& key_path, std::string* error);
-
-// A YAML file's text (`what` names it in messages: "aircraft file",
-// "maneuver file") with the plain number at `key_path` replaced by `value`,
-// in place, so that line numbers of the loader's messages stay those of the
-// file. False with *error if the key is absent (the message says what is
-// there instead) or not a plain number on one line.
-bool PatchYamlNumber(const std::string& text, const std::string& key_path,
-                     double value, std::string* patched, std::string* error,
-                     const std::string& what = "aircraft file");
-// The plain number at `key_path`.
-bool ReadYamlNumber(const std::string& text, const std::string& key_path,
-                    double* value, std::string* error,
-                    const std::string& what = "aircraft file");
 
 // "%.12g" of a value, the format of sweep values in files.
 std::string SweepNumber(double value);
