@@ -1,7 +1,8 @@
-// The three inverse methods on one maneuver (issue 12; the paper's Figs. 3-5
-// and its convergence statement): ifd's periodic time elements, the
-// differentiation method (Kato & Sugiura 1986) and the integration method
-// (Hess, Gao & Wang 1991), on the same aircraft model and grids.
+// The three inverse methods on one maneuver (README "The three methods",
+// docs/baselines.md; the paper's Figs. 3-5 and its convergence statement):
+// ifd's periodic time elements, the differentiation method (Kato & Sugiura
+// 1986) and the integration method (Hess, Gao & Wang 1991), on the same
+// aircraft model and grids.
 //
 //   build/bin/ifd_method_comparison --maneuver=straight_roll
 //       --grids=61,121,241,481 --overlay_n=61 --output_dir=out/methods
@@ -70,24 +71,108 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-int Main() {
-  MarchingOptions marching;
-  marching.difference_order = FLAGS_difference_order;
-  std::unique_ptr<AircraftModel> model;
+// The aircraft of --aircraft, with --zero_direct_control_forces the
+// linear-derivatives model without the surfaces' forces.
+bool LoadComparedModel(std::unique_ptr<AircraftModel>* model) {
   std::string error;
   if (FLAGS_zero_direct_control_forces) {
     AircraftData data;
     if (!LoadAircraft(FLAGS_aircraft, &data, &error)) {
       std::fprintf(stderr, "ifd_method_comparison: %s\n", error.c_str());
-      return 2;
+      return false;
     }
     data.coefficients.CLde = data.coefficients.CYda = 0;
     data.coefficients.CYdr = 0;
-    model = MakeLinearAircraftModel(data);
-  } else if (!LoadAircraftModel(FLAGS_aircraft, &model, &error)) {
+    *model = MakeLinearAircraftModel(data);
+  } else if (!LoadAircraftModel(FLAGS_aircraft, model, &error)) {
     std::fprintf(stderr, "ifd_method_comparison: %s\n", error.c_str());
-    return 2;
+    return false;
   }
+  return true;
+}
+
+// The table's row of one method on one grid: --repeats solves for the
+// median time, the amplitudes and the deviations from the reference, the
+// flight of its controls; a march that stopped adds a note.
+void PrintRow(const std::string& method, int n, const AircraftModel& model,
+              const Maneuver& maneuver, const MarchingOptions& marching,
+              const MethodRun& reference, std::vector<std::string>* notes) {
+  MethodRun run;
+  std::vector<double> times;
+  for (int r = 0; r < std::max(1, FLAGS_repeats); ++r) {
+    RunMethod(method, model, maneuver, n, marching, &run);
+    times.push_back(run.seconds);
+  }
+  double amplitude[3] = {0, 0, 0}, deviation[3] = {0, 0, 0};
+  for (size_t i = 0; i < run.t.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      amplitude[c] = std::max(amplitude[c], std::abs(run.controls[i][c]));
+      deviation[c] = std::max(
+          deviation[c],
+          std::abs(run.controls[i][c] - ControlAt(reference, c, run.t[i])));
+    }
+  }
+  char flown[96] = "-";
+  if (run.ok) {
+    ValidationReport validation;
+    std::string error;
+    if (ValidateByFlying(model, run.trajectory, &validation, &error)) {
+      std::snprintf(flown, sizeof(flown), "%.3g, %.3g",
+                    validation.continuous.max_position,
+                    validation.continuous.max_attitude / kDegree);
+    } else {
+      std::snprintf(flown, sizeof(flown), "flight failed");
+    }
+  }
+  std::string result = "completed";
+  if (!run.ok) {
+    result = "stopped (note " + std::to_string(notes->size() + 1) + ")";
+    notes->push_back(std::string(method) + ", n = " + std::to_string(n) + ": " +
+                     run.failure);
+  }
+  std::printf(
+      "| %s | %d | %.4f | %.3g, %.3g, %.3g | %.3g, %.3g, %.3g | %s | "
+      "%.2f | %s |\n",
+      method.c_str(), n, maneuver.period() / n, amplitude[0] / kDegree,
+      amplitude[1] / kDegree, amplitude[2] / kDegree, deviation[0] / kDegree,
+      deviation[1] / kDegree, deviation[2] / kDegree, flown,
+      1e3 * Median(times), result.c_str());
+  std::fflush(stdout);
+}
+
+// The overlay data of n = --overlay_n into --output_dir (one CSV per
+// method and overlay.gp) and gnuplot's PNGs (a gnuplot failure is a
+// warning); false when the files cannot be written.
+bool WriteOverlay(const AircraftModel& model, const Maneuver& maneuver,
+                  const MarchingOptions& marching) {
+  std::map<std::string, std::string> files;
+  for (const std::string& method : ComparedMethods()) {
+    MethodRun run;
+    RunMethod(method, model, maneuver, FLAGS_overlay_n, marching, &run);
+    files["compare_" + method + ".csv"] = OverlayCsv(run, model.controls());
+  }
+  files["overlay.gp"] =
+      OverlayScript(maneuver.name(), FLAGS_overlay_n, model.controls());
+  std::string error;
+  if (!WriteFiles(FLAGS_output_dir, files, &error)) {
+    std::fprintf(stderr, "ifd_method_comparison: %s\n", error.c_str());
+    return false;
+  }
+  if (!RunGnuplot(FLAGS_output_dir, "overlay.gp", &error)) {
+    std::fprintf(stderr, "ifd_method_comparison: warning: %s\n", error.c_str());
+  }
+  std::printf(
+      "\nwrote %s/compare_{time_elements,differentiation,integration}.csv, "
+      "overlay.gp and the PNGs\n",
+      FLAGS_output_dir.c_str());
+  return true;
+}
+
+int Main() {
+  MarchingOptions marching;
+  marching.difference_order = FLAGS_difference_order;
+  std::unique_ptr<AircraftModel> model;
+  if (!LoadComparedModel(&model)) return 2;
   const ManeuverInfo* info = FindManeuver(FLAGS_maneuver);
   if (info == nullptr) {
     std::fprintf(stderr, "ifd_method_comparison: unknown maneuver %s\n",
@@ -120,46 +205,7 @@ int Main() {
   std::vector<std::string> notes;
   for (const std::string& method : ComparedMethods()) {
     for (int n : grids) {
-      MethodRun run;
-      std::vector<double> times;
-      for (int r = 0; r < std::max(1, FLAGS_repeats); ++r) {
-        RunMethod(method, *model, *maneuver, n, marching, &run);
-        times.push_back(run.seconds);
-      }
-      double amplitude[3] = {0, 0, 0}, deviation[3] = {0, 0, 0};
-      for (size_t i = 0; i < run.t.size(); ++i) {
-        for (int c = 0; c < 3; ++c) {
-          amplitude[c] = std::max(amplitude[c], std::abs(run.controls[i][c]));
-          deviation[c] = std::max(
-              deviation[c],
-              std::abs(run.controls[i][c] - ControlAt(reference, c, run.t[i])));
-        }
-      }
-      char flown[96] = "-";
-      if (run.ok) {
-        ValidationReport validation;
-        if (ValidateByFlying(*model, run.trajectory, &validation, &error)) {
-          std::snprintf(flown, sizeof(flown), "%.3g, %.3g",
-                        validation.continuous.max_position,
-                        validation.continuous.max_attitude / kDegree);
-        } else {
-          std::snprintf(flown, sizeof(flown), "flight failed");
-        }
-      }
-      std::string result = "completed";
-      if (!run.ok) {
-        result = "stopped (note " + std::to_string(notes.size() + 1) + ")";
-        notes.push_back(std::string(method) + ", n = " + std::to_string(n) +
-                        ": " + run.failure);
-      }
-      std::printf(
-          "| %s | %d | %.4f | %.3g, %.3g, %.3g | %.3g, %.3g, %.3g | %s | "
-          "%.2f | %s |\n",
-          method.c_str(), n, maneuver->period() / n, amplitude[0] / kDegree,
-          amplitude[1] / kDegree, amplitude[2] / kDegree,
-          deviation[0] / kDegree, deviation[1] / kDegree,
-          deviation[2] / kDegree, flown, 1e3 * Median(times), result.c_str());
-      std::fflush(stdout);
+      PrintRow(method, n, *model, *maneuver, marching, reference, &notes);
     }
   }
   std::printf(
@@ -168,28 +214,9 @@ int Main() {
   for (size_t i = 0; i < notes.size(); ++i) {
     std::printf("%zu. %s\n", i + 1, notes[i].c_str());
   }
-
-  if (FLAGS_overlay_n > 0 && !FLAGS_output_dir.empty()) {
-    std::map<std::string, std::string> files;
-    for (const std::string& method : ComparedMethods()) {
-      MethodRun run;
-      RunMethod(method, *model, *maneuver, FLAGS_overlay_n, marching, &run);
-      files["compare_" + method + ".csv"] = OverlayCsv(run, model->controls());
-    }
-    files["overlay.gp"] =
-        OverlayScript(maneuver->name(), FLAGS_overlay_n, model->controls());
-    if (!WriteFiles(FLAGS_output_dir, files, &error)) {
-      std::fprintf(stderr, "ifd_method_comparison: %s\n", error.c_str());
-      return 1;
-    }
-    if (!RunGnuplot(FLAGS_output_dir, "overlay.gp", &error)) {
-      std::fprintf(stderr, "ifd_method_comparison: warning: %s\n",
-                   error.c_str());
-    }
-    std::printf(
-        "\nwrote %s/compare_{time_elements,differentiation,integration}.csv, "
-        "overlay.gp and the PNGs\n",
-        FLAGS_output_dir.c_str());
+  if (FLAGS_overlay_n > 0 && !FLAGS_output_dir.empty() &&
+      !WriteOverlay(*model, *maneuver, marching)) {
+    return 1;
   }
   return 0;
 }

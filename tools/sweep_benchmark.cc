@@ -1,5 +1,5 @@
-// ifd_sweep_benchmark: the throughput of a sweep (issue 14), in cases per
-// second, three ways on the same cases (a 10 x 6 sub-grid of the shipped
+// ifd_sweep_benchmark: the throughput of a sweep (README "Sweeps"), in cases
+// per second, three ways on the same cases (a 10 x 6 sub-grid of the shipped
 // straight-roll sweep, n = 61, no validation, no plots):
 //   --jobs=1 and --jobs=2 in one process (interleaved, medians of
 //   --repeats), with and without continuation, and
@@ -25,7 +25,7 @@
 #include "ifd/core/stopwatch.h"
 #include "ifd/io/data_paths.h"
 #include "ifd/io/yaml_reader.h"
-#include "ifd/study/sweep_spec.h"
+#include "ifd/study/key_path.h"
 
 extern char** environ;
 
@@ -72,14 +72,9 @@ int Spawn(const std::vector<std::string>& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  const fs::path root = fs::temp_directory_path() /
-                        ("ifd_sweep_benchmark_" + std::to_string(::getpid()));
-  fs::remove_all(root);
-  fs::create_directories(root);
+// The sweep file of the benchmark in `root`: a 10 x 6 sub-grid of the
+// shipped straight-roll sweep, n = 61.
+std::string WriteSweepFile(const fs::path& root) {
   const std::string sweep = (root / "sweep.yaml").string();
   std::ofstream(sweep) << "maneuver: straight_roll\n"
                        << "aircraft: " << ifd::DefaultAircraftPath() << "\n"
@@ -88,7 +83,21 @@ int main(int argc, char** argv) {
                        << "  period: {from: 3, to: 12, step: 1}\n"
                        << "  aircraft.flight_condition.airspeed_m_s: "
                           "{from: 150, to: 230, step: 16}\n";
-  const int cases = 60;
+  return sweep;
+}
+
+// An in-process configuration and its timings.
+struct Config {
+  const char* name;
+  int jobs;
+  bool continuation;
+  std::vector<double> seconds, cpu;
+};
+
+// The in-process configurations, interleaved over --repeats runs after a
+// warm-up.
+std::vector<Config> RunInProcess(const std::string& sweep,
+                                 const fs::path& root) {
   double last_cpu = 0;
   auto run = [&](int jobs, bool continuation) {
     ifd::RunOptions o;
@@ -108,12 +117,6 @@ int main(int argc, char** argv) {
     if (code != 0) std::fprintf(stderr, "sweep failed with %d\n", code);
     return s;
   };
-  struct Config {
-    const char* name;
-    int jobs;
-    bool continuation;
-    std::vector<double> seconds, cpu;
-  };
   std::vector<Config> configs = {
       {"in process, --jobs=1", 1, true, {}, {}},
       {"in process, --jobs=2", 2, true, {}, {}},
@@ -126,7 +129,12 @@ int main(int argc, char** argv) {
       c.cpu.push_back(last_cpu);
     }
   }
-  // One process per case: the aircraft files first, untimed.
+  return configs;
+}
+
+// The one-process-per-case loop's commands: the aircraft files first, into
+// `root` (untimed).
+std::vector<std::vector<std::string>> LoopCommands(const fs::path& root) {
   std::string text, error;
   ifd::ReadTextFile(ifd::DefaultAircraftPath(), "aircraft", &text, &error);
   std::vector<std::vector<std::string>> commands;
@@ -145,12 +153,12 @@ int main(int argc, char** argv) {
          "--output_dir=" + (root / ("loop_" + std::to_string(i))).string(),
          "--validate=false", "--plots=false", "--quiet"});
   }
-  const double loop_cpu_start = CpuSeconds(RUSAGE_CHILDREN);
-  const auto loop_start = Now();
-  int failed = 0;
-  for (const auto& command : commands) failed += Spawn(command) != 0;
-  const double loop = SecondsSince(loop_start);
-  const double loop_cpu = CpuSeconds(RUSAGE_CHILDREN) - loop_cpu_start;
+  return commands;
+}
+
+// The table and the ratios.
+void PrintResults(int cases, const std::vector<Config>& configs, double loop,
+                  double loop_cpu, int failed) {
   std::printf(
       "%d cases (straight roll, n = 61, no validation), medians of %d "
       "runs; %d cores\n\n",
@@ -181,6 +189,27 @@ int main(int argc, char** argv) {
       "without\n",
       Median(configs[0].seconds) / Median(configs[2].seconds),
       Median(configs[1].seconds) / Median(configs[3].seconds));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  const fs::path root = fs::temp_directory_path() /
+                        ("ifd_sweep_benchmark_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const std::string sweep = WriteSweepFile(root);
+  const int cases = 60;
+  const std::vector<Config> configs = RunInProcess(sweep, root);
+  const std::vector<std::vector<std::string>> commands = LoopCommands(root);
+  const double loop_cpu_start = CpuSeconds(RUSAGE_CHILDREN);
+  const auto loop_start = Now();
+  int failed = 0;
+  for (const auto& command : commands) failed += Spawn(command) != 0;
+  const double loop = SecondsSince(loop_start);
+  const double loop_cpu = CpuSeconds(RUSAGE_CHILDREN) - loop_cpu_start;
+  PrintResults(cases, configs, loop, loop_cpu, failed);
   fs::remove_all(root);
   return failed ? 1 : 0;
 }

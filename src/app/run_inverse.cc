@@ -150,7 +150,8 @@ bool ParseGridAndSolver(const RunOptions& options, const std::string& grid,
          ParseSparseLu(options.sparse_lu, &s.sparse_lu, error);
 }
 
-// --limits and --form over the maneuver's specification (issue 11).
+// --limits and --form over the maneuver's specification (README "Limits and
+// the soft form").
 bool ApplySpecificationFlags(const RunOptions& options,
                              const AircraftModel& model, Specification* spec,
                              std::string* error) {
@@ -244,30 +245,144 @@ std::string NotConverged(const InverseReport& r, double tolerance) {
   return message.str();
 }
 
-}  // namespace
-
-int RunInverse(const RunOptions& given) {
-  // --compare, --method: the marching baselines (src/baselines/), which
-  // take the C++ maneuvers only.
-  RunOptions options = given;
+// --compare and --method: the marching baselines (src/baselines/) take the
+// C++ maneuvers only.
+bool CheckBaselineFlags(const RunOptions& options, std::string* error) {
   if ((options.compare || options.method != "time_elements") &&
       !options.trajectory.empty()) {
-    return Fail(kExitBadInput,
-                "--trajectory: the marching baselines (--compare, --method) "
-                "take only the C++ maneuvers (" +
-                    ManeuverNames() + ")");
+    *error =
+        "--trajectory: the marching baselines (--compare, --method) "
+        "take only the C++ maneuvers (" +
+        ManeuverNames() + ")";
+    return false;
   }
   if ((options.compare || options.method != "time_elements") &&
       !options.maneuver_file.empty()) {
-    return Fail(kExitBadInput,
-                "--maneuver_file: the marching baselines (--compare, "
-                "--method) take only the C++ maneuvers (" +
-                    ManeuverNames() + ")");
+    *error =
+        "--maneuver_file: the marching baselines (--compare, "
+        "--method) take only the C++ maneuvers (" +
+        ManeuverNames() + ")";
+    return false;
   }
+  return true;
+}
+
+// Step "load": the aircraft and the maneuver (the record, the file's at the
+// period, or the C++ one) with its speeds, the grid of its constraints on
+// one node (--elements may change n) and the specification flags checked.
+bool LoadInverse(const RunOptions& options, const InverseSetup& setup,
+                 std::unique_ptr<AircraftModel>* model,
+                 std::unique_ptr<Maneuver>* maneuver, std::string* error) {
+  if (!LoadModel(options, model, error)) return false;
+  const AircraftModel& aircraft = **model;
+  *maneuver = setup.record
+                  ? MakeRecordedManeuver(aircraft, *setup.record, error)
+              : setup.file ? setup.file->Make(aircraft, setup.period, error)
+                           : setup.maneuver->make(aircraft, setup.period);
+  if (*maneuver == nullptr ||
+      !CheckManeuverSpeeds(**maneuver, error, aircraft.trim_profile().hover)) {
+    return false;
+  }
+  for (const std::unique_ptr<Constraint>& c : (*maneuver)->constraints()) {
+    const std::string problem = c->CheckGrid(setup.elements);
+    if (!problem.empty()) {
+      *error = problem;
+      return false;
+    }
+  }
+  Specification spec = (*maneuver)->specification();
+  if (!ApplySpecificationFlags(options, aircraft, &spec, error)) return false;
+  (*maneuver)->set_specification(spec);
+  return true;
+}
+
+// Amplitude continuation of a maneuver file with departures, from the
+// steady flight: each step's maneuver with the specification of the run
+// (the file's and the flags'); *maneuver becomes the last step's.
+bool SolveByAmplitude(const RunOptions& options, const InverseSetup& setup,
+                      const AircraftModel& model,
+                      std::unique_ptr<Maneuver>* maneuver,
+                      InverseSolution* solution,
+                      std::vector<ContinuationStep>* continuation,
+                      std::string* error) {
+  ContinuationOptions steps;
+  if (options.amplitude_steps > 0) steps.steps = options.amplitude_steps;
+  const ManeuverFile& file = *setup.file;
+  const double period = setup.period;
+  const Specification spec = (*maneuver)->specification();
+  ManeuverAtAmplitude make = [&](double a, std::string* e) {
+    std::unique_ptr<Maneuver> scaled = file.Make(model, period, e, a);
+    if (scaled != nullptr) scaled->set_specification(spec);
+    return scaled;
+  };
+  return SolveByContinuation(model, make, setup.elements, setup.solver, steps,
+                             solution, maneuver, continuation, error);
+}
+
+// Step "solve": from the trims, or by amplitude continuation (always with
+// --amplitude_steps=N, or where the solve from the trims fails).
+bool SolveInverseRun(const RunOptions& options, const InverseSetup& setup,
+                     const AircraftModel& model,
+                     std::unique_ptr<Maneuver>* maneuver,
+                     InverseSolution* solution,
+                     std::vector<ContinuationStep>* continuation,
+                     std::string* error) {
+  const bool can_continue = setup.file != nullptr &&
+                            setup.file->HasDepartures() &&
+                            options.amplitude_steps >= 0;
+  bool solved = false;
+  if (!(can_continue && options.amplitude_steps > 0)) {
+    solved = SolveInverse(model, **maneuver, setup.elements, setup.solver,
+                          solution, error);
+    if (!solved && !can_continue) return false;
+  }
+  if (!can_continue || (solved && solution->converged)) return true;
+  if (!options.quiet && options.amplitude_steps == 0) {
+    std::printf(
+        "the solve from the trims %s: amplitude continuation from the "
+        "steady flight\n",
+        solved ? "did not converge" : ("failed (" + *error + ")").c_str());
+  }
+  return SolveByAmplitude(options, setup, model, maneuver, solution,
+                          continuation, error);
+}
+
+// Step "report": the extremes and the use of the limits, the warnings and
+// the summary on stdout, the run's files.
+int ReportInverse(const RunOptions& options, TimePoint start,
+                  const AircraftModel& model, InverseReport* report,
+                  OutputFolder* output) {
+  const Trajectory& trajectory = report->solution->trajectory;
+  report->extremes = FindControlExtremes(trajectory);
+  report->limit_use = FindControlLimitUse(
+      model, report->maneuver->specification().limits, trajectory);
+  WarnControlExtremes(*report);
+  PrintInverseSummary(*report);
+  Json summary = InverseSummaryJson(*report, SecondsSince(start));
+  summary["method"] = "time_elements";
+  std::string error;
+  if (!WriteOutput(output, InverseFiles(*report, summary), options.plots,
+                   &error)) {
+    return Fail(kExitFailure, error);
+  }
+  if (!options.quiet) {
+    std::printf(
+        "wrote %s/{nodes,elements,trim_nodes,trim_elements,path}.csv, "
+        "summary.json%s\n",
+        options.output_dir.c_str(), options.plots ? ", plots" : "");
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int RunInverse(const RunOptions& given) {
+  RunOptions options = given;
+  std::string error;
+  if (!CheckBaselineFlags(options, &error)) return Fail(kExitBadInput, error);
   if (options.compare) return RunCompare(options);
   if (options.method != "time_elements") return RunBaselineInverse(options);
   const auto start = Now();
-  std::string error;
   // Parse.
   InverseSetup setup;
   if (!ParseInverse(options, &setup, &error)) {
@@ -278,36 +393,16 @@ int RunInverse(const RunOptions& given) {
       !setup.file->aircraft_path().empty()) {
     options.aircraft = setup.file->aircraft_path();
   }
-  // Output folder: checked and staged before any work.
+  // Output folder: checked and staged before any work; then load.
   OutputFolder output;
+  std::unique_ptr<AircraftModel> model;
+  std::unique_ptr<Maneuver> maneuver;
   if (!output.Open(
           options.output_dir, options.overwrite,
           {options.aircraft, options.maneuver_file, options.trajectory},
-          &error)) {
+          &error) ||
+      !LoadInverse(options, setup, &model, &maneuver, &error)) {
     return Fail(kExitBadInput, error);
-  }
-  // Load.
-  std::unique_ptr<AircraftModel> model;
-  if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
-  std::unique_ptr<Maneuver> maneuver =
-      setup.record ? MakeRecordedManeuver(*model, *setup.record, &error)
-      : setup.file ? setup.file->Make(*model, setup.period, &error)
-                   : setup.maneuver->make(*model, setup.period);
-  if (maneuver == nullptr ||
-      !CheckManeuverSpeeds(*maneuver, &error, model->trim_profile().hover)) {
-    return Fail(kExitBadInput, error);
-  }
-  // Constraints on one node need it in the grid (--elements may change n).
-  for (const std::unique_ptr<Constraint>& c : maneuver->constraints()) {
-    const std::string problem = c->CheckGrid(setup.elements);
-    if (!problem.empty()) return Fail(kExitBadInput, problem);
-  }
-  {
-    Specification spec = maneuver->specification();
-    if (!ApplySpecificationFlags(options, *model, &spec, &error)) {
-      return Fail(kExitBadInput, error);
-    }
-    maneuver->set_specification(spec);
   }
   InverseReport report;
   report.options = &options;
@@ -316,45 +411,14 @@ int RunInverse(const RunOptions& given) {
   report.elements = setup.elements;
   report.period = setup.period;
   PrintInverseStart(report);
-  // Solve: from the trims, or by amplitude continuation (always with
-  // --amplitude_steps=N, or where the solve from the trims fails).
+  // Solve.
   InverseSolution solution;
   std::vector<ContinuationStep> continuation;
-  const bool can_continue = setup.file != nullptr &&
-                            setup.file->HasDepartures() &&
-                            options.amplitude_steps >= 0;
-  bool solved = false;
-  if (!(can_continue && options.amplitude_steps > 0)) {
-    solved = SolveInverse(*model, *maneuver, setup.elements, setup.solver,
-                          &solution, &error);
-    if (!solved && !can_continue) return Fail(kExitFailure, error);
+  if (!SolveInverseRun(options, setup, *model, &maneuver, &solution,
+                       &continuation, &error)) {
+    return Fail(kExitFailure, error);
   }
-  if (can_continue && !(solved && solution.converged)) {
-    if (!options.quiet && options.amplitude_steps == 0) {
-      std::printf(
-          "the solve from the trims %s: amplitude continuation from the "
-          "steady flight\n",
-          solved ? "did not converge" : ("failed (" + error + ")").c_str());
-    }
-    ContinuationOptions steps;
-    if (options.amplitude_steps > 0) steps.steps = options.amplitude_steps;
-    const ManeuverFile& file = *setup.file;
-    const AircraftModel& aircraft = *model;
-    const double period = setup.period;
-    // Each step's maneuver with the specification of the run (the file's
-    // and the flags').
-    const Specification spec = maneuver->specification();
-    ManeuverAtAmplitude make = [&](double a, std::string* e) {
-      std::unique_ptr<Maneuver> scaled = file.Make(aircraft, period, e, a);
-      if (scaled != nullptr) scaled->set_specification(spec);
-      return scaled;
-    };
-    if (!SolveByContinuation(*model, make, setup.elements, setup.solver, steps,
-                             &solution, &maneuver, &continuation, &error)) {
-      return Fail(kExitFailure, error);
-    }
-    report.maneuver = maneuver.get();
-  }
+  report.maneuver = maneuver.get();
   report.solution = &solution;
   report.continuation = &continuation;
   if (!solution.converged) {
@@ -368,25 +432,7 @@ int RunInverse(const RunOptions& given) {
     }
     report.validation = &validation;
   }
-  // Report.
-  report.extremes = FindControlExtremes(solution.trajectory);
-  report.limit_use = FindControlLimitUse(
-      *model, maneuver->specification().limits, solution.trajectory);
-  WarnControlExtremes(report);
-  PrintInverseSummary(report);
-  Json summary = InverseSummaryJson(report, SecondsSince(start));
-  summary["method"] = "time_elements";
-  if (!WriteOutput(&output, InverseFiles(report, summary), options.plots,
-                   &error)) {
-    return Fail(kExitFailure, error);
-  }
-  if (!options.quiet) {
-    std::printf(
-        "wrote %s/{nodes,elements,trim_nodes,trim_elements,path}.csv, "
-        "summary.json%s\n",
-        options.output_dir.c_str(), options.plots ? ", plots" : "");
-  }
-  return kExitOk;
+  return ReportInverse(options, start, *model, &report, &output);
 }
 
 }  // namespace ifd

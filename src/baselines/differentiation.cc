@@ -130,6 +130,79 @@ StepResult SolveStep(const AircraftModel& model, const Maneuver& maneuver,
   return result;
 }
 
+// The attitude history before t_0: the steady rotation of the trim,
+// history[j] = q at t_0 - (j + 1) dt.
+std::array<Eigen::Vector4d, 3> TrimHistory(const TrimResult& trim, double dt) {
+  std::array<Eigen::Vector4d, 3> history;
+  for (int j = 0; j < 3; ++j) {
+    const Eigen::Vector3d psi = -trim.omega_b * (j + 1) * dt;
+    Eigen::Vector4d step;
+    ExpQuaternion(psi.data(), step.data());
+    ComposeQuaternions(trim.q.data(), step.data(), history[j].data());
+  }
+  return history;
+}
+
+// Step k of the march from the attitude *q and controls *delta of step
+// k - 1 (both updated) and the attitude history *past (past[0] = q_{k-1},
+// shifted): the start turned by the reference rate, the step's Newton
+// solve, then node k and its controls. False when the march stops there
+// (the divergence guard, a stalled Newton: solution->failure says why).
+bool MarchStep(const AircraftModel& model, const Maneuver& maneuver,
+               const MarchingOptions& options, int k, double dt,
+               std::array<Eigen::Vector4d, 3>* past, Eigen::Vector4d* q,
+               Eigen::Vector4d* delta, MarchingSolution* solution) {
+  const ReferenceMotion& reference = maneuver.reference();
+  Trajectory& traj = solution->trajectory;
+  const double t = traj.t[k];
+  // Start: the previous attitude turned by the reference rate.
+  const Eigen::Vector3d turn = reference.AngularVelocity(t - 0.5 * dt) * dt;
+  Eigen::Vector4d q_turn, q_start;
+  ExpQuaternion(turn.data(), q_turn.data());
+  ComposeQuaternions(q_turn.data(), q->data(), q_start.data());
+  *q = q_start;
+
+  const Eigen::Vector3d v_i = reference.Velocity(t);
+  const StepResult step =
+      SolveStep(model, maneuver, options, t, dt, v_i, *past, q, delta);
+  solution->iterations.push_back(step.iterations);
+  solution->total_iterations += step.iterations;
+  solution->max_iterations =
+      std::max(solution->max_iterations, step.iterations);
+
+  const Eigen::Matrix3d alpha = QuaternionToMatrix(q->data());
+  const Eigen::Vector3d v_b = alpha.transpose() * v_i;
+  if (!WithinGuard(options, k, t, *delta, v_b, solution->nodal_controls,
+                   &solution->failure)) {
+    return false;
+  }
+  if (!step.converged) {
+    char what[256];
+    std::snprintf(what, sizeof(what),
+                  "Newton stalled: scaled residual %.3g > tolerance %.1g "
+                  "after %d iterations (%s)",
+                  step.residual, options.tolerance, step.iterations,
+                  step.message.c_str());
+    StopMarch(k, t, what, solution);
+    return false;
+  }
+  solution->max_residual = std::max(solution->max_residual, step.residual);
+
+  Eigen::Vector3d omega_b, omegadot_b;
+  DifferenceRates(*q, *past, dt, options.difference_order, &omega_b,
+                  &omegadot_b);
+  Eigen::Vector3d x;
+  if (const std::optional<Eigen::Vector3d> path = reference.Position(t)) {
+    x = *path;
+  } else {
+    x = traj.nodes.back().x + 0.5 * dt * (reference.Velocity(t - dt) + v_i);
+  }
+  traj.nodes.push_back(MakeNodeState(model.body(), *q, x, v_b, omega_b));
+  solution->nodal_controls.push_back(*delta);
+  *past = {*q, (*past)[0], (*past)[1]};
+  return true;
+}
+
 }  // namespace
 
 bool SolveDifferentiation(const AircraftModel& model, const Maneuver& maneuver,
@@ -144,96 +217,30 @@ bool SolveDifferentiation(const AircraftModel& model, const Maneuver& maneuver,
         std::to_string(options.difference_order);
     return false;
   }
-  *solution = MarchingSolution();
-  solution->method = "differentiation";
-  TrimResult& trim = solution->initial_trim;
-  if (!TrimAtStart(model, maneuver, options, &trim, error)) return false;
-
-  const RigidBody& body = model.body();
-  const ReferenceMotion& reference = maneuver.reference();
-  const double dt = maneuver.period() / n;
-  Trajectory& traj = solution->trajectory;
-  traj.t = UniformGrid(maneuver.period(), n);
-  const std::optional<Eigen::Vector3d> x0 = reference.Position(0.0);
-  traj.nodes.push_back(MakeNodeState(body, trim.q,
-                                     x0 ? *x0 : Eigen::Vector3d::Zero(),
-                                     trim.v_b, trim.omega_b));
-  solution->nodal_controls.push_back(trim.delta);
-
-  // History before t_0: the steady rotation of the trim.
-  std::array<Eigen::Vector4d, 3> history;
-  for (int j = 0; j < 3; ++j) {
-    const Eigen::Vector3d psi = -trim.omega_b * (j + 1) * dt;
-    Eigen::Vector4d step;
-    ExpQuaternion(psi.data(), step.data());
-    ComposeQuaternions(trim.q.data(), step.data(), history[j].data());
+  if (!StartMarch(model, maneuver, n, options, "differentiation", solution,
+                  error)) {
+    return false;
   }
+  const TrimResult& trim = solution->initial_trim;
+  const double dt = maneuver.period() / n;
+  const std::array<Eigen::Vector4d, 3> history = TrimHistory(trim, dt);
   // history[0] = q_{k-1}, ...; shifted as the march goes.
   std::array<Eigen::Vector4d, 3> past = {trim.q, history[0], history[1]};
-
   Eigen::Vector4d q = trim.q;
   Eigen::Vector4d delta = trim.delta;
   for (int k = 1; k <= n; ++k) {
-    const double t = traj.t[k];
-    // Start: the previous attitude turned by the reference rate.
-    const Eigen::Vector3d turn = reference.AngularVelocity(t - 0.5 * dt) * dt;
-    Eigen::Vector4d q_turn, q_start;
-    ExpQuaternion(turn.data(), q_turn.data());
-    ComposeQuaternions(q_turn.data(), q.data(), q_start.data());
-    q = q_start;
-
-    const Eigen::Vector3d v_i = reference.Velocity(t);
-    const StepResult step =
-        SolveStep(model, maneuver, options, t, dt, v_i, past, &q, &delta);
-    solution->iterations.push_back(step.iterations);
-    solution->total_iterations += step.iterations;
-    solution->max_iterations =
-        std::max(solution->max_iterations, step.iterations);
-
-    const Eigen::Matrix3d alpha = QuaternionToMatrix(q.data());
-    const Eigen::Vector3d v_b = alpha.transpose() * v_i;
-    MarchingFailure& failure = solution->failure;
-    if (!WithinGuard(options, k, t, delta, v_b, solution->nodal_controls,
-                     &failure)) {
+    if (!MarchStep(model, maneuver, options, k, dt, &past, &q, &delta,
+                   solution)) {
       solution->seconds = SecondsSince(start);
       return true;
     }
-    if (!step.converged) {
-      char what[256];
-      std::snprintf(what, sizeof(what),
-                    "Newton stalled: scaled residual %.3g > tolerance %.1g "
-                    "after %d iterations (%s)",
-                    step.residual, options.tolerance, step.iterations,
-                    step.message.c_str());
-      failure.step = k;
-      failure.time = t;
-      failure.what = what;
-      MeasureGrowth(solution->nodal_controls, &failure);
-      solution->seconds = SecondsSince(start);
-      return true;
-    }
-    solution->max_residual = std::max(solution->max_residual, step.residual);
-
-    Eigen::Vector3d omega_b, omegadot_b;
-    DifferenceRates(q, past, dt, options.difference_order, &omega_b,
-                    &omegadot_b);
-    Eigen::Vector3d x;
-    if (const std::optional<Eigen::Vector3d> path = reference.Position(t)) {
-      x = *path;
-    } else {
-      x = traj.nodes.back().x + 0.5 * dt * (reference.Velocity(t - dt) + v_i);
-    }
-    traj.nodes.push_back(MakeNodeState(body, q, x, v_b, omega_b));
-    solution->nodal_controls.push_back(delta);
-    past = {q, past[0], past[1]};
   }
-
   std::vector<Eigen::Vector4d> element_controls(n);
   for (int i = 0; i < n; ++i) {
     element_controls[i] =
         0.5 * (solution->nodal_controls[i] + solution->nodal_controls[i + 1]);
   }
-  FillElements(body, element_controls, &traj);
+  FillElements(model.body(), element_controls, &solution->trajectory);
   solution->completed = true;
   solution->seconds = SecondsSince(start);
   return true;

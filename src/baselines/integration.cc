@@ -115,37 +115,26 @@ bool SolveIntegration(const AircraftModel& model, const Maneuver& maneuver,
     *error = "the integration method's max_substep must be positive";
     return false;
   }
-  *solution = MarchingSolution();
-  solution->method = "integration";
-  TrimResult& trim = solution->initial_trim;
-  if (!TrimAtStart(model, maneuver, options, &trim, error)) return false;
-
+  if (!StartMarch(model, maneuver, n, options, "integration", solution,
+                  error)) {
+    return false;
+  }
+  const TrimResult& trim = solution->initial_trim;
   const RigidBody& body = model.body();
-  const ReferenceMotion& reference = maneuver.reference();
   const double dt = maneuver.period() / n;
   const int substeps =
       std::max(1, static_cast<int>(std::ceil(dt / options.max_substep - 1e-9)));
   Trajectory& traj = solution->trajectory;
-  traj.t = UniformGrid(maneuver.period(), n);
-
   ContinuousState state;
-  const std::optional<Eigen::Vector3d> x0 = reference.Position(0.0);
-  state.x = x0 ? *x0 : Eigen::Vector3d::Zero();
+  state.x = traj.nodes[0].x;
   state.q = trim.q;
   state.v_b = trim.v_b;
   state.omega_b = trim.omega_b;
-  traj.nodes.push_back(
-      MakeNodeState(body, state.q, state.x, state.v_b, state.omega_b));
-  solution->nodal_controls.push_back(trim.delta);
 
   Eigen::Vector4d u = trim.delta;
   std::vector<Eigen::Vector4d> element_controls;
-  MarchingFailure& failure = solution->failure;
   auto stop = [&](int k, double t, const std::string& what) {
-    failure.step = k;
-    failure.time = t;
-    failure.what = what;
-    MeasureGrowth(solution->nodal_controls, &failure);
+    StopMarch(k, t, what, solution);
     solution->seconds = SecondsSince(start);
     return true;
   };
@@ -163,7 +152,7 @@ bool SolveIntegration(const AircraftModel& model, const Maneuver& maneuver,
     solution->total_iterations += iterations;
     solution->max_iterations = std::max(solution->max_iterations, iterations);
     if (!WithinGuard(options, k, t, u, end.v_b, solution->nodal_controls,
-                     &failure)) {
+                     &solution->failure)) {
       solution->seconds = SecondsSince(start);
       return true;
     }

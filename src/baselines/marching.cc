@@ -58,6 +58,34 @@ bool TrimAtStart(const AircraftModel& model, const Maneuver& maneuver,
   return true;
 }
 
+bool StartMarch(const AircraftModel& model, const Maneuver& maneuver, int n,
+                const MarchingOptions& options, const std::string& method,
+                MarchingSolution* solution, std::string* error) {
+  *solution = MarchingSolution();
+  solution->method = method;
+  const TrimResult& trim = solution->initial_trim;
+  if (!TrimAtStart(model, maneuver, options, &solution->initial_trim, error)) {
+    return false;
+  }
+  Trajectory& traj = solution->trajectory;
+  traj.t = UniformGrid(maneuver.period(), n);
+  const std::optional<Eigen::Vector3d> x0 = maneuver.reference().Position(0.0);
+  traj.nodes.push_back(MakeNodeState(model.body(), trim.q,
+                                     x0 ? *x0 : Eigen::Vector3d::Zero(),
+                                     trim.v_b, trim.omega_b));
+  solution->nodal_controls.push_back(trim.delta);
+  return true;
+}
+
+void StopMarch(int k, double t, const std::string& what,
+               MarchingSolution* solution) {
+  MarchingFailure& failure = solution->failure;
+  failure.step = k;
+  failure.time = t;
+  failure.what = what;
+  MeasureGrowth(solution->nodal_controls, &failure);
+}
+
 void MeasureGrowth(const std::vector<Eigen::Vector4d>& history,
                    MarchingFailure* failure) {
   failure->max_surface = 0;

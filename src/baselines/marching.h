@@ -88,6 +88,20 @@ bool TrimAtStart(const AircraftModel& model, const Maneuver& maneuver,
                  const MarchingOptions& options, TrimResult* trim,
                  std::string* error);
 
+// The start of a march, after CheckMarchable and the method's own checks:
+// *solution reset for `method` ("differentiation", "integration"), the trim
+// at t = 0 (TrimAtStart), the uniform grid of n steps over the period, node
+// 0 at the trim (on the reference's path where it has one, else at the
+// origin) and the trim's controls the first nodal controls.
+bool StartMarch(const AircraftModel& model, const Maneuver& maneuver, int n,
+                const MarchingOptions& options, const std::string& method,
+                MarchingSolution* solution, std::string* error);
+
+// The march stopped at step k (time t) for `what`: solution->failure with
+// the controls' growth (MeasureGrowth).
+void StopMarch(int k, double t, const std::string& what,
+               MarchingSolution* solution);
+
 // The divergence guard of MarchingOptions on the controls and flow angles
 // of step k; false with the failure filled (growth from the history).
 bool WithinGuard(const MarchingOptions& options, int k, double t,

@@ -127,6 +127,126 @@ std::string MakeUniqueFolder(const fs::path& parent, const std::string& prefix,
   return buffer.data();
 }
 
+// The folder of --output_dir (`flag` names it in messages), absolute and
+// normal, through symbolic links when it exists (*exists says so).
+bool ResolveTarget(const std::string& dir, const std::string& flag,
+                   fs::path* target, bool* exists, std::string* error) {
+  std::error_code ec;
+  *target = fs::absolute(dir, ec).lexically_normal();
+  if (ec) {
+    *error = flag + ": cannot resolve the path (" + ec.message() + ")";
+    return false;
+  }
+  if (!target->has_filename()) *target = target->parent_path();
+  if (!target->has_filename() || *target == target->root_path()) {
+    *error = flag + ": cannot be the root folder";
+    return false;
+  }
+  const fs::file_status status = fs::status(*target, ec);
+  *exists = !ec && fs::exists(status);
+  if (ec && status.type() != fs::file_type::not_found) {
+    *error = flag + ": cannot examine the folder (" + ec.message() + ")";
+    return false;
+  }
+  if (*exists) {
+    if (!fs::is_directory(status)) {
+      *error = flag + ": exists and is not a folder";
+      return false;
+    }
+    *target = fs::canonical(*target, ec);  // through symbolic links
+    if (ec) {
+      *error = flag + ": cannot resolve the path (" + ec.message() + ")";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The run's own inputs are never in the folder it replaces.
+bool CheckInputsOutside(const std::vector<std::string>& inputs,
+                        const fs::path& target, const std::string& flag,
+                        std::string* error) {
+  std::error_code ec;
+  for (const std::string& input : inputs) {
+    if (input.empty()) continue;
+    const fs::path path = fs::weakly_canonical(fs::absolute(input, ec), ec);
+    if (!ec && IsInside(path, target)) {
+      *error = flag + ": the folder holds the run's input " + input +
+               ", which the output would replace; write to another folder";
+      return false;
+    }
+  }
+  return true;
+}
+
+// An existing folder may be replaced when it is empty, or with `overwrite`
+// when it holds an earlier run's output: only ifd's regular files, among
+// them a summary.json.
+bool CheckReplaceable(const fs::path& target, bool overwrite,
+                      const std::string& flag, std::string* error) {
+  std::error_code ec;
+  bool empty = true, has_summary = false;
+  std::string foreign;
+  for (fs::directory_iterator it(target, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    empty = false;
+    const std::string name = it->path().filename().string();
+    has_summary = has_summary || name == "summary.json";
+    if (foreign.empty() && (!IsRunOutputName(name) ||
+                            !it->is_regular_file(ec) || it->is_symlink(ec))) {
+      foreign = name;
+    }
+  }
+  if (ec) {
+    *error = flag + ": cannot list the folder (" + ec.message() + ")";
+    return false;
+  }
+  if (!empty && !overwrite) {
+    *error = flag +
+             ": the folder is not empty; give a new folder, or "
+             "--overwrite to replace an earlier run's output";
+    return false;
+  }
+  if (!empty && !foreign.empty()) {
+    *error = flag + ": the folder holds '" + foreign +
+             "', which is not an ifd output file; not replaced";
+    return false;
+  }
+  if (!empty && !has_summary) {
+    *error = flag +
+             ": the folder has no summary.json, so it is not an ifd "
+             "output folder; not replaced";
+    return false;
+  }
+  return true;
+}
+
+// The missing folders of `parent`, created now; *created lists them,
+// deepest last, as they are made (removed again if the run fails).
+bool CreateParents(const fs::path& parent, const std::string& flag,
+                   std::vector<std::string>* created, std::string* error) {
+  std::error_code ec;
+  fs::path existing = parent;
+  std::vector<fs::path> missing;
+  while (!fs::exists(existing, ec) && existing.has_relative_path()) {
+    missing.push_back(existing);
+    existing = existing.parent_path();
+  }
+  if (!fs::is_directory(existing, ec)) {
+    *error = flag + ": " + existing.string() + " is not a folder";
+    return false;
+  }
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (!fs::create_directory(*it, ec) || ec) {
+      *error = flag + ": cannot create the folder " + it->string() + " (" +
+               (ec ? ec.message() : std::string("exists")) + ")";
+      return false;
+    }
+    created->push_back(it->string());
+  }
+  return true;
+}
+
 }  // namespace
 
 OutputFolder::~OutputFolder() {
@@ -148,99 +268,15 @@ bool OutputFolder::Open(const std::string& dir, bool overwrite,
     *error = "--output_dir is required";
     return false;
   }
-  std::error_code ec;
-  fs::path target = fs::absolute(dir, ec).lexically_normal();
-  if (ec) {
-    *error = flag_ + ": cannot resolve the path (" + ec.message() + ")";
+  fs::path target;
+  bool exists = false;
+  if (!ResolveTarget(dir, flag_, &target, &exists, error) ||
+      !CheckInputsOutside(inputs, target, flag_, error) ||
+      (exists && !CheckReplaceable(target, overwrite, flag_, error))) {
     return false;
   }
-  if (!target.has_filename()) target = target.parent_path();
-  if (!target.has_filename() || target == target.root_path()) {
-    *error = flag_ + ": cannot be the root folder";
-    return false;
-  }
-  const fs::file_status status = fs::status(target, ec);
-  const bool exists = !ec && fs::exists(status);
-  if (ec && status.type() != fs::file_type::not_found) {
-    *error = flag_ + ": cannot examine the folder (" + ec.message() + ")";
-    return false;
-  }
-  if (exists) {
-    if (!fs::is_directory(status)) {
-      *error = flag_ + ": exists and is not a folder";
-      return false;
-    }
-    target = fs::canonical(target, ec);  // through symbolic links
-    if (ec) {
-      *error = flag_ + ": cannot resolve the path (" + ec.message() + ")";
-      return false;
-    }
-  }
-  // The run's own inputs are never in the folder it replaces.
-  for (const std::string& input : inputs) {
-    if (input.empty()) continue;
-    const fs::path path = fs::weakly_canonical(fs::absolute(input, ec), ec);
-    if (!ec && IsInside(path, target)) {
-      *error = flag_ + ": the folder holds the run's input " + input +
-               ", which the output would replace; write to another folder";
-      return false;
-    }
-  }
-  if (exists) {
-    bool empty = true, has_summary = false;
-    std::string foreign;
-    for (fs::directory_iterator it(target, ec), end; !ec && it != end;
-         it.increment(ec)) {
-      empty = false;
-      const std::string name = it->path().filename().string();
-      has_summary = has_summary || name == "summary.json";
-      if (foreign.empty() && (!IsRunOutputName(name) ||
-                              !it->is_regular_file(ec) || it->is_symlink(ec))) {
-        foreign = name;
-      }
-    }
-    if (ec) {
-      *error = flag_ + ": cannot list the folder (" + ec.message() + ")";
-      return false;
-    }
-    if (!empty && !overwrite) {
-      *error = flag_ +
-               ": the folder is not empty; give a new folder, or "
-               "--overwrite to replace an earlier run's output";
-      return false;
-    }
-    if (!empty && !foreign.empty()) {
-      *error = flag_ + ": the folder holds '" + foreign +
-               "', which is not an ifd output file; not replaced";
-      return false;
-    }
-    if (!empty && !has_summary) {
-      *error = flag_ +
-               ": the folder has no summary.json, so it is not an ifd "
-               "output folder; not replaced";
-      return false;
-    }
-  }
-  // The parent folders, created now and removed again if the run fails.
   const fs::path parent = target.parent_path();
-  fs::path existing = parent;
-  std::vector<fs::path> missing;
-  while (!fs::exists(existing, ec) && existing.has_relative_path()) {
-    missing.push_back(existing);
-    existing = existing.parent_path();
-  }
-  if (!fs::is_directory(existing, ec)) {
-    *error = flag_ + ": " + existing.string() + " is not a folder";
-    return false;
-  }
-  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-    if (!fs::create_directory(*it, ec) || ec) {
-      *error = flag_ + ": cannot create the folder " + it->string() + " (" +
-               (ec ? ec.message() : std::string("exists")) + ")";
-      return false;
-    }
-    created_parents_.push_back(it->string());
-  }
+  if (!CreateParents(parent, flag_, &created_parents_, error)) return false;
   std::string problem;
   staging_ = MakeUniqueFolder(
       parent, "." + target.filename().string() + ".ifd-", &problem);
