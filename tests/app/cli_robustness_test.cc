@@ -1,15 +1,19 @@
-// Command-line robustness (issue 16): the built `ifd` binary (IFD_BINARY,
-// given by CMake) run through posix_spawn on a table of bad and edge
-// invocations, as a hostile or careless user would type them. Every row
+// Command-line robustness (README "Reliability"): the built `ifd` binary
+// (IFD_BINARY, given by CMake) run through posix_spawn on a table of bad and
+// edge invocations, as a hostile or careless user would type them. Every row
 // asserts the exit code, that no signal ended the process (no CHECK abort,
 // no std::terminate), a message naming the input, a bounded error output,
 // and that the folder the case works in (its inputs, its --output_dir) is
-// exactly as before unless the run succeeded.
+// exactly as before unless the run succeeded. The rows of the maneuver files
+// and recorded trajectories are cli_file_cases_test.cc's.
+#include "tests/app/cli_robustness.h"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -21,6 +25,7 @@
 
 extern char** environ;
 
+namespace ifd_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -28,14 +33,6 @@ namespace fs = std::filesystem;
 #ifndef IFD_BINARY
 #error "IFD_BINARY must name the ifd executable"
 #endif
-
-struct Outcome {
-  bool exited = false;
-  int code = -1;
-  int signal = 0;
-  std::string out, err;
-  bool log_files = false;  // glog wrote files (it must log to stderr only)
-};
 
 std::string ReadAll(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -46,6 +43,8 @@ void WriteAll(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
 }
+
+}  // namespace
 
 // Runs ifd with `args`, stdout and stderr to files in `logs`.
 Outcome RunIfd(const std::vector<std::string>& args, const fs::path& logs) {
@@ -96,6 +95,8 @@ Outcome RunIfd(const std::vector<std::string>& args, const fs::path& logs) {
   return outcome;
 }
 
+namespace {
+
 // Every path under `dir` with its contents ("<dir>" for folders).
 std::map<std::string, std::string> Snapshot(const fs::path& dir) {
   std::map<std::string, std::string> tree;
@@ -116,62 +117,44 @@ std::string Replace(std::string text, const std::string& from,
   return text;
 }
 
-// A row of the table. In args and files, {dir} is the case's own folder;
-// a file whose content starts with "@" is a copy of that file of the good
-// run ("@elements.csv", "@nodes.csv", "@a4d.yaml"), optionally followed by
-// "|from|to" edits.
-struct Case {
-  std::string name;
-  std::vector<std::string> args;
-  int code;
-  std::vector<std::string> messages;  // each must appear in stderr
-  std::map<std::string, std::string> files = {};
-  std::vector<std::string> outputs = {};  // files a successful run writes
-};
-
-// Reads the default aircraft and the outputs of one good, small run.
-class CliRobustnessTest : public ::testing::TestWithParam<Case> {
- public:
-  static void SetUpTestSuite() {
-    base_ = fs::temp_directory_path() /
-            ("ifd_cli_robustness_" + std::to_string(::getpid()));
-    fs::remove_all(base_);
-    fs::create_directories(base_);
-    const Outcome good = RunIfd({"--maneuver=straight_roll", "--elements=31",
-                                 "--plots=false", "--validate=false", "--quiet",
-                                 "--output_dir=" + (base_ / "good").string()},
-                                base_ / "good_logs");
-    ASSERT_EQ(good.code, 0) << good.err;
-    good_["elements.csv"] = ReadAll(base_ / "good" / "elements.csv");
-    good_["nodes.csv"] = ReadAll(base_ / "good" / "nodes.csv");
-    good_["a4d.yaml"] = ReadAll(IFD_SOURCE_DIR "/data/aircraft/a4d.yaml");
-  }
-  static void TearDownTestSuite() { fs::remove_all(base_); }
-
- protected:
-  static std::string Content(std::string spec) {
-    if (spec.empty() || spec[0] != '@') return spec;
-    std::vector<std::string> parts;
-    std::stringstream stream(spec.substr(1));
-    for (std::string part; std::getline(stream, part, '|');) {
-      parts.push_back(part);
-    }
-    std::string text = good_.at(parts[0]);
-    for (size_t k = 1; k + 1 < parts.size(); k += 2) {
-      const size_t at = text.find(parts[k]);
-      EXPECT_NE(at, std::string::npos) << parts[k];
-      if (at != std::string::npos)
-        text.replace(at, parts[k].size(), parts[k + 1]);
-    }
-    return text;
-  }
-
-  static fs::path base_;
-  static std::map<std::string, std::string> good_;
-};
+}  // namespace
 
 fs::path CliRobustnessTest::base_;
 std::map<std::string, std::string> CliRobustnessTest::good_;
+
+void CliRobustnessTest::SetUpTestSuite() {
+  base_ = fs::temp_directory_path() /
+          ("ifd_cli_robustness_" + std::to_string(::getpid()));
+  fs::remove_all(base_);
+  fs::create_directories(base_);
+  const Outcome good = RunIfd({"--maneuver=straight_roll", "--elements=31",
+                               "--plots=false", "--validate=false", "--quiet",
+                               "--output_dir=" + (base_ / "good").string()},
+                              base_ / "good_logs");
+  ASSERT_EQ(good.code, 0) << good.err;
+  good_["elements.csv"] = ReadAll(base_ / "good" / "elements.csv");
+  good_["nodes.csv"] = ReadAll(base_ / "good" / "nodes.csv");
+  good_["a4d.yaml"] = ReadAll(IFD_SOURCE_DIR "/data/aircraft/a4d.yaml");
+}
+
+void CliRobustnessTest::TearDownTestSuite() { fs::remove_all(base_); }
+
+std::string CliRobustnessTest::Content(std::string spec) {
+  if (spec.empty() || spec[0] != '@') return spec;
+  std::vector<std::string> parts;
+  std::stringstream stream(spec.substr(1));
+  for (std::string part; std::getline(stream, part, '|');) {
+    parts.push_back(part);
+  }
+  std::string text = good_.at(parts[0]);
+  for (size_t k = 1; k + 1 < parts.size(); k += 2) {
+    const size_t at = text.find(parts[k]);
+    EXPECT_NE(at, std::string::npos) << parts[k];
+    if (at != std::string::npos)
+      text.replace(at, parts[k].size(), parts[k + 1]);
+  }
+  return text;
+}
 
 TEST_P(CliRobustnessTest, ExitCodeMessageNoSignalFolderUntouched) {
   const Case& c = GetParam();
@@ -219,11 +202,7 @@ TEST_P(CliRobustnessTest, ExitCodeMessageNoSignalFolderUntouched) {
   }
 }
 
-const std::string kOut = "--output_dir={dir}/out";
-const std::string kFast = "--plots=false";
-const std::string kNoValidate = "--validate=false";
-const std::string kN31 = "--elements=31";
-const std::string kRoll = "--maneuver=straight_roll";
+namespace {
 
 // An inverse run with `flag`: straight roll, fast settings, output in the
 // case's folder.
@@ -263,211 +242,12 @@ std::string ManyUnknownKeys() {
   return yaml;
 }
 
-// A valid maneuver file (a wings-level 100 m climb, the loader tests'
-// popup), and the rows of --maneuver_file: each edits it into one bad
-// specification, which the loader refuses (exit 2) with the file, line and
-// key before any solve and without touching the output folder.
-const char kManeuver[] =
-    "name: popup_cli\n"                                                   // 1
-    "period_s: 20\n"                                                      // 2
-    "elements: 31\n"                                                      // 3
-    "speed_m_s: aircraft\n"                                               // 4
-    "offset_m: [3864.864, 0, -100]\n"                                     // 5
-    "motion:\n"                                                           // 6
-    "  position:\n"                                                       // 7
-    "    - line: {velocity_m_s: [193.2432, 0, 0]}\n"                      // 8
-    "    - quintic: {axis: z, amplitude: -100, start_s: 2, end_s: 18}\n"  // 9
-    "  roll_deg:\n"                                                       // 10
-    "    - polynomial: {coefficients: [0]}\n"                             // 11
-    "constraints:\n"                                                      // 12
-    "  - type: path\n"                                                    // 13
-    "  - type: roll_angle\n";                                             // 14
-
-std::string EditedManeuver(const std::string& from, const std::string& to) {
-  std::string text = kManeuver;
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-Case ManeuverFile(const std::string& name, const std::string& yaml,
-                  const std::vector<std::string>& messages,
-                  const std::vector<std::string>& extra = {},
-                  std::map<std::string, std::string> files = {}) {
-  std::vector<std::string> args = {"--maneuver_file={dir}/m.yaml", kFast,
-                                   kNoValidate, kOut};
-  args.insert(args.end(), extra.begin(), extra.end());
-  files.emplace("m.yaml", yaml);  // unless the row makes it a folder
-  return {name, args, 2, messages, files};
-}
-
-std::vector<Case> ManeuverFileCases() {
-  return {
-      ManeuverFile("mfile_missing", kManeuver,
-                   {"{dir}/missing.yaml: cannot open the maneuver file"},
-                   {"--maneuver_file={dir}/missing.yaml"}),
-      ManeuverFile("mfile_folder", kManeuver,
-                   {"{dir}/m.yaml: cannot open the maneuver file",
-                    "not a "
-                    "regular file"},
-                   {"--maneuver_file={dir}/m.yaml"}, {{"m.yaml", "<dir>"}}),
-      ManeuverFile("mfile_syntax", "name: [popup\n",
-                   {"m.yaml:", "YAML syntax error"}),
-      ManeuverFile(
-          "mfile_unknown_key",
-          EditedManeuver("elements: 31\n", "elements: 31\nperiod: 3\n"),
-          {"m.yaml:4: period: unknown key (expected one of: name,"}),
-      ManeuverFile("mfile_unknown_motion_key",
-                   EditedManeuver("  roll_deg:", "  roll:"),
-                   {"m.yaml:10: motion.roll: unknown key"}),
-      ManeuverFile("mfile_unknown_constraint",
-                   EditedManeuver("type: path", "type: trajectory"),
-                   {"m.yaml:13: constraints[0].type: unknown constraint type "
-                    "'trajectory' (known: roll_angle, wing_axis,",
-                    "airspeed, flight_path_angle, sideslip, phase)"}),
-      ManeuverFile("mfile_constraint_parameter",
-                   EditedManeuver("  - type: path\n",
-                                  "  - {type: path, speed_m_s: 190}\n"),
-                   {"m.yaml:13: constraints[0].speed_m_s: is not a parameter "
-                    "of path (it has none)"}),
-      ManeuverFile("mfile_count_too_many",
-                   EditedManeuver("  - type: roll_angle\n",
-                                  "  - type: roll_angle\n"
-                                  "  - type: element_velocity\n"),
-                   {"m.yaml:12: constraints: the constraints give path 3 + "
-                    "roll_angle 1 + element_velocity 3 = 7 equations per "
-                    "element and node; a periodic problem needs 4, one per "
-                    "control (aileron, elevator, rudder, throttle)"}),
-      ManeuverFile("mfile_count_too_few",
-                   EditedManeuver("  - type: path\n", ""),
-                   {"the constraints give roll_angle 1 = 1 equations per "
-                    "element and node; a periodic problem needs 4"}),
-      ManeuverFile("mfile_phase_with_given_period",
-                   EditedManeuver("  - type: roll_angle\n",
-                                  "  - type: roll_angle\n  - type: phase\n"),
-                   {"m.yaml:12: constraints: the constraints give phase 1 = 1 "
-                    "equations in all besides those per element and node"}),
-      ManeuverFile("mfile_roll_not_periodic",
-                   EditedManeuver("coefficients: [0]}",
-                                  "coefficients: [0]}\n"
-                                  "    - ramp: {change: 90}"),
-                   {"m.yaml:10: motion.roll_deg: changes by 90 deg over the "
-                    "period, not a multiple of 360 deg"}),
-      ManeuverFile("mfile_airspeed_not_periodic",
-                   EditedManeuver("  - type: path\n",
-                                  "  - type: path\n  - {type: airspeed, "
-                                  "speed_m_s: [{ramp: {change: 10}}, "
-                                  "{polynomial: {coefficients: [190]}}]}\n"),
-                   {"m.yaml:14: constraints[1].speed_m_s: the airspeed law is "
-                    "not periodic: 190 m/s at 0, 200 m/s at T = 20 s"}),
-      ManeuverFile("mfile_expression_syntax",
-                   EditedManeuver("- polynomial: {coefficients: [0]}",
-                                  "- expression: {value: \"2*q\"}"),
-                   {"m.yaml:11: motion.roll_deg[0].expression.value: position "
-                    "3 of the expression '2*q': Unexpected token \"q\""}),
-      ManeuverFile("mfile_table_times_not_increasing",
-                   EditedManeuver("- polynomial: {coefficients: [0]}",
-                                  "- table: {file: bank.csv}"),
-                   {"m.yaml:11: motion.roll_deg[0].table.file: ",
-                    "bank.csv:4: t: the times must increase, got 5 after 5"},
-                   {}, {{"bank.csv", "t,value\n0,0\n5,30\n5,40\n20,0\n"}}),
-      ManeuverFile("mfile_table_missing",
-                   EditedManeuver("- polynomial: {coefficients: [0]}",
-                                  "- table: {file: nope.csv}"),
-                   {"m.yaml:11: motion.roll_deg[0].table.file: ", "nope.csv"}),
-      ManeuverFile("mfile_elements_even",
-                   EditedManeuver("elements: 31", "elements: 30"),
-                   {"m.yaml:3: elements: must be an odd whole number in [3, ",
-                    "got 30"}),
-      ManeuverFile("mfile_elements_flag_even", kManeuver, {"--elements=30"},
-                   {"--elements=30"}),
-      ManeuverFile("mfile_period_zero",
-                   EditedManeuver("period_s: 20", "period_s: 0"),
-                   {"m.yaml:2: period_s: must be >= 0.1"}),
-      ManeuverFile("mfile_period_negative",
-                   EditedManeuver("period_s: 20", "period_s: -20"),
-                   {"m.yaml:2: period_s: must be >= 0.1"}),
-      ManeuverFile("mfile_period_flag_negative", kManeuver, {"--period=-6"},
-                   {"--period=-6"}),
-      ManeuverFile("mfile_with_compare", kManeuver,
-                   {"--maneuver_file", "marching baselines"}, {"--compare"}),
-      // The unedited file solves and writes its run.
-      {"mfile_valid",
-       {"--maneuver_file={dir}/m.yaml", kFast, kNoValidate, "--quiet", kOut},
-       0,
-       {},
-       {{"m.yaml", kManeuver}},
-       {"out/summary.json", "out/path.csv", "out/nodes.csv"}},
-  };
-}
-
-// A recorded trajectory (--trajectory): level flight at 193.24 m/s, 8 rows
-// over 7 s (7 elements by default).
-std::string LevelRecord(int rows = 8) {
-  std::string text = "t,x,y,z,roll\n";
-  for (int i = 0; i < rows; ++i) {
-    text +=
-        std::to_string(i) + "," + std::to_string(193.24 * i) + ",0,-1000,0\n";
-  }
-  return text;
-}
-
-Case Record(const std::string& name, const std::string& csv,
-            const std::vector<std::string>& messages,
-            const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> args = {"--trajectory={dir}/r.csv", kFast,
-                                   kNoValidate, kOut};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return {name, args, 2, messages, {{"r.csv", csv}}};
-}
-
-std::vector<Case> RecordCases() {
-  std::string backwards = LevelRecord();
-  backwards.replace(backwards.find("\n3,"), 3, "\n1,");
-  return {
-      Record("traj_missing", LevelRecord(),
-             {"{dir}/missing.csv: cannot read the trajectory file"},
-             {"--trajectory={dir}/missing.csv"}),
-      Record("traj_missing_column", "t,x,y,roll\n0,0,0,0\n1,1,0,0\n",
-             {"r.csv: line 1: missing column(s) z"}),
-      Record("traj_unknown_column", "t,x,y,z,roll,alpha\n0,0,0,0,0,0\n",
-             {"r.csv: line 1: unknown column 'alpha'"}),
-      Record("traj_times_not_increasing", backwards,
-             {"r.csv: line 5: t = 1 s does not increase"}),
-      Record("traj_too_few_rows", LevelRecord(),
-             {"r.csv: 8 data rows are too few for a grid of 31 elements"},
-             {"--elements=31"}),
-      Record("traj_even_elements", LevelRecord(), {"--elements=6"},
-             {"--elements=6"}),
-      Record("traj_with_maneuver", LevelRecord(),
-             {"--trajectory", "no --maneuver or --maneuver_file"},
-             {"--maneuver=straight_roll"}),
-      Record("traj_with_period", LevelRecord(), {"--period"}, {"--period=6"}),
-      Record("traj_regularization_nominal", LevelRecord(),
-             {"--regularization", "soft form only"},
-             {"--form=nominal", "--regularization=1"}),
-      Record("traj_regularization_negative", LevelRecord(),
-             {"--regularization_rate=-1"}, {"--regularization_rate=-1"}),
-      Record("traj_with_compare", LevelRecord(),
-             {"--trajectory", "marching baselines"}, {"--compare"}),
-      // The record solves (soft form) and writes its run.
-      {"traj_valid",
-       {"--trajectory={dir}/r.csv", kFast, kNoValidate, "--quiet", kOut},
-       0,
-       {},
-       {{"r.csv", LevelRecord()}},
-       {"out/summary.json", "out/outputs.csv", "out/path.csv"}},
-  };
-}
-
 const char kControlsHeader[] =
     "element,t0,t1,aileron,elevator,rudder,throttle\n";
 
-std::vector<Case> Cases() {
-  const std::string h = kControlsHeader;
+// Flags that do not parse, unknown flags, stray arguments.
+std::vector<Case> FlagCases() {
   return {
-      // Flags that do not parse, unknown flags, stray arguments.
       {"elements_text", {"--elements=abc"}, 2, {"--elements=abc"}},
       {"elements_empty", {"--elements="}, 2, {"--elements="}},
       {"elements_overflow", {"--elements=99999999999"}, 2, {"--elements"}},
@@ -480,8 +260,13 @@ std::vector<Case> Cases() {
       {"bool_text", {"--plots=maybe"}, 2, {"--plots=maybe"}},
       {"positional", {"extra"}, 2, {"'extra'"}},
       {"after_double_dash", {"--", "x"}, 2, {"'x'"}},
-      // Inverse problem: every number non-numeric above; here negative,
-      // zero, NaN, inf, huge and tiny.
+  };
+}
+
+// The inverse problem: every number non-numeric above; here negative,
+// zero, NaN, inf, huge and tiny; unknown names.
+std::vector<Case> InverseFlagCases() {
+  return {
       Inverse("elements_negative", "--elements=-1", {"--elements=-1"}),
       Inverse("elements_one", "--elements=1", {"--elements=1"}),
       Inverse("elements_even", "--elements=4", {"--elements=4"}),
@@ -527,6 +312,13 @@ std::vector<Case> Cases() {
       Inverse("limits_unknown_control", "--limits=flaps",
               {"--limits=flaps", "unknown control 'flaps'"}),
       Inverse("form_unknown", "--form=hard", {"--form=hard"}),
+  };
+}
+
+// The output folder: missing, unwritable, not a folder, not empty, with
+// files ifd does not write; a run that does not converge writes nothing.
+std::vector<Case> OutputDirCases() {
+  return {
       {"output_dir_missing", {kRoll, kN31}, 2, {"--output_dir"}},
       Inverse("output_dir_unwritable", "--output_dir=/proc/ifd_out",
               {"--output_dir=/proc/ifd_out"}),
@@ -554,7 +346,12 @@ std::vector<Case> Cases() {
        {kRoll, kN31, kFast, kNoValidate, kOut, "--max_iterations=1"},
        1,
        {"did not converge", "no output written"}},
-      // Aircraft files.
+  };
+}
+
+// Aircraft files.
+std::vector<Case> AircraftCases() {
+  return {
       Inverse("aircraft_missing", "--aircraft={dir}/missing.yaml",
               {"{dir}/missing.yaml"}),
       Inverse("aircraft_folder", "--aircraft={dir}",
@@ -584,7 +381,12 @@ std::vector<Case> Cases() {
               "--output_dir={dir}/" + std::string(300, 'a'), {"--output_dir"}),
       Aircraft("aircraft_100000_unknown_keys", ManyUnknownKeys(),
                {"unknown key", "more problems"}),
-      // Trim.
+  };
+}
+
+// The trim.
+std::vector<Case> TrimCases() {
+  return {
       Trim("trim_gamma_nan", {"--maneuver=level", "--gamma_deg=nan"},
            {"--gamma_deg=nan"}),
       Trim("trim_gamma_90", {"--maneuver=level", "--gamma_deg=90"},
@@ -616,7 +418,13 @@ std::vector<Case> Cases() {
       Trim("trim_speed_nan", {"--speed=nan"}, {"--speed=nan"}),
       Trim("trim_speed_huge", {"--speed=1e300"}, {"--speed"}),
       Trim("trim_unknown", {"--maneuver=loop"}, {"--maneuver=loop"}),
-      // Direct problem and its files.
+  };
+}
+
+// The direct problem and its files.
+std::vector<Case> DirectCases() {
+  const std::string h = kControlsHeader;
+  return {
       {"direct_no_controls", {"--problem=direct", kOut}, 2, {"--controls"}},
       Direct("controls_missing", "@elements.csv", {"{dir}/nope.csv"},
              {"--controls={dir}/nope.csv"}),
@@ -667,7 +475,12 @@ std::vector<Case> Cases() {
        {{"in/elements.csv", "@elements.csv"},
         {"in/nodes.csv", "@nodes.csv"},
         {"in/summary.json", "{}"}}},
-      // Edge invocations that must work.
+  };
+}
+
+// Edge invocations that must work.
+std::vector<Case> EdgeCases() {
+  return {
       {"help", {"--help"}, 0, {}},
       {"version", {"--version"}, 0, {}},
       {"quote_in_output_dir",
@@ -695,22 +508,17 @@ std::vector<Case> Cases() {
   };
 }
 
-INSTANTIATE_TEST_SUITE_P(ManeuverFile, CliRobustnessTest,
-                         ::testing::ValuesIn(ManeuverFileCases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return info.param.name;
-                         });
+// The table: every class of row above, in order.
+std::vector<Case> Cases() {
+  return Concatenated({FlagCases(), InverseFlagCases(), OutputDirCases(),
+                       AircraftCases(), TrimCases(), DirectCases(),
+                       EdgeCases()});
+}
 
-INSTANTIATE_TEST_SUITE_P(Record, CliRobustnessTest,
-                         ::testing::ValuesIn(RecordCases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return info.param.name;
-                         });
+}  // namespace
 
 INSTANTIATE_TEST_SUITE_P(Table, CliRobustnessTest, ::testing::ValuesIn(Cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return info.param.name;
-                         });
+                         CaseName);
 
 TEST(CliRobustnessTableTest, HasAtLeastSixtyCases) {
   EXPECT_GE(Cases().size(), 60u);
@@ -734,4 +542,4 @@ TEST(CliHelpTest, ListsIfdsFlagsOnlyByProblem) {
   fs::remove_all(logs);
 }
 
-}  // namespace
+}  // namespace ifd_cli_test

@@ -8,6 +8,9 @@
 // Also: the tentative solution of the two paper maneuvers (every node trims
 // in a few Newton iterations), the envelope failures and RunTrim's exit
 // codes.
+// The shared helpers are tests/trim/trim_checks.h; the turns are
+// turn_trim_test.cc's, the steady rolls roll_trim_test.cc's and the paper
+// maneuvers' tentative solutions tentative_trim_test.cc's.
 #include "ifd/trim/trim.h"
 
 #include <algorithm>
@@ -18,79 +21,27 @@
 #include <vector>
 
 #include "Eigen/Geometry"
-#include "ceres/manifold.h"
-#include "ceres/problem.h"
-#include "ceres/solver.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "ifd/app/run.h"
 #include "ifd/core/rotation.h"
 #include "ifd/core/trajectory.h"
-#include "ifd/inverse/inverse.h"
-#include "ifd/maneuvers/registry.h"
 #include "ifd/model/aircraft_model.h"
-#include "ifd/model/force_laws.h"
 #include "tests/testing/test_util.h"
+#include "tests/trim/trim_checks.h"
 
 namespace ifd {
 namespace {
 
+using test::A4DModel;
+using test::Balance;
+using test::ComputeBalance;
+using test::kG;
+using test::kSpeed;
+using test::kTolerance;
+using test::Trim;
 using ::testing::AnyOf;
 using ::testing::HasSubstr;
-
-constexpr double kG = 9.80665;        // [m/s^2]
-constexpr double kSpeed = 193.2432;   // V = 634 ft/s [m/s]
-constexpr double kTolerance = 1e-10;  // scaled residual max-norm
-
-std::unique_ptr<AircraftModel> A4DModel() {
-  return MakeLinearAircraftModel(test::A4DAircraftData());
-}
-
-// Trims from the default start.
-bool Trim(const AircraftModel& model, const SteadyCondition& condition,
-          TrimResult* trim, std::string* error) {
-  DefaultTrimGuess(condition, &trim->q, &trim->delta);
-  return SolveTrim(model, condition, TrimOptions(), trim, error);
-}
-
-// The steady-maneuver equilibrium recomputed by hand (Eigen's rotation
-// matrix, the model's force law, gravity and the gyroscopic terms written
-// out here).
-struct Balance {
-  Eigen::Vector3d v_b, omega_b;   // body components [m/s], [rad/s]
-  Eigen::Vector3d force_b;        // A_bar [N]
-  Eigen::Vector3d moment_b;       // G_bar [N m]
-  Eigen::Vector3d gravity_b;      // m alpha^T (g i_3) [N]
-  Eigen::Vector3d force_defect;   // m omega_bar x v_bar - A_bar - gravity [N]
-  Eigen::Vector3d moment_defect;  // omega_bar x J omega_bar - G_bar [N m]
-  // Both defects divided by m g and m g c (the trim's scales).
-  double scaled_max_norm = 0;
-};
-
-Balance ComputeBalance(const AircraftModel& model, const Eigen::Vector3d& v_i,
-                       const Eigen::Vector3d& omega_i, const Eigen::Vector4d& q,
-                       const Eigen::Vector4d& delta) {
-  const AircraftData aircraft = test::A4DAircraftData();
-  const double m = aircraft.mass;
-  const Eigen::Matrix3d& J = aircraft.inertia;
-  const Eigen::Matrix3d alpha = test::EigenMatrix(q);
-  Balance b;
-  b.v_b = alpha.transpose() * v_i;
-  b.omega_b = alpha.transpose() * omega_i;
-  EXPECT_TRUE(model.BodyForces(b.v_b, b.omega_b, Eigen::Vector3d::Zero(), delta,
-                               &b.force_b, &b.moment_b));
-  b.gravity_b = alpha.transpose() * Eigen::Vector3d(0, 0, m * kG);
-  b.force_defect = m * b.omega_b.cross(b.v_b) - b.force_b - b.gravity_b;
-  b.moment_defect = b.omega_b.cross(J * b.omega_b) - b.moment_b;
-  b.scaled_max_norm = std::max(
-      b.force_defect.lpNorm<Eigen::Infinity>() / (m * kG),
-      b.moment_defect.lpNorm<Eigen::Infinity>() / (m * kG * aircraft.chord));
-  return b;
-}
-
-double Wrap(double angle) {
-  return std::atan2(std::sin(angle), std::cos(angle));
-}
 
 // ---------------------------------------------------------------------------
 // Level flight.
@@ -207,329 +158,6 @@ TEST(Trim, FlightPathAngleIsThetaMinusAlpha) {
   const Balance b = ComputeBalance(*model, condition.v_i, condition.omega_i,
                                    climb.q, climb.delta);
   EXPECT_LE(b.scaled_max_norm, 1e-9);
-}
-
-// ---------------------------------------------------------------------------
-// Coordinated turn.
-
-// At 60 deg of bank: n = 1 / cos(60 deg) = 2 and Omega = g tan(60 deg) / V.
-// In a level turn the inertial body force is alpha A_bar = m (omega x v) -
-// m g i_3 = m g (0, tan 60, -1): normal to v, banked exactly 60 deg about v.
-// Why the Euler roll phi is not exactly 60 deg:
-//  - mainly, phi is a rotation about the body axis e_1, which lies above v
-//    by alpha in the banked plane of symmetry. With beta = 0 the wind axes
-//    are x_w = i_1, y_w = e_2 = (0, cos mu, sin mu), z_w = (0, -sin mu,
-//    cos mu), where mu is the bank of the plane of symmetry about v, and
-//    e_1 = cos(alpha) x_w - sin(alpha) z_w. The 3-2-1 angles then satisfy
-//      cos(theta) sin(phi) = e_2 . i_3 = sin(mu),
-//      sin(theta) = -e_1 . i_3 = sin(alpha) cos(mu),
-//      tan(psi) = tan(alpha) sin(mu):
-//    phi > mu, theta ~ alpha / 2, and the nose points into the turn;
-//  - slightly, mu itself differs from 60 deg because the coordinating
-//    rudder (and aileron) make a side force Y = A_bar . e_2 = m g (tan 60
-//    cos mu - sin mu), i.e. sin(60 deg - mu) = Y cos(60 deg) / (m g).
-TEST(Trim, CoordinatedTurnAt60DegreesBank) {
-  const auto model = A4DModel();
-  const double bank = 60.0 * kDegree;
-  const SteadyCondition condition = CoordinatedTurnFromBank(kSpeed, bank);
-  const double omega_expected = kG * std::tan(bank) / kSpeed;
-  EXPECT_NEAR(condition.omega_i[2], omega_expected, 1e-15);
-  EXPECT_EQ(condition.omega_i.head<2>(), Eigen::Vector2d::Zero());
-  EXPECT_EQ(condition.v_i, Eigen::Vector3d(kSpeed, 0, 0));
-  TrimResult trim;
-  std::string error;
-  ASSERT_TRUE(Trim(*model, condition, &trim, &error)) << error;
-  EXPECT_LE(trim.residual_max_norm, kTolerance);
-  ASSERT_TRUE(CheckEnvelope(condition, trim, TrimEnvelope(), &error)) << error;
-
-  const AircraftData aircraft = test::A4DAircraftData();
-  const double m = aircraft.mass;
-  const Balance b = ComputeBalance(*model, condition.v_i, condition.omega_i,
-                                   trim.q, trim.delta);
-  EXPECT_LE(b.scaled_max_norm, 1e-9);
-  // Load factor: from the trim and from the forces recomputed here.
-  const double n_forces = b.force_b.norm() / (m * kG);
-  EXPECT_NEAR(trim.load_factor, 2.0, 1e-8);
-  EXPECT_NEAR(n_forces, 2.0, 1e-8);
-  // Turn rate from the forces: the inertial body force is m (omega x v) -
-  // m g i_3, whose i_2 component is m Omega V.
-  const Eigen::Matrix3d alpha = test::EigenMatrix(trim.q);
-  const Eigen::Vector3d force_i = alpha * b.force_b;
-  EXPECT_NEAR(force_i[1] / (m * kSpeed), omega_expected, 1e-9 * omega_expected);
-  EXPECT_NEAR(force_i[2], -m * kG, 1e-8 * m * kG);
-  EXPECT_NEAR(force_i[0], 0.0, 1e-8 * m * kG);
-  // Bank of the body force about v: exactly 60 deg.
-  EXPECT_NEAR(std::atan2(force_i[1], -force_i[2]), bank, 1e-9);
-  // Sideslip from v_b computed here.
-  EXPECT_NEAR(std::asin(b.v_b[1] / b.v_b.norm()), 0.0, 1e-10);
-  EXPECT_NEAR(trim.beta, 0.0, 1e-10);
-  // The rudder coordinates: it is not zero.
-  EXPECT_GT(std::abs(trim.delta[2]), 0.05 * kDegree);
-  // Euler angles: near 60 deg of roll, not exactly; the relations above.
-  const Eigen::Vector3d euler = trim.euler;
-  const double alpha_aoa = std::atan2(b.v_b[2], b.v_b[0]);
-  const double side_force = b.force_b[1];
-  const double mu = bank - std::asin(side_force * std::cos(bank) / (m * kG));
-  const Eigen::Vector3d e2 = alpha.col(1);
-  EXPECT_NEAR(std::atan2(e2[2], e2[1]), mu, 1e-10);
-  EXPECT_NEAR(mu, bank, 0.1 * kDegree);
-  EXPECT_NEAR(euler[0], bank, 1.0 * kDegree);
-  EXPECT_GT(euler[0], bank);
-  EXPECT_NEAR(std::cos(euler[1]) * std::sin(euler[0]), std::sin(mu), 1e-10);
-  EXPECT_NEAR(std::sin(euler[1]), std::sin(alpha_aoa) * std::cos(mu), 1e-10);
-  EXPECT_NEAR(std::tan(euler[2]), std::tan(alpha_aoa) * std::sin(mu), 1e-10);
-  std::printf(
-      "turn 60 deg: n %.6f (forces %.6f), Omega %.6f rad/s (g tan/V "
-      "%.6f); alpha %.4f deg, mu %.4f deg, Euler roll %.4f pitch %.4f yaw "
-      "%.4f deg; "
-      "aileron %.4f, elevator %.4f, rudder %.4f deg, throttle %.5f; %d "
-      "iterations\n",
-      trim.load_factor, n_forces, force_i[1] / (m * kSpeed), omega_expected,
-      alpha_aoa / kDegree, mu / kDegree, euler[0] / kDegree, euler[1] / kDegree,
-      euler[2] / kDegree, trim.delta[0] / kDegree, trim.delta[1] / kDegree,
-      trim.delta[2] / kDegree, trim.delta[3], trim.iterations);
-}
-
-// The same turn with the rudder held at zero (no piloting condition: 6
-// equilibrium equations for attitude, aileron, elevator, throttle) flies
-// with sideslip: the rudder of the coordinated trim is what removes it.
-TEST(Trim, TurnWithoutRudderHasSideslip) {
-  const auto model = A4DModel();
-  const SteadyCondition condition =
-      CoordinatedTurnFromBank(kSpeed, 60.0 * kDegree);
-  TrimResult coordinated;
-  std::string error;
-  ASSERT_TRUE(Trim(*model, condition, &coordinated, &error)) << error;
-
-  Eigen::Vector4d q = coordinated.q;
-  Eigen::Vector4d delta = coordinated.delta;
-  delta[2] = 0.0;
-  ceres::Problem problem;
-  problem.AddParameterBlock(q.data(), 4, new ceres::QuaternionManifold);
-  problem.AddParameterBlock(delta.data(), 4, new ceres::SubsetManifold(4, {2}));
-  problem.AddResidualBlock(
-      model->CreateTrimEquilibrium(condition.v_i, condition.omega_i), nullptr,
-      q.data(), delta.data());
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = 100;
-  options.function_tolerance = 1e-30;
-  options.gradient_tolerance = 1e-30;
-  options.parameter_tolerance = 1e-30;
-  options.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
-  const Balance b =
-      ComputeBalance(*model, condition.v_i, condition.omega_i, q, delta);
-  ASSERT_LE(b.scaled_max_norm, 1e-9) << summary.BriefReport();
-  EXPECT_EQ(delta[2], 0.0);
-  const double beta = std::asin(b.v_b[1] / b.v_b.norm());
-  std::printf(
-      "turn 60 deg, rudder held at 0: beta %.4f deg (coordinated "
-      "rudder %.4f deg)\n",
-      beta / kDegree, coordinated.delta[2] / kDegree);
-  EXPECT_GT(std::abs(beta), 0.02 * kDegree);
-}
-
-// The three ways to ask for the same turn give the same trim.
-TEST(Trim, TurnFromLoadFactorAndRateEqualsTurnFromBank) {
-  const auto model = A4DModel();
-  const double bank = 60.0 * kDegree;
-  const SteadyCondition from_bank = CoordinatedTurnFromBank(kSpeed, bank);
-  const SteadyCondition from_n = CoordinatedTurnFromLoadFactor(kSpeed, 2.0);
-  const SteadyCondition from_rate =
-      CoordinatedTurnFromRate(kSpeed, kG * std::sqrt(3.0) / kSpeed);
-  TrimResult reference;
-  std::string error;
-  ASSERT_TRUE(Trim(*model, from_bank, &reference, &error)) << error;
-  for (const SteadyCondition* c : {&from_n, &from_rate}) {
-    SCOPED_TRACE(c->description);
-    EXPECT_NEAR((c->omega_i - from_bank.omega_i).norm(), 0.0, 1e-15);
-    EXPECT_NEAR((c->v_i - from_bank.v_i).norm(), 0.0, 1e-15);
-    TrimResult trim;
-    ASSERT_TRUE(Trim(*model, *c, &trim, &error)) << error;
-    EXPECT_LE(trim.residual_max_norm, kTolerance);
-    EXPECT_NEAR(trim.load_factor, 2.0, 1e-8);
-    EXPECT_LE((test::EigenMatrix(trim.q) - test::EigenMatrix(reference.q))
-                  .lpNorm<Eigen::Infinity>(),
-              1e-9);
-    EXPECT_LE((trim.delta - reference.delta).lpNorm<Eigen::Infinity>(), 1e-9);
-  }
-}
-
-// ---------------------------------------------------------------------------
-// Steady roll about the velocity vector.
-
-// omega = p i_1, v = V i_1: the body rates are alpha^T (p, 0, 0), i.e. p
-// times the first row of R3(psi) R2(theta) R1(phi) (built here with Eigen
-// from the trim's Euler angles), and the gyroscopic moment enters the
-// balance.
-TEST(Trim, SteadyRollBodyRatesAreAlphaTransposeP) {
-  const auto model = A4DModel();
-  const double p = 30.0 * kDegree;
-  for (double phi : {0.0, 40.0 * kDegree, 135.0 * kDegree, -100.0 * kDegree}) {
-    SCOPED_TRACE("phi = " + std::to_string(phi / kDegree) + " deg");
-    const SteadyCondition condition = SteadyRoll(kSpeed, p, phi);
-    TrimResult trim;
-    std::string error;
-    ASSERT_TRUE(Trim(*model, condition, &trim, &error)) << error;
-    EXPECT_TRUE(trim.converged);
-    EXPECT_LE(trim.residual_max_norm, kTolerance);
-    EXPECT_LE(trim.iterations, 10);
-    const Eigen::Vector3d& e = trim.euler;
-    EXPECT_NEAR(Wrap(e[0] - phi), 0.0, 1e-10);
-    const Eigen::Matrix3d alpha =
-        (Eigen::AngleAxisd(e[2], Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(e[1], Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(e[0], Eigen::Vector3d::UnitX()))
-            .toRotationMatrix();
-    EXPECT_LE((alpha - test::EigenMatrix(trim.q)).lpNorm<Eigen::Infinity>(),
-              1e-12);
-    const Eigen::Vector3d rates = alpha.transpose() * Eigen::Vector3d(p, 0, 0);
-    EXPECT_LE((trim.omega_b - rates).lpNorm<Eigen::Infinity>(), 1e-12);
-    EXPECT_NEAR(trim.omega_b.norm(), p, 1e-12);
-    const Balance b = ComputeBalance(*model, condition.v_i, condition.omega_i,
-                                     trim.q, trim.delta);
-    EXPECT_LE(b.scaled_max_norm, 1e-9);
-    // A steady roll needs aileron against the roll damping Clp.
-    EXPECT_GT(std::abs(trim.delta[0]), 0.1 * kDegree);
-  }
-}
-
-// SolveTrim's plain Newton (TrimOptions::newton: 7 x 7, backtracking)
-// lands on the root that Ceres's Levenberg-Marquardt finds on the same
-// residuals from the same start (SolveTrim's default route, and its route
-// where Newton does not converge): level flight, a 60 deg turn, steady
-// rolls.
-TEST(Trim, NewtonTrimEqualsTheCeresSolveOfTheSameResiduals) {
-  const auto model = A4DModel();
-  const SteadyCondition conditions[] = {
-      LevelFlight(kSpeed, 0.0), LevelFlight(kSpeed, 10.0 * kDegree),
-      CoordinatedTurnFromBank(kSpeed, 60.0 * kDegree),
-      SteadyRoll(kSpeed, 30.0 * kDegree, 135.0 * kDegree),
-      SteadyRoll(kSpeed, -60.0 * kDegree, -40.0 * kDegree)};
-  for (const SteadyCondition& condition : conditions) {
-    SCOPED_TRACE(condition.description);
-    TrimResult trim;
-    DefaultTrimGuess(condition, &trim.q, &trim.delta);
-    TrimOptions newton;
-    newton.newton = true;
-    std::string error;
-    ASSERT_TRUE(SolveTrim(*model, condition, newton, &trim, &error)) << error;
-    EXPECT_LE(trim.residual_max_norm, kTolerance);
-    EXPECT_LE(trim.iterations, 10);
-
-    Eigen::Vector4d q, delta;
-    DefaultTrimGuess(condition, &q, &delta);
-    ceres::Problem problem;
-    problem.AddParameterBlock(q.data(), 4, new ceres::QuaternionManifold);
-    problem.AddParameterBlock(delta.data(), 4);
-    problem.AddResidualBlock(
-        model->CreateTrimEquilibrium(condition.v_i, condition.omega_i), nullptr,
-        q.data(), delta.data());
-    problem.AddResidualBlock(condition.make_piloting(model->scales()), nullptr,
-                             q.data());
-    ceres::Solver::Options options;
-    options.linear_solver_type = ceres::DENSE_QR;
-    options.function_tolerance = 1e-16;
-    options.gradient_tolerance = 1e-16;
-    options.parameter_tolerance = 1e-16;
-    options.max_num_iterations = 100;
-    ceres::Solver::Summary summary;
-    ceres::Solve(options, &problem, &summary);
-    ASSERT_LE(summary.final_cost, 1e-24) << summary.BriefReport();
-    q.normalize();
-    // The same rotation (the sign of q is free) and the same controls.
-    EXPECT_NEAR(std::abs(q.dot(trim.q)), 1.0, 1e-12);
-    EXPECT_LE((delta - trim.delta).lpNorm<Eigen::Infinity>(), 1e-9);
-  }
-}
-
-// ---------------------------------------------------------------------------
-// The tentative solution of the paper maneuvers: every node trims.
-
-double PaperRollAngle(double t, double period) {  // docs/method.md section 5
-  const double a = kPi * t / period;
-  return (2.0 * kPi / 16.0) * (std::cos(3 * a) - 9 * std::cos(a) + 8);
-}
-double PaperRollRate(double t, double period) {
-  const double a = kPi * t / period;
-  return (2.0 * kPi / 16.0) * (kPi / period) *
-         (9 * std::sin(a) - 3 * std::sin(3 * a));
-}
-
-struct PaperCase {
-  const char* name;
-  double period;
-};
-
-TEST(Trim, PaperManeuversTrimAtEveryNode) {
-  const auto model = A4DModel();
-  const AircraftData aircraft = test::A4DAircraftData();
-  const double radius = 50.0 * 0.3048, pitch = 7608.0 * 0.3048;
-  for (const PaperCase& c :
-       {PaperCase{"straight_roll", 6.0}, PaperCase{"helicoidal_roll", 12.0}}) {
-    const ManeuverInfo* info = FindManeuver(c.name);
-    ASSERT_NE(info, nullptr) << c.name;
-    const std::unique_ptr<Maneuver> maneuver = info->make(*model, c.period);
-    const double T = c.period;
-    const bool helix = std::string(c.name) == "helicoidal_roll";
-    for (int n : {61, 101}) {
-      SCOPED_TRACE(std::string(c.name) + ", n = " + std::to_string(n));
-      const std::vector<double> t = UniformGrid(T, n);
-      TentativeSolution tentative;
-      std::string error;
-      ASSERT_TRUE(BuildTentativeSolution(*model, *maneuver, t, TrimOptions(),
-                                         &tentative, &error))
-          << error;
-      ASSERT_EQ(static_cast<int>(tentative.trims.size()), n);
-      int sum = 0, max = 0;
-      double worst_balance = 0, worst_piloting = 0;
-      for (int j = 0; j < n; ++j) {
-        const TrimResult& trim = tentative.trims[j];
-        EXPECT_TRUE(trim.converged) << "node " << j + 1;
-        EXPECT_LE(trim.residual_max_norm, kTolerance) << "node " << j + 1;
-        EXPECT_LE(trim.iterations, 6) << "node " << j + 1;
-        sum += trim.iterations;
-        max = std::max(max, trim.iterations);
-        // The reference steady flight, in closed form.
-        Eigen::Vector3d v_i, omega_i;
-        double piloting;
-        if (helix) {
-          const double chi_dot = 2 * kPi / T, chi = chi_dot * t[j];
-          v_i << pitch / T, -radius * chi_dot * std::sin(chi),
-              radius * chi_dot * std::cos(chi);
-          omega_i << chi_dot, 0, 0;
-          const Eigen::Vector3d e0 =
-              Eigen::AngleAxisd(chi, Eigen::Vector3d::UnitX()) *
-              Eigen::Vector3d::UnitZ();
-          piloting = test::EigenMatrix(trim.q).col(1).dot(e0);
-        } else {
-          v_i << aircraft.airspeed, 0, 0;
-          omega_i << PaperRollRate(t[j], T), 0, 0;
-          const Eigen::Vector4d q = trim.q.normalized();
-          const Eigen::Vector3d euler = QuaternionToEuler321(q.data());
-          piloting = Wrap(euler[0] - PaperRollAngle(t[j], T));
-        }
-        worst_piloting = std::max(worst_piloting, std::abs(piloting));
-        const Balance b =
-            ComputeBalance(*model, v_i, omega_i, trim.q, trim.delta);
-        worst_balance = std::max(worst_balance, b.scaled_max_norm);
-      }
-      EXPECT_LE(worst_piloting, 1e-10);
-      EXPECT_LE(worst_balance, 1e-9);
-      EXPECT_EQ(tentative.trim_iterations_max, max);
-      EXPECT_DOUBLE_EQ(tentative.trim_iterations_mean,
-                       static_cast<double>(sum) / n);
-      EXPECT_LE(tentative.trim_iterations_max, 6);
-      EXPECT_GE(tentative.trim_iterations_mean, 1.0);
-      std::printf(
-          "%s n = %d: trim iterations mean %.3f, max %d; worst hand-computed "
-          "balance %.2e, piloting %.2e\n",
-          c.name, n, tentative.trim_iterations_mean,
-          tentative.trim_iterations_max, worst_balance, worst_piloting);
-    }
-  }
 }
 
 // ---------------------------------------------------------------------------
