@@ -33,8 +33,8 @@ if(NOT IFD_SUITESPARSE_FOUND)
 endif()
 
 # The library's layers, lowest first (src/CMakeLists.txt, docs/architecture.md).
-set(IFD_LAYERS core io model element solvers maneuvers trim direct inverse
-  baselines report study app)
+set(IFD_LAYERS core io model element solvers maneuvers trim direct periodic
+  inverse baselines report study app)
 add_subdirectory(residuals)
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -26,7 +26,7 @@
 // elimination of src/solvers/newton_block.h (Jacobian: the hand-derived element
 // blocks and, fused with them, the forward elimination; linear solve: the
 // back substitution). node_blocks: the Ceres path on the node-block layout
-// of src/inverse/node_blocks.h.
+// of src/periodic/node_blocks.h.
 #include <sys/resource.h>
 
 #include <memory>
@@ -55,7 +55,7 @@ struct Config {
   int threads;           // 0: the InverseOptions default (automatic)
   int sequencing_above;  // -1: the InverseOptions default
   int max_n;             // skip larger grids (dense solvers)
-  NonlinearSolver solver = NonlinearSolver::kCeres;
+  const char* solver = "ceres";
   SparseLu sparse_lu = SparseLu::kKlu;
   bool node_blocks = false;  // InverseOptions::node_blocks
   int coarsening = -1;       // -1: the InverseOptions default
@@ -84,10 +84,10 @@ const Config kConfigs[] = {
      1 << 30},
     {"threads1", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30},
-    // The node-block layout (src/inverse/node_blocks.h), one thread: compare
+    // The node-block layout (src/periodic/node_blocks.h), one thread: compare
     // with threads1.
     {"node_blocks", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kCeres,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "ceres",
      SparseLu::kKlu, true},
     {"threads2", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 2, -1, 1 << 30},
@@ -97,27 +97,27 @@ const Config kConfigs[] = {
      ceres::LEVENBERG_MARQUARDT, 1, 100, 1 << 30},
     // Mesh sequencing's coarse grid 32 times coarser (8: the default).
     {"coarsening_32", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 0, -1, 1 << 30, NonlinearSolver::kCeres,
+     ceres::LEVENBERG_MARQUARDT, 0, -1, 1 << 30, "ceres",
      SparseLu::kKlu, false, 32},
     // The square-system Newton (src/solvers/newton_lu.h), one thread.
     {"newton_lu_klu", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonLu,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_lu",
      SparseLu::kKlu},
     {"newton_lu_umfpack", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonLu,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_lu",
      SparseLu::kUmfpack},
     {"newton_lu_no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, NonlinearSolver::kNewtonLu,
+     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, "newton_lu",
      SparseLu::kKlu},
     // The element-block Newton (src/solvers/newton_block.h), one thread.
     {"newton_block", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonBlock,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_block",
      SparseLu::kKlu},
     {"newton_block_no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, NonlinearSolver::kNewtonBlock,
+     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, "newton_block",
      SparseLu::kKlu},
     {"newton_block_coarsening_32", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, NonlinearSolver::kNewtonBlock,
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_block",
      SparseLu::kKlu, false, 32},
 };
 

@@ -63,7 +63,7 @@ class ConstraintBuilder {
   // Every residual block added, in order.
   const std::vector<ceres::ResidualBlockId>& blocks() const { return blocks_; }
   // How Add puts a cost function on its blocks into the problem (set for a
-  // problem in another block layout, src/inverse/node_blocks.h); unset: as it
+  // problem in another block layout, src/periodic/node_blocks.h); unset: as it
   // is.
   void set_adder(ResidualAdder adder) { adder_ = std::move(adder); }
 

@@ -31,7 +31,7 @@ struct Specification {
   SpecificationForm form = SpecificationForm::kNominal;
   // Per constraint of the maneuver, in its order: the reference value of
   // its output [SI: m, m/s, rad, or the control's unit]; 0 (or missing):
-  // the default of its type (src/inverse/least_squares.h).
+  // the default of its type (src/periodic/least_squares.h).
   std::vector<double> references;
   // The soft form's regularization: per control the reference [SI] of its
   // deviation from the trimmed tentative controls; 0: none.

@@ -13,6 +13,7 @@
 #include "ifd/direct/validation.h"
 #include "ifd/inverse/continuation.h"
 #include "ifd/inverse/inverse.h"
+#include "ifd/inverse/periodic_solvers.h"
 #include "ifd/maneuvers/files/flight_record.h"
 #include "ifd/maneuvers/files/maneuver_file.h"
 #include "ifd/maneuvers/registry.h"
@@ -143,10 +144,11 @@ bool ParseGridAndSolver(const RunOptions& options, const std::string& grid,
   s.sequencing_above = options.sequencing_above;
   s.coarsening = options.coarsening;
   s.print_iterations = !options.quiet;
+  s.solver = options.solver;
   return ParseTrustRegion(options.trust_region, &s.trust_region, error) &&
          ParseLinearSolver(options.linear_solver, &s.linear_solver, error) &&
          ParseSparseLibrary(options.sparse_library, &s.sparse_library, error) &&
-         ParseNonlinearSolver(options.solver, &s.solver, error) &&
+         FindPeriodicSolver(options.solver, error) != nullptr &&
          ParseSparseLu(options.sparse_lu, &s.sparse_lu, error);
 }
 

@@ -17,7 +17,7 @@ using MomentumVector = Eigen::Matrix<double, MomentumLayout::kSize, 1>;
 
 // State of one node: orientation, boundary momenta, position; contiguous
 // in this order (13 doubles from q), the node block of
-// src/inverse/node_blocks.h.
+// src/periodic/node_blocks.h.
 struct NodeState {
   Eigen::Vector4d q = Eigen::Vector4d(1, 0, 0, 0);  // q_ib [w, x, y, z]
   MomentumVector pb = MomentumVector::Zero();       // [lb, hb] inertial
@@ -41,7 +41,7 @@ struct Trajectory {
 
 // Which node's attitude, momenta or position `block` is (by its address in
 // trajectory.nodes), for the solvers that regroup the trajectory's blocks
-// (src/solvers/newton_block.h, src/inverse/node_blocks.h); node -1: none.
+// (src/solvers/newton_block.h, src/periodic/node_blocks.h); node -1: none.
 enum class NodePart { kAttitude, kMomenta, kPosition };
 struct NodeMember {
   int node = -1;

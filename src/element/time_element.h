@@ -57,7 +57,7 @@ void AddTrajectoryBlocks(Trajectory* trajectory, bool periodic,
 // Puts a cost function written on the trajectory's own blocks into a
 // problem: ceres::Problem::AddResidualBlock (the default, when empty), or
 // a translation to another block layout (AddOnNodeBlocks of
-// src/inverse/node_blocks.h).
+// src/periodic/node_blocks.h).
 using ResidualAdder = std::function<ceres::ResidualBlockId(
     ceres::CostFunction*, const std::vector<double*>&)>;
 

@@ -446,22 +446,6 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
   return true;
 }
 
-bool ParseNonlinearSolver(const std::string& name, NonlinearSolver* solver,
-                          std::string* error) {
-  if (name == "ceres") {
-    *solver = NonlinearSolver::kCeres;
-  } else if (name == "newton_lu") {
-    *solver = NonlinearSolver::kNewtonLu;
-  } else if (name == "newton_block") {
-    *solver = NonlinearSolver::kNewtonBlock;
-  } else {
-    *error = "--solver=" + name +
-             ": unknown solver (use ceres, newton_lu or newton_block)";
-    return false;
-  }
-  return true;
-}
-
 bool ParseSparseLu(const std::string& name, SparseLu* library,
                    std::string* error) {
   if (name == "klu") {

@@ -18,12 +18,6 @@
 
 namespace ifd {
 
-// The nonlinear solver of a square problem: Ceres's trust region (with
-// SetNewtonOptions, Newton-like) or SolveNewtonLu below.
-// kNewtonBlock: the same Newton with the element-block elimination of the
-// periodic problem (src/solvers/newton_block.h).
-enum class NonlinearSolver { kCeres, kNewtonLu, kNewtonBlock };
-
 enum class SparseLu { kKlu, kUmfpack };
 
 struct NewtonLuOptions {
@@ -89,11 +83,8 @@ bool SolveNewtonLu(const NewtonLuOptions& options, ceres::Problem* problem,
                    ResidualMaxNormMonitor* monitor,
                    ceres::Solver::Summary* summary);
 
-// Parses "ceres" / "newton_lu" / "newton_block" (--solver) and "klu" /
-// "umfpack"
-// (--sparse_lu); false with *error naming the flag otherwise.
-bool ParseNonlinearSolver(const std::string& name, NonlinearSolver* solver,
-                          std::string* error);
+// Parses "klu" / "umfpack" (--sparse_lu); false with *error naming the
+// flag otherwise.
 bool ParseSparseLu(const std::string& name, SparseLu* library,
                    std::string* error);
 

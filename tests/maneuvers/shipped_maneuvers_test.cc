@@ -273,7 +273,7 @@ TEST(CoordinatedTurnUnknownPeriod, NewtonLuRefusesTheUnknownPeriod) {
   ASSERT_NE(m, nullptr);
   InverseOptions options;
   options.print_iterations = false;
-  options.solver = NonlinearSolver::kNewtonLu;
+  options.solver = "newton_lu";
   InverseSolution solution;
   std::string error;
   EXPECT_FALSE(SolveInverse(A4D(), *m, 31, options, &solution, &error));

@@ -16,7 +16,7 @@
 #include "gtest/gtest.h"
 #include "ifd/element/time_element.h"
 #include "ifd/inverse/inverse.h"
-#include "ifd/inverse/periodic_scales.h"
+#include "ifd/periodic/periodic_scales.h"
 #include "ifd/maneuvers/constraints/constraint.h"
 #include "ifd/maneuvers/registry.h"
 #include "ifd/model/force_laws.h"
@@ -38,7 +38,7 @@ class NewtonBlockTest : public ::testing::Test {
   NewtonBlockTest()
       : model_(MakeLinearAircraftModel(test::A4DAircraftData())) {}
 
-  InverseSolution Solve(const Case& c, int n, NonlinearSolver solver,
+  InverseSolution Solve(const Case& c, int n, const char* solver,
                         int max_iterations = 20) {
     const std::unique_ptr<Maneuver> maneuver =
         FindManeuver(c.maneuver)->make(*model_, c.period);
@@ -116,8 +116,8 @@ TEST_F(NewtonBlockTest, OneStepEqualsTheSparseLuStep) {
   for (const Case& c : kCases) {
     SCOPED_TRACE(c.maneuver);
     const int n = 31;
-    const InverseSolution lu = Solve(c, n, NonlinearSolver::kNewtonLu, 1);
-    const InverseSolution block = Solve(c, n, NonlinearSolver::kNewtonBlock, 1);
+    const InverseSolution lu = Solve(c, n, "newton_lu", 1);
+    const InverseSolution block = Solve(c, n, "newton_block", 1);
     ASSERT_EQ(lu.history.size(), 2u);
     ASSERT_EQ(block.history.size(), 2u);
     EXPECT_EQ(block.ceres_message.find("fit"), std::string::npos)
@@ -135,8 +135,8 @@ TEST_F(NewtonBlockTest, ConvergesToTheControlsOfTheCeresPath) {
     SCOPED_TRACE(c.maneuver);
     for (int n : {31, 61}) {
       SCOPED_TRACE(n);
-      const InverseSolution ceres = Solve(c, n, NonlinearSolver::kCeres);
-      const InverseSolution block = Solve(c, n, NonlinearSolver::kNewtonBlock);
+      const InverseSolution ceres = Solve(c, n, "ceres");
+      const InverseSolution block = Solve(c, n, "newton_block");
       ASSERT_TRUE(ceres.converged);
       ASSERT_TRUE(block.converged) << block.ceres_message;
       EXPECT_EQ(block.num_residuals, 25 * n);
@@ -369,7 +369,7 @@ TEST_F(NewtonBlockTest, AProblemThatDoesNotFitFallsBackToTheSparseLu) {
   EXPECT_FALSE(fallback.empty());
   ASSERT_TRUE(monitor.converged()) << summary.message;
   const InverseSolution ceres =
-      Solve({"straight_roll", 6.0}, n, NonlinearSolver::kCeres);
+      Solve({"straight_roll", 6.0}, n, "ceres");
   double d = 0.0;
   for (int i = 0; i < n; ++i) {
     d = std::max(d, (traj.controls(i) - ceres.trajectory.controls(i))

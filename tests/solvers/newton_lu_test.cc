@@ -140,7 +140,7 @@ TEST(SolveNewtonLuTest, StraightRollGivesTheControlsOfTheCeresPath) {
       << error;
   ASSERT_TRUE(ceres_solution.converged);
   for (const SparseLu library : {SparseLu::kKlu, SparseLu::kUmfpack}) {
-    options.solver = NonlinearSolver::kNewtonLu;
+    options.solver = "newton_lu";
     options.sparse_lu = library;
     InverseSolution lu_solution;
     ASSERT_TRUE(

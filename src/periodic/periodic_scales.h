@@ -1,7 +1,7 @@
 // Reference scales of the unknowns of the periodic problem, for the step
 // part of the stop (ResidualMaxNormMonitor::EnableStepTest).
-#ifndef IFD_INVERSE_PERIODIC_SCALES_H_
-#define IFD_INVERSE_PERIODIC_SCALES_H_
+#ifndef IFD_PERIODIC_PERIODIC_SCALES_H_
+#define IFD_PERIODIC_PERIODIC_SCALES_H_
 
 #include <vector>
 
@@ -27,4 +27,4 @@ std::vector<BlockScales> PeriodicStepScales(const Trajectory& trajectory,
 
 }  // namespace ifd
 
-#endif  // IFD_INVERSE_PERIODIC_SCALES_H_
+#endif  // IFD_PERIODIC_PERIODIC_SCALES_H_

@@ -1,4 +1,4 @@
-#include "ifd/inverse/least_squares.h"
+#include "ifd/periodic/least_squares.h"
 
 #include <algorithm>
 #include <cmath>

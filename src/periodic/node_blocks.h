@@ -20,8 +20,8 @@
 // them (its Jacobian columns scattered into the node block's), so every
 // equation stays in its own header. NodeState keeps q, pb, x contiguous in
 // that order for this (src/core/trajectory.h).
-#ifndef IFD_INVERSE_NODE_BLOCKS_H_
-#define IFD_INVERSE_NODE_BLOCKS_H_
+#ifndef IFD_PERIODIC_NODE_BLOCKS_H_
+#define IFD_PERIODIC_NODE_BLOCKS_H_
 
 #include <vector>
 
@@ -57,4 +57,4 @@ std::vector<BlockScales> NodeBlockStepScales(const Trajectory& trajectory,
 
 }  // namespace ifd
 
-#endif  // IFD_INVERSE_NODE_BLOCKS_H_
+#endif  // IFD_PERIODIC_NODE_BLOCKS_H_

@@ -3,8 +3,8 @@
 // maneuver's constraints (weighted least-squares residuals against the
 // element equations kept by a large relative weight), and what the report
 // shows of them (deviation of every prescribed output, time on a limit).
-#ifndef IFD_INVERSE_LEAST_SQUARES_H_
-#define IFD_INVERSE_LEAST_SQUARES_H_
+#ifndef IFD_PERIODIC_LEAST_SQUARES_H_
+#define IFD_PERIODIC_LEAST_SQUARES_H_
 
 #include <array>
 #include <string>
@@ -118,4 +118,4 @@ double DynamicsResidualMaxNorm(
 
 }  // namespace ifd
 
-#endif  // IFD_INVERSE_LEAST_SQUARES_H_
+#endif  // IFD_PERIODIC_LEAST_SQUARES_H_

@@ -1,4 +1,4 @@
-#include "ifd/inverse/problem_checks.h"
+#include "ifd/periodic/problem_checks.h"
 
 #include <unistd.h>
 

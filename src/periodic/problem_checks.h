@@ -1,8 +1,8 @@
 // The checks of a periodic inverse problem's inputs that the runners make
 // before any solve: the grid, the memory it needs and the speeds of the
 // maneuver's reference motion.
-#ifndef IFD_INVERSE_PROBLEM_CHECKS_H_
-#define IFD_INVERSE_PROBLEM_CHECKS_H_
+#ifndef IFD_PERIODIC_PROBLEM_CHECKS_H_
+#define IFD_PERIODIC_PROBLEM_CHECKS_H_
 
 #include <string>
 
@@ -28,4 +28,4 @@ bool CheckManeuverSpeeds(const Maneuver& maneuver, std::string* error,
 
 }  // namespace ifd
 
-#endif  // IFD_INVERSE_PROBLEM_CHECKS_H_
+#endif  // IFD_PERIODIC_PROBLEM_CHECKS_H_

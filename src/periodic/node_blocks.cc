@@ -1,4 +1,4 @@
-#include "ifd/inverse/node_blocks.h"
+#include "ifd/periodic/node_blocks.h"
 
 #include <algorithm>
 #include <array>
@@ -11,7 +11,7 @@
 #include "ceres/manifold.h"
 #include "ceres/product_manifold.h"
 #include "glog/logging.h"
-#include "ifd/inverse/periodic_scales.h"
+#include "ifd/periodic/periodic_scales.h"
 
 namespace ifd {
 namespace {

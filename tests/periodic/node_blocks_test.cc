@@ -1,10 +1,10 @@
-// Tests of the node-block layout (src/inverse/node_blocks.h): a cost function
+// Tests of the node-block layout (src/periodic/node_blocks.h): a cost function
 // on the trajectory's own blocks, evaluated on the node blocks, has the same
 // residuals and the Jacobian of central differences in the node blocks'
 // ambient coordinates (on the elements that close the cycle and hold the
 // translation gauge); a periodic solve on the layout takes the iterations
 // of the own layout and ends on its controls.
-#include "ifd/inverse/node_blocks.h"
+#include "ifd/periodic/node_blocks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "ifd/inverse/periodic_scales.h"
+#include "ifd/periodic/periodic_scales.h"
 
 #include "ifd/core/notation.h"
 

@@ -1,0 +1,219 @@
+#include "ifd/periodic/periodic_problem.h"
+
+#include <sstream>
+
+#include "glog/logging.h"
+#include "ifd/core/notation.h"
+#include "ifd/core/text.h"
+#include "ifd/maneuvers/constraints/constraint.h"
+#include "ifd/periodic/node_blocks.h"
+#include "ifd/periodic/periodic_scales.h"
+
+namespace ifd {
+
+PeriodicProblem::PeriodicProblem(Trajectory* trajectory)
+    : trajectory_(trajectory) {}
+
+ResidualAdder PeriodicProblem::AddBlocks(ProblemLayout layout) {
+  layout_ = layout;
+  Trajectory* trajectory = trajectory_;
+  ceres::Problem& problem = problem_;
+  // Translation gauge: x_1 is held (at the prescribed x(t_1), or the origin);
+  // in the node-block layout by node 1's manifold, in the listed one by
+  // ListedParameterBlocks.
+  if (layout == ProblemLayout::kNodeBlocks) {
+    AddNodeBlocks(trajectory, &problem);
+    return [trajectory, &problem](ceres::CostFunction* cost,
+                                  const std::vector<double*>& blocks) {
+      return AddOnNodeBlocks(*trajectory, cost, blocks, &problem);
+    };
+  }
+  if (layout == ProblemLayout::kListed) {
+    ResidualList* list = &listed_;
+    return [list](ceres::CostFunction* cost,
+                  const std::vector<double*>& blocks) {
+      return list->Add(cost, blocks);
+    };
+  }
+  AddTrajectoryBlocks(trajectory, /*periodic=*/true, nullptr, &problem);
+  problem.SetParameterBlockConstant(trajectory->nodes[0].x.data());
+  return ResidualAdder();
+}
+
+void PeriodicProblem::AddPeriodBlock(bool unknown) {
+  // An unknown period: one more parameter block, started at the grid's span
+  // and kept positive (a bound far from any solution: it only stops a wild
+  // first step from flipping time).
+  period_unknown_ = unknown;
+  period_ = trajectory_->t.back() - trajectory_->t.front();
+  CHECK_GT(period_, 0.0);
+  double* period = period_block();
+  if (period != nullptr) {
+    problem_.AddParameterBlock(period, 1);
+    problem_.SetParameterLowerBound(period, 0, 1e-3 * period_);
+  }
+}
+
+bool PeriodicProblem::AddConstraints(const AircraftModel& model,
+                                     const Maneuver& maneuver, bool soft,
+                                     const Trajectory* regularization_start,
+                                     const ResidualAdder& add, int* equations,
+                                     std::string* names, std::string* error) {
+  const int n = trajectory_->num_elements();
+  const double* period = period_unknown_ ? &period_ : nullptr;
+  // With an unknown period the constraints' laws are laws of the phase, on
+  // the maneuver's first-guess period.
+  ConstraintBuilder builder(trajectory_, model.scales(), &problem_,
+                            period != nullptr ? maneuver.period() : 0.0);
+  builder.set_adder(add);
+  std::vector<std::string> kinds;
+  std::vector<const Constraint*> constraints;
+  for (const std::unique_ptr<Constraint>& constraint : maneuver.constraints()) {
+    constraints.push_back(constraint.get());
+    kinds.push_back(constraint->name());
+  }
+  *names = Join(kinds);
+  // The constraints as equations or weighted residuals and the
+  // regularization (src/periodic/least_squares.h).
+  const Specification& spec = maneuver.specification();
+  if (!AddSpecifiedConstraints(constraints, soft ? &spec : nullptr,
+                               model.scales(), maneuver.period() / n, &builder,
+                               &outputs_, error)) {
+    return false;
+  }
+  if (soft) {
+    const Trajectory* reference =
+        regularization_start != nullptr &&
+                regularization_start->num_elements() == n
+            ? regularization_start
+            : trajectory_;
+    AddControlRegularization(spec, *reference, &builder);
+  }
+  soft_blocks_ = builder.blocks();
+  *equations = builder.equations();
+  return true;
+}
+
+std::string PeriodicProblem::CountMessage(const Maneuver& maneuver,
+                                          int equations,
+                                          const std::string& names) const {
+  const int n = trajectory_->num_elements();
+  const bool period = period_unknown_;
+  const int needed = kNumControls * n + (period ? 1 : 0);
+  std::ostringstream message;
+  message << "maneuver " << maneuver.name() << " adds " << equations
+          << " constraint equations for " << n << " elements ("
+          << (names.empty() ? "no constraints" : names)
+          << "); a periodic problem needs exactly " << kNumControls
+          << " per element and node (one per control)";
+  if (period) {
+    message << " and one more for the unknown period (a phase condition), "
+               "i.e. "
+            << kNumControls << " x " << n << " + 1 = " << needed;
+  } else {
+    message << ", i.e. " << needed;
+  }
+  return message.str();
+}
+
+std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
+    const AircraftModel& model, const Maneuver& maneuver,
+    Trajectory* trajectory, std::string* error, bool soft,
+    const Trajectory* regularization_start, ProblemLayout layout) {
+  std::unique_ptr<PeriodicProblem> periodic(new PeriodicProblem(trajectory));
+  const int n = trajectory->num_elements();
+  CHECK_EQ(static_cast<int>(trajectory->nodes.size()), n + 1);
+  CHECK(layout != ProblemLayout::kListed ||
+        (!soft && !maneuver.period_unknown()))
+      << "the listed layout is for the nominal form with a known period";
+  const ResidualAdder add = periodic->AddBlocks(layout);
+  periodic->AddPeriodBlock(maneuver.period_unknown());
+  double* period = periodic->period_block();
+  periodic->element_equations_ = AddAllElementEquations(
+      model, trajectory, /*periodic=*/true, &periodic->problem_, period, add);
+  int equations = 0;
+  std::string names;
+  if (!periodic->AddConstraints(model, maneuver, soft, regularization_start,
+                                add, &equations, &names, error)) {
+    return nullptr;
+  }
+  const int needed = kNumControls * n + (period != nullptr ? 1 : 0);
+  if (!soft && equations != needed) {
+    *error = periodic->CountMessage(maneuver, equations, names);
+    return nullptr;
+  }
+  return periodic;
+}
+
+std::vector<BlockScales> PeriodicProblem::StepScales(
+    const AircraftModel& model) const {
+  return layout_ == ProblemLayout::kNodeBlocks
+             ? NodeBlockStepScales(*trajectory_, model)
+             : PeriodicStepScales(*trajectory_, model);
+}
+
+ceres::Problem& PeriodicProblem::problem() {
+  CHECK(layout_ != ProblemLayout::kListed)
+      << "the listed layout has no ceres::Problem";
+  return problem_;
+}
+
+ResidualLookup PeriodicProblem::lookup() const {
+  return layout_ == ProblemLayout::kListed ? listed_.Lookup()
+                                           : LookupIn(problem_);
+}
+
+std::vector<ParameterBlockInfo> PeriodicProblem::ListedParameterBlocks() const {
+  CHECK(layout_ == ProblemLayout::kListed);
+  Trajectory& traj = *trajectory_;
+  const int n = traj.num_elements();
+  std::vector<ParameterBlockInfo> blocks;
+  blocks.reserve(4 * static_cast<size_t>(n) + 1);
+  for (ElementVector& e : traj.elements) {
+    blocks.push_back({e.data(), nullptr, ElementLayout::kSize, false});
+  }
+  // As AddTrajectoryBlocks with the cycle closed: node n's attitude and
+  // momenta are node 0's; x_0 held.
+  for (int j = 0; j < n; ++j) {
+    blocks.push_back({traj.nodes[j].q.data(), &quaternion_, 4, false});
+    blocks.push_back({traj.nodes[j].pb.data(), nullptr, 6, false});
+  }
+  for (int j = 0; j <= n; ++j) {
+    blocks.push_back({traj.nodes[j].x.data(), nullptr, 3, j == 0});
+  }
+  return blocks;
+}
+
+std::shared_ptr<ceres::ParameterBlockOrdering> PeriodicProblem::MakeOrdering()
+    const {
+  return MakeSchurOrdering(*trajectory_, problem_);
+}
+
+std::vector<ceres::ResidualBlockId> PeriodicProblem::HardBlocks() const {
+  std::vector<ceres::ResidualBlockId> ids;
+  for (const ElementEquationIds& e : element_equations_) {
+    for (ceres::ResidualBlockId id :
+         {e.momentum, e.position, e.rotation, e.angular}) {
+      if (id != nullptr) ids.push_back(id);
+    }
+  }
+  return ids;
+}
+
+double PeriodicProblem::DynamicsResidualMaxNorm() const {
+  return ifd::DynamicsResidualMaxNorm(lookup(), HardBlocks());
+}
+
+void PeriodicProblem::FinishSolution() {
+  Trajectory& traj = *trajectory_;
+  const int n = traj.num_elements();
+  if (period_unknown_) {
+    // The grid of the period found: t_j = t_0 + s_j T.
+    ScaleGridToPeriod(period_, &traj.t);
+  }
+  traj.nodes[n].q = traj.nodes[0].q;
+  traj.nodes[n].pb = traj.nodes[0].pb;
+  MakeQuaternionsContinuous(&traj);
+}
+
+}  // namespace ifd
