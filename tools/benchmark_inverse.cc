@@ -87,8 +87,7 @@ const Config kConfigs[] = {
     // The node-block layout (src/periodic/node_blocks.h), one thread: compare
     // with threads1.
     {"node_blocks", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "ceres",
-     SparseLu::kKlu, true},
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "ceres", SparseLu::kKlu, true},
     {"threads2", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 2, -1, 1 << 30},
     {"no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
@@ -97,28 +96,25 @@ const Config kConfigs[] = {
      ceres::LEVENBERG_MARQUARDT, 1, 100, 1 << 30},
     // Mesh sequencing's coarse grid 32 times coarser (8: the default).
     {"coarsening_32", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 0, -1, 1 << 30, "ceres",
-     SparseLu::kKlu, false, 32},
+     ceres::LEVENBERG_MARQUARDT, 0, -1, 1 << 30, "ceres", SparseLu::kKlu, false,
+     32},
     // The square-system Newton (src/solvers/newton_lu.h), one thread.
     {"newton_lu_klu", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_lu",
-     SparseLu::kKlu},
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_lu", SparseLu::kKlu},
     {"newton_lu_umfpack", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_lu",
      SparseLu::kUmfpack},
     {"newton_lu_no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, "newton_lu",
-     SparseLu::kKlu},
+     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, "newton_lu", SparseLu::kKlu},
     // The element-block Newton (src/solvers/newton_block.h), one thread.
     {"newton_block", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
      ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_block",
      SparseLu::kKlu},
     {"newton_block_no_sequencing", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, "newton_block",
-     SparseLu::kKlu},
+     ceres::LEVENBERG_MARQUARDT, 1, 0, 1 << 30, "newton_block", SparseLu::kKlu},
     {"newton_block_coarsening_32", ceres::SPARSE_SCHUR, ceres::SUITE_SPARSE,
-     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_block",
-     SparseLu::kKlu, false, 32},
+     ceres::LEVENBERG_MARQUARDT, 1, -1, 1 << 30, "newton_block", SparseLu::kKlu,
+     false, 32},
 };
 
 // --ifd_print_iterations (read before Google Benchmark's flags): print the

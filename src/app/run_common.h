@@ -10,9 +10,9 @@
 #include "ifd/app/run.h"
 #include "ifd/core/stopwatch.h"
 #include "ifd/core/text.h"
-#include "ifd/periodic/problem_checks.h"
 #include "ifd/maneuvers/maneuver.h"
 #include "ifd/model/aircraft_model.h"
+#include "ifd/periodic/problem_checks.h"
 
 namespace ifd {
 

@@ -1,8 +1,7 @@
 #include "ifd/inverse/inverse.h"
 
-#include <array>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -123,9 +122,8 @@ constexpr int kLimitStages = 4;
 // with *done where its controls stay inside the limits (that is the
 // answer), else the note that says why the soft form follows.
 bool SolveNominalFirst(const AircraftModel& model, const Maneuver& maneuver,
-                       const InverseOptions& options,
-                       InverseSolution* solution, bool* done,
-                       std::string* error) {
+                       const InverseOptions& options, InverseSolution* solution,
+                       bool* done, std::string* error) {
   *done = false;
   if (!SolveOnce(model, maneuver, options, false, nullptr, solution, error)) {
     return false;
@@ -214,8 +212,7 @@ bool SolveWithinLimits(const AircraftModel& model, const Maneuver& maneuver,
                        const InverseOptions& options, const Trajectory& start,
                        bool from_nominal, InverseSolution* solution,
                        std::string* error) {
-  const ControlBounds bounds =
-      BoundsOf(model, maneuver.specification().limits);
+  const ControlBounds bounds = BoundsOf(model, maneuver.specification().limits);
   ControlBounds excess;
   if (from_nominal) {
     excess = ExcessOver(bounds, solution->trajectory);

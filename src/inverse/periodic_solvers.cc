@@ -55,8 +55,9 @@ SolveStart SolveByNewtonBlock(const PeriodicSolve& call, std::string* error) {
   // ceres::Problem, where newton_lu takes it.
   if (!started && listed && !fallback.empty()) return SolveStart::kRetryOnCeres;
   if (!fallback.empty()) {
-    call.summary->message += " (newton_block does not fit the problem: " +
-                             fallback + "; solved by newton_lu)";
+    call.summary->message +=
+        " (newton_block does not fit the problem: " + fallback +
+        "; solved by newton_lu)";
   }
   if (!started) {
     *error = call.summary->message;
@@ -112,9 +113,9 @@ void RecordSolve(const ResidualMaxNormMonitor& monitor,
   solution->ceres_message = summary.message;
 }
 
-// The soft form's solve (docs/method.md section 10): constrained Gauss-Newton on the
-// assembled problem, the element equations hard, the weighted constraints
-// (and regularization) the least-squares objective; with holds, the
+// The soft form's solve (docs/method.md section 10): constrained Gauss-Newton
+// on the assembled problem, the element equations hard, the weighted
+// constraints (and regularization) the least-squares objective; with holds, the
 // Lagrangian's gradient on the controls for the active set.
 bool SolveSoft(const AircraftModel& model, const Maneuver& maneuver,
                const InverseOptions& options, const ControlHolds* holds,
@@ -196,8 +197,8 @@ std::string SolversThatTake(bool PeriodicSolver::*takes) {
   std::vector<std::string> names;
   for (const PeriodicSolver& solver : PeriodicSolvers()) {
     if (solver.*takes) {
-      names.push_back(std::string(solver.summary) + " (--solver=" +
-                      solver.name + ")");
+      names.push_back(std::string(solver.summary) +
+                      " (--solver=" + solver.name + ")");
     }
   }
   return Join(names);
@@ -243,8 +244,8 @@ std::unique_ptr<ResidualMaxNormMonitor> MakeMonitor(
 // 1e-8 rad), the held controls fixed, and the step test where the nominal
 // form stops on it.
 std::vector<BlockScales> PrepareScales(const AircraftModel& model,
-                                       const InverseOptions& options,
-                                       bool soft, const ControlHolds* holds,
+                                       const InverseOptions& options, bool soft,
+                                       const ControlHolds* holds,
                                        PeriodicProblem* periodic,
                                        ResidualMaxNormMonitor* monitor) {
   std::vector<BlockScales> scales = periodic->StepScales(model);
@@ -253,8 +254,7 @@ std::vector<BlockScales> PrepareScales(const AircraftModel& model,
         {periodic->period_block(), {periodic->period() / (2 * kPi)}});
   }
   if (holds != nullptr) {
-    HoldControls(*holds, periodic->trajectory(), &periodic->problem(),
-                 &scales);
+    HoldControls(*holds, periodic->trajectory(), &periodic->problem(), &scales);
   }
   if (!soft && options.step_tolerance > 0.0) {
     if (periodic->listed() != nullptr) {
@@ -280,14 +280,13 @@ bool SolveOnceOn(const AircraftModel& model, const Maneuver& maneuver,
       LayoutOf(*solver, options, maneuver, soft, holds, allow_listed));
   if (periodic == nullptr) return false;
   ceres::Solver::Options solver_options;
-  if (!MakeSolverOptions(options, *solver, *periodic, &solver_options,
-                         error)) {
+  if (!MakeSolverOptions(options, *solver, *periodic, &solver_options, error)) {
     return false;
   }
   const std::unique_ptr<ResidualMaxNormMonitor> monitor =
       MakeMonitor(periodic.get(), options, soft);
-  const std::vector<BlockScales> scales = PrepareScales(
-      model, options, soft, holds, periodic.get(), monitor.get());
+  const std::vector<BlockScales> scales =
+      PrepareScales(model, options, soft, holds, periodic.get(), monitor.get());
   solver_options.callbacks.push_back(monitor.get());
   if (!solver->unknown_period && periodic->period_block() != nullptr) {
     *error = "--solver=" + options.solver + ": maneuver " + maneuver.name() +
@@ -300,14 +299,14 @@ bool SolveOnceOn(const AircraftModel& model, const Maneuver& maneuver,
                      solution, solve_start, error);
   }
   ceres::Solver::Summary summary;
-  const PeriodicSolve call{&model,          &options,       periodic.get(),
+  const PeriodicSolve call{&model,          &options,      periodic.get(),
                            &solver_options, monitor.get(), &summary};
   switch (solver->solve(call, error)) {
     case SolveStart::kNotStarted:
       return false;
     case SolveStart::kRetryOnCeres:
-      return SolveOnceOn(model, maneuver, options, soft, holds, solution,
-                         error, /*allow_listed=*/false);
+      return SolveOnceOn(model, maneuver, options, soft, holds, solution, error,
+                         /*allow_listed=*/false);
     case SolveStart::kSolved:
       break;
   }

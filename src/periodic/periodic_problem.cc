@@ -30,10 +30,10 @@ ResidualAdder PeriodicProblem::AddBlocks(ProblemLayout layout) {
   }
   if (layout == ProblemLayout::kListed) {
     ResidualList* list = &listed_;
-    return [list](ceres::CostFunction* cost,
-                  const std::vector<double*>& blocks) {
-      return list->Add(cost, blocks);
-    };
+    return
+        [list](ceres::CostFunction* cost, const std::vector<double*>& blocks) {
+          return list->Add(cost, blocks);
+        };
   }
   AddTrajectoryBlocks(trajectory, /*periodic=*/true, nullptr, &problem);
   problem.SetParameterBlockConstant(trajectory->nodes[0].x.data());

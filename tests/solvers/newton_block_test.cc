@@ -16,10 +16,10 @@
 #include "gtest/gtest.h"
 #include "ifd/element/time_element.h"
 #include "ifd/inverse/inverse.h"
-#include "ifd/periodic/periodic_scales.h"
 #include "ifd/maneuvers/constraints/constraint.h"
 #include "ifd/maneuvers/registry.h"
 #include "ifd/model/force_laws.h"
+#include "ifd/periodic/periodic_scales.h"
 #include "ifd/trim/tentative.h"
 #include "tests/testing/periodic.h"
 #include "tests/testing/test_util.h"
@@ -368,8 +368,7 @@ TEST_F(NewtonBlockTest, AProblemThatDoesNotFitFallsBackToTheSparseLu) {
                                &summary, &fallback));
   EXPECT_FALSE(fallback.empty());
   ASSERT_TRUE(monitor.converged()) << summary.message;
-  const InverseSolution ceres =
-      Solve({"straight_roll", 6.0}, n, "ceres");
+  const InverseSolution ceres = Solve({"straight_roll", 6.0}, n, "ceres");
   double d = 0.0;
   for (int i = 0; i < n; ++i) {
     d = std::max(d, (traj.controls(i) - ceres.trajectory.controls(i))
