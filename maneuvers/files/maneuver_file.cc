@@ -6,7 +6,6 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -14,7 +13,9 @@
 #include "ceres/problem.h"
 #include "glog/logging.h"
 #include "ifd/core/input_limits.h"
+#include "ifd/core/name_table.h"
 #include "ifd/core/notation.h"
+#include "ifd/core/text.h"
 #include "ifd/core/trajectory.h"
 #include "ifd/io/csv.h"
 #include "ifd/io/data_paths.h"
@@ -38,21 +39,12 @@ const std::vector<std::string> kMotionKeys = {
 // derivatives are differences, good to about 1e-8).
 constexpr double kPeriodicTolerance = 1e-6;
 
-std::string Format(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
-
-std::string Format(const Eigen::Vector3d& v) {
-  return "(" + Format(v[0]) + ", " + Format(v[1]) + ", " + Format(v[2]) + ")";
-}
-
-std::string Join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
+// A vector of a message, "(x, y, z)".
+std::string FormatVector(const Eigen::Vector3d& v) {
+  return "(" +
+         Join({FormatNumber(v[0], 10), FormatNumber(v[1], 10),
+               FormatNumber(v[2], 10)}) +
+         ")";
 }
 
 // The laws of the motion section, shared by the reference motion and the
@@ -254,9 +246,9 @@ class Builder {
       const double t1 = Number(e, mark, p, "end_s", kRequired, &ok);
       if (ok && !(0.0 <= t0 && t0 < t1 && t1 <= T_)) {
         r_.Fail(mark, p,
-                "needs 0 <= start_s < end_s <= T = " + Format(T_) +
-                    " s, got start_s = " + Format(t0) +
-                    ", end_s = " + Format(t1));
+                "needs 0 <= start_s < end_s <= T = " + FormatNumber(T_, 10) +
+                    " s, got start_s = " + FormatNumber(t0, 10) +
+                    ", end_s = " + FormatNumber(t1, 10));
         ok = false;
       }
       if (ok) {
@@ -386,8 +378,9 @@ class Builder {
       for (size_t k = 1; k < t.size(); ++k) {
         if (!(t[k] > t[k - 1])) {
           problem = full + ":" + std::to_string(k + 2) +
-                    ": t: the times must increase, got " + Format(t[k]) +
-                    " after " + Format(t[k - 1]);
+                    ": t: the times must increase, got " +
+                    FormatNumber(t[k], 10) + " after " +
+                    FormatNumber(t[k - 1], 10);
           break;
         }
       }
@@ -670,7 +663,7 @@ std::unique_ptr<ManeuverFile> ManeuverFile::Parse(const std::string& text,
         r.Fail(elements_mark, "elements",
                "must be an odd whole number in [3, " +
                    std::to_string(limits::kMaxElements) + "], got " +
-                   Format(elements) +
+                   FormatNumber(elements, 10) +
                    " (an even n makes the periodic problem singular, "
                    "docs/method.md section 4.1)");
       } else {
@@ -766,8 +759,6 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
       r.Fail(list_mark, "constraints",
              "must be a sequence of constraints, each {type: ...}");
     } else {
-      std::vector<std::string> kinds;
-      for (const ConstraintKind& k : ConstraintKinds()) kinds.push_back(k.name);
       for (size_t k = 0; k < list.size(); ++k) {
         const std::string p = "constraints[" + std::to_string(k) + "]";
         const YAML::Node item = list[k];
@@ -782,7 +773,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
         if (kind == nullptr) {
           r.Fail(type_mark, p + ".type",
                  "unknown constraint type '" + type +
-                     "' (known: " + Join(kinds) + ")");
+                     "' (known: " + NamesOf(ConstraintKinds()) + ")");
           continue;
         }
         const bool control = type == "fixed_control";
@@ -891,8 +882,8 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
             if (!(node >= 1 && node <= limits::kMaxElements &&
                   node == std::floor(node))) {
               r.Fail(e.at("node").key_mark, p + ".node",
-                     "must be a whole number in [1, n], got " + Format(node) +
-                         " (node 1 is the first)");
+                     "must be a whole number in [1, n], got " +
+                         FormatNumber(node, 10) + " (node 1 is the first)");
               continue;
             }
             c.index = static_cast<int>(node) - 1;
@@ -951,7 +942,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
                          std::string(*soft->display_unit ? soft->display_unit
                                                          : "the control's SI "
                                                            "unit") +
-                         "), got " + Format(reference));
+                         "), got " + FormatNumber(reference, 10));
             }
             reference *= soft->display_scale;
           }
@@ -977,10 +968,11 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
                   : std::abs(value) <= 0.5 * kPi;
         if (!in_range) {
           r.Fail(check.mark, check.path,
-                 check.type + " " + Format(shown) + (speed ? " m/s" : " deg") +
-                     " at t = " + Format(t) + " s is outside " +
-                     (speed ? "[" + Format(limits::kMinSpeed) + ", " +
-                                  Format(limits::kMaxSpeed) + "] m/s"
+                 check.type + " " + FormatNumber(shown, 10) +
+                     (speed ? " m/s" : " deg") +
+                     " at t = " + FormatNumber(t, 10) + " s is outside " +
+                     (speed ? "[" + FormatNumber(limits::kMinSpeed, 10) + ", " +
+                                  FormatNumber(limits::kMaxSpeed, 10) + "] m/s"
                             : std::string("[-90, 90] deg")));
           break;
         }
@@ -990,9 +982,10 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
         const double scale = speed ? 1.0 : 1.0 / kDegree;
         const char* unit = speed ? " m/s" : " deg";
         r.Fail(check.mark, check.path,
-               "the " + check.type + " law is not periodic: " +
-                   Format(a * scale) + unit + " at 0, " + Format(c * scale) +
-                   unit + " at T = " + Format(T) + " s");
+               "the " + check.type +
+                   " law is not periodic: " + FormatNumber(a * scale, 10) +
+                   unit + " at 0, " + FormatNumber(c * scale, 10) + unit +
+                   " at T = " + FormatNumber(T, 10) + " s");
       }
     }
   }
@@ -1001,20 +994,18 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
   // (counted where the laws are sound: the count evaluates them).
   if (r.ok() && !constraints.empty()) {
     int total = 0, total_in_all = 0;
-    std::string counts, counts_in_all;
+    std::vector<std::string> terms, terms_in_all;
     bool piloting = false;
     for (size_t k = 0; k < constraints.size(); ++k) {
       const EquationCount count =
           CountEquations(*constraints[k], aircraft.scales());
       if (count.per_element != 0 || count.in_all == 0) {
         total += count.per_element;
-        counts += (counts.empty() ? "" : " + ") + names[k] + " " +
-                  std::to_string(count.per_element);
+        terms.push_back(names[k] + " " + std::to_string(count.per_element));
       }
       if (count.in_all != 0) {
         total_in_all += count.in_all;
-        counts_in_all += (counts_in_all.empty() ? "" : " + ") + names[k] + " " +
-                         std::to_string(count.in_all);
+        terms_in_all.push_back(names[k] + " " + std::to_string(count.in_all));
       }
       std::unique_ptr<ceres::CostFunction> pilot(
           constraints[k]->CreatePilotingResidual(0.0, aircraft.scales()));
@@ -1022,6 +1013,8 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
     }
     // The unknowns besides the grid's: none while the period is given; an
     // unknown period adds one, which a phase condition balances.
+    const std::string counts = Join(terms, " + ");
+    const std::string counts_in_all = Join(terms_in_all, " + ");
     const int extra_unknowns = period_unknown_ ? 1 : 0;
     const bool soft = spec.form == SpecificationForm::kSoft;
     if (soft && total + regularized < kNumControls) {
@@ -1034,8 +1027,9 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
                  " (fewer outputs than controls: regularize the others)");
     } else if (!soft && total != kNumControls) {
       std::vector<std::string> controls;
-      for (const ControlInfo& c : aircraft.controls())
+      for (const ControlInfo& c : aircraft.controls()) {
         controls.push_back(c.name);
+      }
       r.Fail(list_mark, "constraints",
              "the constraints give " + counts + " = " + std::to_string(total) +
                  " equations per element and node; a periodic problem needs " +
@@ -1073,10 +1067,11 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
     };
     if (!((x1.rate - x0.rate).norm() <=
           kPeriodicTolerance * (1.0 + x0.rate.norm()))) {
-      r.Fail(law_marks["position"], "motion.position",
-             "the velocity is not periodic: x_dot(0) = " + Format(x0.rate) +
-                 " m/s, x_dot(T) = " + Format(x1.rate) +
-                 " m/s (T = " + Format(T) + " s)");
+      r.Fail(
+          law_marks["position"], "motion.position",
+          "the velocity is not periodic: x_dot(0) = " + FormatVector(x0.rate) +
+              " m/s, x_dot(T) = " + FormatVector(x1.rate) +
+              " m/s (T = " + FormatNumber(T, 10) + " s)");
     }
     if (offset && amplitude != 1.0) {
       // The offset of the scaled path: the departures' part scales too.
@@ -1088,9 +1083,9 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
                     kPeriodicTolerance * (1.0 + offset->norm()))) {
       r.Fail(top.at("offset_m").key_mark, "offset_m",
              "the path moves by x(T) - x(0) = " +
-                 Format(Eigen::Vector3d(x1.value - x0.value)) +
-                 " m over the period, not by the offset " + Format(*offset) +
-                 " m");
+                 FormatVector(Eigen::Vector3d(x1.value - x0.value)) +
+                 " m over the period, not by the offset " +
+                 FormatVector(*offset) + " m");
     }
     for (const char* key : {"roll_deg", "heading_deg"}) {
       const std::optional<ScalarLaw>& law =
@@ -1101,13 +1096,13 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
       const double turns = std::round(change / 360.0);
       if (!close(change, 360.0 * turns, 0.0)) {
         r.Fail(law_marks[key], std::string("motion.") + key,
-               "changes by " + Format(change) +
+               "changes by " + FormatNumber(change, 10) +
                    " deg over the period, not a multiple of 360 deg: the "
                    "attitude does not close");
       } else if (!close(a.rate, c.rate, std::abs(a.rate))) {
         r.Fail(law_marks[key], std::string("motion.") + key,
-               "the rate is not periodic: " + Format(a.rate) + " deg/s at 0, " +
-                   Format(c.rate) + " deg/s at T");
+               "the rate is not periodic: " + FormatNumber(a.rate, 10) +
+                   " deg/s at 0, " + FormatNumber(c.rate, 10) + " deg/s at T");
       }
     }
     if (laws->omega) {
@@ -1127,7 +1122,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
           2.0 * std::atan2(q.vec().norm(), std::abs(q.w())) / kDegree;
       if (!(angle <= 1e-3)) {
         r.Fail(law_marks["angular_velocity"], "motion.angular_velocity",
-               "turns the attitude by " + Format(angle) +
+               "turns the attitude by " + FormatNumber(angle, 10) +
                    " deg over the period: the attitude does not close");
       }
     }
