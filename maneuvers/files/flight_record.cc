@@ -124,115 +124,142 @@ bool ReadFlightRecord(const std::string& path, FlightRecord* record,
   return ParseFlightRecord(text.str(), path, record, error);
 }
 
-bool ParseFlightRecord(const std::string& text, const std::string& source,
-                       FlightRecord* record, std::string* error) {
-  CsvTable table;
-  if (!ParseCsv(text, source, &table, error)) return false;
+namespace {
+
+// The columns of a record: t and those of RecordColumnNames(), for
+// messages.
+std::string KnownColumns() {
+  std::vector<std::string> known = {"t"};
+  for (const char* name : RecordColumnNames()) known.push_back(name);
+  return Join(known);
+}
+
+// The header: known columns only; t, x, y, z; a roll or a heading (the
+// trims' piloting condition). "" if sound, else the problem.
+std::string CheckColumns(const CsvTable& table) {
   const auto& names = RecordColumnNames();
-  std::string known = "t";
-  for (const char* name : names) known += std::string(", ") + name;
-  const auto fail = [&](const std::string& problem) {
-    *error = source + ": " + problem;
-    return false;
-  };
   for (const std::string& column : table.columns) {
     if (column != "t" &&
         std::find_if(names.begin(), names.end(), [&](const char* n) {
           return column == n;
         }) == names.end()) {
-      return fail("line 1: unknown column '" + column + "' (known: " + known +
-                  "; units s, m, deg, m/s)");
+      return "line 1: unknown column '" + column +
+             "' (known: " + KnownColumns() + "; units s, m, deg, m/s)";
     }
   }
-  FlightRecord r;
-  r.source = source;
-  const int t_column = table.Column("t");
   std::vector<std::string> absent;
-  if (t_column < 0) absent.push_back("t");
+  if (table.Column("t") < 0) absent.push_back("t");
   for (int c = kX; c <= kZ; ++c) {
     if (table.Column(names[c]) < 0) absent.push_back(names[c]);
   }
-  const std::string missing = Join(absent);
-  if (!missing.empty()) {
-    return fail("line 1: missing column(s) " + missing +
-                " (a record needs t, x, y, z; columns: " + known + ")");
+  if (!absent.empty()) {
+    return "line 1: missing column(s) " + Join(absent) +
+           " (a record needs t, x, y, z; columns: " + KnownColumns() + ")";
   }
   if (table.Column("roll") < 0 && table.Column("heading") < 0) {
-    return fail(
-        "line 1: neither roll nor heading: the trims need a piloting "
-        "condition on the attitude (a roll or a heading column)");
+    return "line 1: neither roll nor heading: the trims need a piloting "
+           "condition on the attitude (a roll or a heading column)";
   }
+  return "";
+}
+
+// The times: at least 4 rows, increasing, bounded; into r->t from 0.
+std::string ReadTimes(const CsvTable& table, FlightRecord* r) {
+  const int t_column = table.Column("t");
   const int rows = static_cast<int>(table.rows.size());
   if (rows < 4) {
-    return fail(std::to_string(rows) +
-                " data rows: a record needs at least 4 (and one per node of "
-                "the grid)");
+    return std::to_string(rows) +
+           " data rows: a record needs at least 4 (and one per node of "
+           "the grid)";
   }
   for (int i = 0; i < rows; ++i) {
     const double t = table.rows[i][t_column];
     if (i > 0 && !(t > table.rows[i - 1][t_column])) {
-      return fail("line " + std::to_string(i + 2) + ": t = " + FormatNumber(t) +
-                  " s does not increase (the line before has t = " +
-                  FormatNumber(table.rows[i - 1][t_column]) + " s)");
+      return "line " + std::to_string(i + 2) + ": t = " + FormatNumber(t) +
+             " s does not increase (the line before has t = " +
+             FormatNumber(table.rows[i - 1][t_column]) + " s)";
     }
     if (std::abs(t) > limits::kMaxAbsTime) {
-      return fail("line " + std::to_string(i + 2) +
-                  ": |t| = " + FormatNumber(t) + " s exceeds " +
-                  FormatNumber(limits::kMaxAbsTime) + " s");
+      return "line " + std::to_string(i + 2) + ": |t| = " + FormatNumber(t) +
+             " s exceeds " + FormatNumber(limits::kMaxAbsTime) + " s";
     }
   }
   const double t0 = table.rows[0][t_column];
-  for (int i = 0; i < rows; ++i) r.t.push_back(table.rows[i][t_column] - t0);
-  const double period = r.period();
-  for (int c = 0; c < kNumRecordColumns; ++c) {
-    const int column = table.Column(names[c]);
-    r.has[c] = column >= 0;
-    if (!r.has[c]) continue;
-    std::vector<double>& y = r.value[c];
-    for (int i = 0; i < rows; ++i) {
-      const double raw = table.rows[i][column];
-      const std::string where = "line " + std::to_string(i + 2) + ": " +
-                                names[c] + " = " + FormatNumber(raw);
-      if (c <= kZ && std::abs(raw) > limits::kMaxPosition) {
-        return fail(where + " m exceeds " + FormatNumber(limits::kMaxPosition) +
-                    " m");
-      }
-      if (c == kPitch && !(std::abs(raw) < 90.0)) {
-        return fail(where +
-                    " deg: a pitch angle is within (-90, 90) deg (3-2-1 "
-                    "Euler angles)");
-      }
-      if (c == kAirspeed &&
-          !(raw >= limits::kMinSpeed && raw <= limits::kMaxSpeed)) {
-        return fail(where + " m/s is outside [" +
-                    FormatNumber(limits::kMinSpeed) + ", " +
-                    FormatNumber(limits::kMaxSpeed) + "] m/s");
-      }
-      if ((c == kRoll || c == kHeading) &&
-          std::abs(raw) > limits::kMaxAngleDeg) {
-        return fail(where + " deg is not an angle of a flight");
-      }
-      double value = IsAngle(c) ? raw * kDegree : raw;
-      // Unwrap: a step over 180 deg between rows is a wrap.
-      if (IsAngle(c) && i > 0) {
-        value += 2 * kPi * std::round((y.back() - value) / (2 * kPi));
-      }
-      y.push_back(value);
+  for (int i = 0; i < rows; ++i) r->t.push_back(table.rows[i][t_column] - t0);
+  return "";
+}
+
+// The raw value of column c at line `where` in range; "" if so.
+std::string CheckValue(int c, double raw, const std::string& where) {
+  if (c <= kZ && std::abs(raw) > limits::kMaxPosition) {
+    return where + " m exceeds " + FormatNumber(limits::kMaxPosition) + " m";
+  }
+  if (c == kPitch && !(std::abs(raw) < 90.0)) {
+    return where +
+           " deg: a pitch angle is within (-90, 90) deg (3-2-1 "
+           "Euler angles)";
+  }
+  if (c == kAirspeed &&
+      !(raw >= limits::kMinSpeed && raw <= limits::kMaxSpeed)) {
+    return where + " m/s is outside [" + FormatNumber(limits::kMinSpeed) +
+           ", " + FormatNumber(limits::kMaxSpeed) + "] m/s";
+  }
+  if ((c == kRoll || c == kHeading) && std::abs(raw) > limits::kMaxAngleDeg) {
+    return where + " deg is not an angle of a flight";
+  }
+  return "";
+}
+
+// Column c (present in the table) into r->value[c], SI, the angles
+// unwrapped and closing over the period.
+std::string ReadColumn(const CsvTable& table, int c, FlightRecord* r) {
+  const auto& names = RecordColumnNames();
+  const int column = table.Column(names[c]);
+  std::vector<double>& y = r->value[c];
+  for (size_t i = 0; i < table.rows.size(); ++i) {
+    const double raw = table.rows[i][column];
+    const std::string where = "line " + std::to_string(i + 2) + ": " +
+                              names[c] + " = " + FormatNumber(raw);
+    const std::string problem = CheckValue(c, raw, where);
+    if (!problem.empty()) return problem;
+    double value = IsAngle(c) ? raw * kDegree : raw;
+    // Unwrap: a step over 180 deg between rows is a wrap.
+    if (IsAngle(c) && i > 0) {
+      value += 2 * kPi * std::round((y.back() - value) / (2 * kPi));
     }
-    if (IsAngle(c)) {
-      const double change = y.back() - y.front();
-      const double turns = c == kPitch ? 0.0 : std::round(change / (2 * kPi));
-      const double gap = (change - 2 * kPi * turns) / kDegree;
-      if (!(std::abs(gap) <= 10.0)) {
-        return fail(
-            std::string("the ") + names[c] + " does not close over " +
-            "the period (T = " + FormatNumber(period) + " s): it changes by " +
-            FormatNumber(change / kDegree) + " deg from the first row to " +
-            "the last, " + FormatNumber(gap) + " deg from " +
-            (c == kPitch ? std::string("zero") : "a whole number of turns") +
-            " (the record must span one period)");
-      }
-    }
+    y.push_back(value);
+  }
+  if (!IsAngle(c)) return "";
+  const double change = y.back() - y.front();
+  const double turns = c == kPitch ? 0.0 : std::round(change / (2 * kPi));
+  const double gap = (change - 2 * kPi * turns) / kDegree;
+  if (std::abs(gap) <= 10.0) return "";
+  return std::string("the ") + names[c] + " does not close over " +
+         "the period (T = " + FormatNumber(r->period()) +
+         " s): it changes by " + FormatNumber(change / kDegree) +
+         " deg from the first row to " + "the last, " + FormatNumber(gap) +
+         " deg from " +
+         (c == kPitch ? std::string("zero") : "a whole number of turns") +
+         " (the record must span one period)";
+}
+
+}  // namespace
+
+bool ParseFlightRecord(const std::string& text, const std::string& source,
+                       FlightRecord* record, std::string* error) {
+  CsvTable table;
+  if (!ParseCsv(text, source, &table, error)) return false;
+  FlightRecord r;
+  r.source = source;
+  std::string problem = CheckColumns(table);
+  if (problem.empty()) problem = ReadTimes(table, &r);
+  for (int c = 0; c < kNumRecordColumns && problem.empty(); ++c) {
+    r.has[c] = table.Column(RecordColumnNames()[c]) >= 0;
+    if (r.has[c]) problem = ReadColumn(table, c, &r);
+  }
+  if (!problem.empty()) {
+    *error = source + ": " + problem;
+    return false;
   }
   *record = std::move(r);
   return true;
