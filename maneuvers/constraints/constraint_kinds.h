@@ -1,120 +1,37 @@
-// The library of constraint types (docs/method.md section 5). Each type is
-// one residual header of residuals/ applied over the grid in one of three
-// shapes: on the attitude of every distinct node, on every element block, or
-// on the position of every node but the held first one. The explicit table
-// ConstraintKinds() names them (no self-registration); maneuvers and
-// maneuver files make them by name.
+// The library of constraint types (docs/method.md section 5,
+// docs/maneuvers.md "Constraint types"): one explicit table,
+// ConstraintKinds() (no self-registration), one row per type. A row is the
+// whole of a type:
+//   - its name and summary (the equation and its count);
+//   - its parameters, the keys a maneuver file may give it besides `type`
+//     and `reference`;
+//   - its binding: how it takes its laws from the maneuver's motion laws
+//     and its parameters (through a ConstraintSource,
+//     maneuvers/constraints/constraint_source.h, which the maneuver file's
+//     reader implements); none for a type that maneuver files do not pose
+//     (pitch_angle, of flight records);
+//   - its make: the laws -> the Constraint, one residual header of
+//     residuals/constraints/ applied in one of the shapes of
+//     maneuvers/constraints/constraint_shapes.h;
+//   - its soft-form unit (docs/method.md section 10).
+// Adding a type: its residual header and one row of the table
+// (maneuvers/constraints/constraint_kinds.cc); maneuvers, maneuver files,
+// the soft form and the report take it from there.
 #ifndef IFD_MANEUVERS_CONSTRAINTS_CONSTRAINT_KINDS_H_
 #define IFD_MANEUVERS_CONSTRAINTS_CONSTRAINT_KINDS_H_
 
 #include <functional>
 #include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "Eigen/Core"
+#include "ifd/core/rigid_body.h"
 #include "ifd/maneuvers/constraints/constraint.h"
+#include "ifd/maneuvers/constraints/constraint_shapes.h"
+#include "ifd/maneuvers/constraints/constraint_source.h"
 
 namespace ifd {
-
-// Makes one residual for time t (a node) or [t0, t1] (an element).
-using NodeResidualFactory =
-    std::function<ceres::CostFunction*(double t, const Scales& scales)>;
-using ElementResidualFactory = std::function<ceres::CostFunction*(
-    double t0, double t1, const Scales& scales)>;
-// For a position: t of the node and dt of the element that ends there.
-using PositionResidualFactory = std::function<ceres::CostFunction*(
-    double t, double dt, const Scales& scales)>;
-
-// On q_j of the distinct nodes j = 0..n-1; also the trim's piloting
-// condition at any t when `piloting`.
-class NodeAttitudeConstraint final : public Constraint {
- public:
-  NodeAttitudeConstraint(std::string name, NodeResidualFactory make,
-                         bool piloting)
-      : name_(std::move(name)), make_(std::move(make)), piloting_(piloting) {}
-  std::string name() const override { return name_; }
-  void AddTo(ConstraintBuilder* builder) const override;
-  ceres::CostFunction* CreatePilotingResidual(
-      double t, const Scales& scales) const override;
-
- private:
-  std::string name_;
-  NodeResidualFactory make_;
-  bool piloting_;
-};
-
-// On every element block (velocities, rates, momenta and controls).
-class ElementBlockConstraint final : public Constraint {
- public:
-  ElementBlockConstraint(std::string name, ElementResidualFactory make)
-      : name_(std::move(name)), make_(std::move(make)) {}
-  std::string name() const override { return name_; }
-  void AddTo(ConstraintBuilder* builder) const override;
-
- private:
-  std::string name_;
-  ElementResidualFactory make_;
-};
-
-// On x_j of the nodes j = 1..n (node 0 is held at the gauge).
-class NodePositionConstraint final : public Constraint {
- public:
-  NodePositionConstraint(std::string name, PositionResidualFactory make)
-      : name_(std::move(name)), make_(std::move(make)) {}
-  std::string name() const override { return name_; }
-  void AddTo(ConstraintBuilder* builder) const override;
-
- private:
-  std::string name_;
-  PositionResidualFactory make_;
-};
-
-// One equation in all, on the attitude of one node: its 3-2-1 heading
-// equals psi (HeadingAngleResidual). The phase condition of a problem whose
-// period is an unknown: a steady or autonomous periodic motion (a 360 deg
-// level turn) is a solution at any shift of the time origin, and fixing the
-// heading of one node picks one. Not a piloting condition.
-class PhaseConstraint final : public Constraint {
- public:
-  // `node`: 0..n-1 (node 1 of the docs is 0); `origin` names where it was
-  // stated, for CheckGrid's message ("file.yaml:12: constraints[3].node").
-  PhaseConstraint(int node, double psi, std::string origin = "")
-      : node_(node), psi_(psi), origin_(std::move(origin)) {}
-  std::string name() const override { return "phase"; }
-  void AddTo(ConstraintBuilder* builder) const override;
-  std::string CheckGrid(int num_elements) const override;
-  int node() const { return node_; }
-  double psi() const { return psi_; }
-
- private:
-  int node_;
-  double psi_;
-  std::string origin_;
-};
-
-// On the attitude and boundary momenta of every distinct node j = 0..n-1
-// (a condition on the node's own velocity, such as its sideslip); the trims'
-// piloting condition at t from `piloting` (on q alone, at the trim's given
-// velocity), if set.
-class NodeStateConstraint final : public Constraint {
- public:
-  NodeStateConstraint(std::string name, NodeResidualFactory make,
-                      NodeResidualFactory piloting)
-      : name_(std::move(name)),
-        make_(std::move(make)),
-        piloting_(std::move(piloting)) {}
-  std::string name() const override { return name_; }
-  void AddTo(ConstraintBuilder* builder) const override;
-  ceres::CostFunction* CreatePilotingResidual(
-      double t, const Scales& scales) const override;
-
- private:
-  std::string name_;
-  NodeResidualFactory make_;
-  NodeResidualFactory piloting_;
-};
 
 // The time laws a constraint type is made from (those it needs).
 struct ConstraintLaws {
@@ -126,21 +43,45 @@ struct ConstraintLaws {
   std::string origin;  // where it was stated, for messages (may be empty)
 };
 
+// What a type's output is in the soft form and its report: the output's
+// display unit, the default reference and the unit of its (scaled)
+// residual in the output's SI unit (which depends on the element length
+// for the position constraints, divided by V dt).
+struct SoftFormUnit {
+  const char* display_unit;  // "m", "m/s", "deg", "" (the control's)
+  double display_scale;      // SI per display unit
+  double default_reference;  // [SI]
+  // nullptr: the type has no soft form.
+  double (*residual_unit)(const Scales& scales, double dt);
+};
+
+// Binds a type to a maneuver: sets the laws its make needs from the
+// source's motion laws and parameters; false where it cannot (each problem
+// reported through the source).
+using ConstraintBinding =
+    std::function<bool(ConstraintSource* source, ConstraintLaws* laws)>;
+using ConstraintMaker =
+    std::function<std::unique_ptr<Constraint>(const ConstraintLaws& laws)>;
+
 struct ConstraintKind {
   std::string name;
   std::string summary;  // the equation and its count
-  std::unique_ptr<Constraint> (*make)(const ConstraintLaws& laws);
+  std::vector<std::string> parameters;
+  ConstraintBinding bind;  // empty: not a type of maneuver files
+  ConstraintMaker make;
+  SoftFormUnit soft;
 };
 
-// roll_angle (scalar phi(t)), wing_axis (vector e_0(t)), element_velocity
-// (vector v(t), at mid-element), path (vector x(t)), heading (scalar psi(t)),
-// symmetric_flight (vector v(t) at the node), altitude (scalar h(t)),
-// fixed_control (index, scalar value: a constant), airspeed (scalar V(t)
-// [m/s], at mid-element), flight_path_angle (scalar gamma(t) [rad], at
-// mid-element), phase (index: the node, default 0; scalar psi: a constant
-// [rad], default 0).
+// The table, in order; which laws of ConstraintLaws each type's make takes
+// is in its row (its summary, and the binding that sets them).
 const std::vector<ConstraintKind>& ConstraintKinds();
 const ConstraintKind* FindConstraintKind(const std::string& name);
+
+// The soft-form unit of the type `name`; nullptr for a type that is not in
+// the table or has no soft form.
+const SoftFormUnit* FindSoftFormUnit(const std::string& name);
+// The types with a soft form, comma-separated (for messages).
+std::string SoftFormTypes();
 
 }  // namespace ifd
 

@@ -7,11 +7,9 @@
 #define IFD_MANEUVERS_CONSTRAINTS_SPECIFICATION_H_
 
 #include <array>
-#include <string>
 #include <vector>
 
 #include "ifd/core/notation.h"
-#include "ifd/core/rigid_body.h"
 
 namespace ifd {
 
@@ -31,7 +29,8 @@ struct Specification {
   SpecificationForm form = SpecificationForm::kNominal;
   // Per constraint of the maneuver, in its order: the reference value of
   // its output [SI: m, m/s, rad, or the control's unit]; 0 (or missing):
-  // the default of its type (src/inverse/least_squares.h).
+  // the default of its type (its soft-form unit,
+  // maneuvers/constraints/constraint_kinds.h).
   std::vector<double> references;
   // The soft form's regularization: per control the reference [SI] of its
   // deviation from the trimmed tentative controls; 0: none.
@@ -47,25 +46,6 @@ struct Specification {
     return false;
   }
 };
-
-// What one constraint type prescribes, for its soft form and its report:
-// the output's unit, the default reference and the unit of its (scaled)
-// residual in the output's SI unit (which depends on the element length
-// for the position constraints, divided by V dt).
-struct SoftOutputKind {
-  const char*
-      type;  // the constraint type (maneuvers/constraints/constraint_kinds.h)
-  const char* display_unit;  // "m", "m/s", "deg", ""
-  double display_scale;      // SI per display unit
-  double default_reference;  // [SI]
-  double (*residual_unit)(const Scales& scales, double dt);  // [SI]
-};
-// The table (path, altitude, element_velocity, roll_angle, heading,
-// wing_axis, symmetric_flight, fixed_control, airspeed, flight_path_angle,
-// sideslip, phase, pitch_angle); nullptr for a type without a soft form.
-const SoftOutputKind* FindSoftOutputKind(const std::string& type);
-// The types of the table, comma-separated (for messages).
-std::string SoftOutputTypes();
 
 }  // namespace ifd
 

@@ -2,16 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <optional>
+#include <utility>
 
 #include "ceres/problem.h"
-#include "ifd/core/input_limits.h"
 #include "ifd/core/name_table.h"
-#include "ifd/core/notation.h"
 #include "ifd/core/text.h"
 #include "ifd/core/trajectory.h"
 #include "ifd/maneuvers/constraints/constraint_kinds.h"
+#include "ifd/maneuvers/constraints/constraint_source.h"
 
 namespace ifd {
 namespace {
@@ -19,214 +17,183 @@ namespace {
 // Constraint laws are periodic to this relative tolerance (as the motion).
 constexpr double kPeriodicTolerance = 1e-6;
 
-// The keys of a constraint and the parameters of each type.
-// "reference" (the soft form's weight, docs/maneuvers.md) is a key of every
-// type.
-const std::vector<std::string> kConstraintKeys = {
-    "type", "control",     "value",    "speed_m_s", "gamma_deg",
-    "node", "heading_deg", "beta_deg", "reference"};
-const std::vector<std::string>& ConstraintParameters(const std::string& type) {
-  static const std::map<std::string, std::vector<std::string>> table = {
-      {"fixed_control", {"control", "value"}}, {"airspeed", {"speed_m_s"}},
-      {"flight_path_angle", {"gamma_deg"}},    {"sideslip", {"beta_deg"}},
-      {"phase", {"node", "heading_deg"}},
-  };
-  static const std::vector<std::string> none;
-  const auto it = table.find(type);
-  return it == table.end() ? none : it->second;
-}
-
-// The soft form's reference, in the output's display unit; 0 if none.
-double ReadReference(const YamlEntries& e, const YAML::Mark& item_mark,
-                     const std::string& p, const std::string& type,
-                     YamlReader* reader) {
-  YamlReader& r = *reader;
-  double reference = 0;
-  if (e.count("reference")) {
-    const SoftOutputKind* soft = FindSoftOutputKind(type);
-    YAML::Mark reference_mark;
-    if (soft == nullptr) {
-      r.Fail(e.at("reference").key_mark, p + ".reference",
-             type + " has no soft form");
-    } else if (r.ReadNumber(e, item_mark, p, "reference", &reference,
-                            &reference_mark)) {
-      if (!(reference > 0.0 && reference <= 1e9)) {
-        r.Fail(reference_mark, p + ".reference",
-               "must be a positive number (in " +
-                   std::string(*soft->display_unit ? soft->display_unit
-                                                   : "the control's SI "
-                                                     "unit") +
-                   "), got " + FormatNumber(reference, 10));
+// The keys of a constraint: its type, every parameter of the types of
+// maneuver files (in the table's order, once) and the soft form's
+// reference (docs/maneuvers.md), a key of every type.
+const std::vector<std::string>& ConstraintKeys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> all = {"type"};
+    for (const ConstraintKind& kind : ConstraintKinds()) {
+      if (!kind.bind) continue;
+      for (const std::string& key : kind.parameters) {
+        if (std::find(all.begin(), all.end(), key) == all.end()) {
+          all.push_back(key);
+        }
       }
-      reference *= soft->display_scale;
     }
-  }
-  return reference;
+    all.push_back("reference");
+    return all;
+  }();
+  return keys;
 }
 
-// The constraint `item` of the list (at `p`); false if it is not made.
-bool ReadConstraint(const AircraftModel& aircraft, const YAML::Node& item,
-                    const std::string& p,
-                    const std::shared_ptr<const Laws>& laws,
-                    const std::string& source, LawReader* reader,
-                    FileConstraints* out, Specification* spec) {
-  LawReader& b = *reader;
-  YamlReader& r = *reader->reader();
-  YamlEntries e;
-  std::string type;
-  if (!r.ReadMap(item, item.Mark(), p, kConstraintKeys, &e) ||
-      !r.ReadString(e, item.Mark(), p, "type", &type)) {
-    return false;
+// The types of maneuver files (the rows with a binding), for messages.
+std::string FileTypes() {
+  std::vector<std::string> names;
+  for (const ConstraintKind& kind : ConstraintKinds()) {
+    if (kind.bind) names.push_back(kind.name);
   }
-  const ConstraintKind* kind = FindConstraintKind(type);
-  const YAML::Mark type_mark = e.at("type").key_mark;
-  if (kind == nullptr) {
-    r.Fail(type_mark, p + ".type",
-           "unknown constraint type '" + type +
-               "' (known: " + NamesOf(ConstraintKinds()) + ")");
-    return false;
+  return Join(names);
+}
+
+// One constraint of the list, its entries `e` (the mapping at `p`, written
+// at `item_mark`), as the source its type's binding reads.
+class FileConstraintSource final : public ConstraintSource {
+ public:
+  FileConstraintSource(const ConstraintKind& kind, const YamlEntries& e,
+                       const YAML::Mark& item_mark, std::string p,
+                       const MotionLaws& motion, const AircraftModel& aircraft,
+                       const std::string& file, LawReader* laws,
+                       FileConstraints* out)
+      : kind_(kind),
+        e_(e),
+        item_mark_(item_mark),
+        p_(std::move(p)),
+        motion_(motion),
+        aircraft_(aircraft),
+        file_(file),
+        laws_(*laws),
+        r_(*laws->reader()),
+        out_(*out) {}
+
+  const std::string& type() const override { return kind_.name; }
+  const MotionLaws& motion() const override { return motion_; }
+  const AircraftModel& aircraft() const override { return aircraft_; }
+  bool Has(const std::string& key) const override { return e_.count(key) > 0; }
+  bool Number(const std::string& key, double* value) override {
+    YAML::Mark value_mark;
+    return r_.ReadNumber(e_, item_mark_, p_, key, value, &value_mark);
   }
-  const bool control = type == "fixed_control";
-  const std::vector<std::string>& params = ConstraintParameters(type);
-  bool params_ok = true;
+  bool String(const std::string& key, std::string* value) override {
+    return r_.ReadString(e_, item_mark_, p_, key, value);
+  }
+  bool NumberOrLaw(const std::string& key, ScalarLawFunction* law) override {
+    YAML::Node node;
+    ScalarLaw read;
+    if (!r_.Find(e_, item_mark_, p_, key, &node) ||
+        !laws_.ReadNumberOrLaw(e_.at(key), p_ + "." + key, &read)) {
+      return false;
+    }
+    *law = [read](double t) { return read.At(t).value; };
+    return true;
+  }
+  void Fail(const std::string& key, const std::string& message) override {
+    r_.Fail(MarkOf(key), p_ + "." + key, message);
+  }
+  std::string Where(const std::string& key) const override {
+    return file_ + ":" + std::to_string(MarkOf(key).line + 1) + ": " + p_ +
+           "." + key;
+  }
+  void CheckLaw(const std::string& key, ScalarLawFunction law, double lower,
+                double upper) override {
+    out_.law_checks.push_back(
+        {MarkOf(key), p_ + "." + key, &kind_, std::move(law), lower, upper});
+  }
+  void PrescribePath() override { out_.path_prescribed = true; }
+
+ private:
+  // Where `key` is written (the constraint's mapping where it is not).
+  YAML::Mark MarkOf(const std::string& key) const {
+    const auto it = e_.find(key);
+    return it == e_.end() ? item_mark_ : it->second.key_mark;
+  }
+
+  const ConstraintKind& kind_;
+  const YamlEntries& e_;
+  YAML::Mark item_mark_;
+  std::string p_;
+  const MotionLaws& motion_;
+  const AircraftModel& aircraft_;
+  const std::string& file_;
+  LawReader& laws_;
+  YamlReader& r_;
+  FileConstraints& out_;
+};
+
+// Every key of `e` is the type, the reference or a parameter of `kind`.
+bool CheckParameters(const ConstraintKind& kind, const YamlEntries& e,
+                     const std::string& p, YamlReader* r) {
+  const std::vector<std::string>& params = kind.parameters;
+  bool ok = true;
   for (const auto& [key, entry] : e) {
     if (key == "type" || key == "reference" ||
         std::find(params.begin(), params.end(), key) != params.end()) {
       continue;
     }
-    r.Fail(entry.key_mark, p + "." + key,
-           "is not a parameter of " + type +
-               (params.empty() ? " (it has none)"
-                               : " (its parameters: " + Join(params) + ")"));
-    params_ok = false;
+    r->Fail(entry.key_mark, p + "." + key,
+            "is not a parameter of " + kind.name +
+                (params.empty() ? " (it has none)"
+                                : " (its parameters: " + Join(params) + ")"));
+    ok = false;
   }
-  if (!params_ok) return false;
-  ConstraintLaws c;
-  auto needs = [&](const std::optional<ScalarLaw>& law, const char* key) {
-    if (law) return true;
-    r.Fail(type_mark, p + ".type", type + " needs the law motion." + key);
+  return ok;
+}
+
+// The soft form's reference, in the output's display unit [SI]; 0 if
+// none.
+double ReadReference(const ConstraintKind& kind, const YamlEntries& e,
+                     const YAML::Mark& item_mark, const std::string& p,
+                     YamlReader* r) {
+  if (!e.count("reference")) return 0.0;
+  const SoftFormUnit* soft = FindSoftFormUnit(kind.name);
+  if (soft == nullptr) {
+    r->Fail(e.at("reference").key_mark, p + ".reference",
+            kind.name + " has no soft form");
+    return 0.0;
+  }
+  double reference = 0;
+  YAML::Mark reference_mark;
+  if (!r->ReadNumber(e, item_mark, p, "reference", &reference,
+                     &reference_mark)) {
+    return 0.0;
+  }
+  if (!(reference > 0.0 && reference <= 1e9)) {
+    r->Fail(reference_mark, p + ".reference",
+            "must be a positive number (in " +
+                std::string(*soft->display_unit ? soft->display_unit
+                                                : "the control's SI unit") +
+                "), got " + FormatNumber(reference, 10));
+  }
+  return reference * soft->display_scale;
+}
+
+// The constraint `item` of the list (at `p`): its type, parameters,
+// binding and reference; false if it is not made.
+bool ReadConstraint(const AircraftModel& aircraft, const YAML::Node& item,
+                    const std::string& p, const MotionLaws& motion,
+                    const std::string& file, LawReader* laws,
+                    FileConstraints* out, Specification* spec) {
+  YamlReader& r = *laws->reader();
+  YamlEntries e;
+  std::string type;
+  if (!r.ReadMap(item, item.Mark(), p, ConstraintKeys(), &e) ||
+      !r.ReadString(e, item.Mark(), p, "type", &type)) {
     return false;
-  };
-  if (type == "roll_angle" && needs(laws->roll_deg, "roll_deg")) {
-    c.scalar = [laws](double t) {
-      return laws->roll_deg->At(t).value * kDegree;
-    };
-  } else if (type == "wing_axis" && needs(laws->roll_deg, "roll_deg")) {
-    // e_0 = R(chi i_1) i_3 with chi the roll law.
-    c.vector = [laws](double t) {
-      const double chi = laws->roll_deg->At(t).value * kDegree;
-      return Eigen::Vector3d(0.0, -std::sin(chi), std::cos(chi));
-    };
-  } else if (type == "heading" && needs(laws->heading_deg, "heading_deg")) {
-    c.scalar = [laws](double t) {
-      return laws->heading_deg->At(t).value * kDegree;
-    };
-  } else if (type == "element_velocity" || type == "symmetric_flight") {
-    c.vector = [laws](double t) { return laws->position.At(t).rate; };
-  } else if (type == "path") {
-    out->path_prescribed = true;
-    c.vector = [laws](double t) { return laws->position.At(t).value; };
-  } else if (type == "altitude") {
-    c.scalar = [laws](double t) { return -laws->position.At(t).value[2]; };
-  } else if (type == "sideslip") {
-    // beta: the law given (a number or terms) [deg], else zero; the
-    // trims' velocity is the path's rate.
-    std::optional<ScalarLaw> given;
-    if (e.count("beta_deg")) {
-      ScalarLaw law;
-      if (!b.ReadNumberOrLaw(e.at("beta_deg"), p + ".beta_deg", &law)) {
-        return false;
-      }
-      given = law;
-    }
-    c.scalar = [given](double t) {
-      return given ? given->At(t).value * kDegree : 0.0;
-    };
-    c.vector = [laws](double t) { return laws->position.At(t).rate; };
-    if (given) {
-      out->law_checks.push_back(
-          {e.at("beta_deg").key_mark, p + ".beta_deg", type, c.scalar});
-    }
-  } else if (type == "airspeed" || type == "flight_path_angle") {
-    // The law given (a number or terms), else the path's.
-    const bool speed = type == "airspeed";
-    const char* key = speed ? "speed_m_s" : "gamma_deg";
-    std::optional<ScalarLaw> given;
-    if (e.count(key)) {
-      ScalarLaw law;
-      if (!b.ReadNumberOrLaw(e.at(key), p + "." + key, &law)) {
-        return false;
-      }
-      given = law;
-    }
-    const std::string where = p + "." + (given ? key : "type");
-    const YAML::Mark mark = given ? e.at(key).key_mark : e.at("type").key_mark;
-    if (speed) {
-      c.scalar = [laws, given](double t) {
-        return given ? given->At(t).value : laws->position.At(t).rate.norm();
-      };
-    } else {
-      c.scalar = [laws, given](double t) {
-        if (given) return given->At(t).value * kDegree;
-        const Eigen::Vector3d v = laws->position.At(t).rate;
-        return std::atan2(-v[2], std::hypot(v[0], v[1]));
-      };
-    }
-    out->law_checks.push_back({mark, where, type, c.scalar});
-  } else if (type == "phase") {
-    c.index = 0;
-    c.scalar = [](double) { return 0.0; };
-    if (e.count("node")) {
-      double node = 0;
-      YAML::Mark node_mark;
-      if (!r.ReadNumber(e, item.Mark(), p, "node", &node, &node_mark)) {
-        return false;
-      }
-      if (!(node >= 1 && node <= limits::kMaxElements &&
-            node == std::floor(node))) {
-        r.Fail(e.at("node").key_mark, p + ".node",
-               "must be a whole number in [1, n], got " +
-                   FormatNumber(node, 10) + " (node 1 is the first)");
-        return false;
-      }
-      c.index = static_cast<int>(node) - 1;
-      c.origin = source + ":" + std::to_string(e.at("node").key_mark.line + 1) +
-                 ": " + p + ".node";
-    }
-    if (e.count("heading_deg")) {
-      double psi = 0;
-      YAML::Mark psi_mark;
-      if (!r.ReadNumber(e, item.Mark(), p, "heading_deg", &psi, &psi_mark)) {
-        return false;
-      }
-      c.scalar = [psi](double) { return psi * kDegree; };
-    }
-  } else if (control) {
-    std::string name;
-    double value = 0;
-    YAML::Mark value_mark;
-    if (!r.ReadString(e, item.Mark(), p, "control", &name) ||
-        !r.ReadNumber(e, item.Mark(), p, "value", &value, &value_mark)) {
-      return false;
-    }
-    std::vector<std::string> controls;
-    for (int i = 0; i < kNumControls; ++i) {
-      const ControlInfo& info = aircraft.controls()[i];
-      controls.push_back(info.name);
-      if (info.name == name) {
-        c.index = i;
-        c.scalar = [value, info](double) { return value * info.display_scale; };
-      }
-    }
-    if (c.index < 0) {
-      r.Fail(e.at("control").key_mark, p + ".control",
-             "unknown control '" + name + "' of " + aircraft.name() +
-                 " (known: " + Join(controls) + ")");
-    }
   }
-  if (!c.scalar && !c.vector) return false;
-  spec->references.push_back(ReadReference(e, item.Mark(), p, type, &r));
-  out->constraints.push_back(kind->make(c));
+  const ConstraintKind* kind = FindConstraintKind(type);
+  if (kind == nullptr || !kind->bind) {
+    r.Fail(
+        e.at("type").key_mark, p + ".type",
+        "unknown constraint type '" + type + "' (known: " + FileTypes() + ")");
+    return false;
+  }
+  if (!CheckParameters(*kind, e, p, &r)) return false;
+  FileConstraintSource source(*kind, e, item.Mark(), p, motion, aircraft, file,
+                              laws, out);
+  ConstraintLaws bound;
+  if (!kind->bind(&source, &bound)) return false;
+  spec->references.push_back(ReadReference(*kind, e, item.Mark(), p, &r));
+  out->constraints.push_back(kind->make(bound));
   out->names.push_back(type);
   return true;
 }
@@ -293,14 +260,44 @@ Counts CountAll(const FileConstraints& constraints, const Scales& scales) {
   return all;
 }
 
+// The law of one check: in [lower, upper] at 257 times over the period,
+// and back to its value at 0 after T; shown in the type's display unit.
+void CheckConstraintLaw(const LawCheck& check, double T, YamlReader* r) {
+  const std::string& type = check.kind->name;
+  const SoftFormUnit& soft = check.kind->soft;
+  const std::string unit = std::string(" ") + soft.display_unit;
+  constexpr int kSamples = 256;
+  for (int k = 0; k <= kSamples; ++k) {
+    const double t = T * k / kSamples;
+    const double value = check.law(t);
+    if (!(value >= check.lower && value <= check.upper)) {
+      r->Fail(check.mark, check.path,
+              type + " " + FormatNumber(value / soft.display_scale, 10) + unit +
+                  " at t = " + FormatNumber(t, 10) + " s is outside [" +
+                  FormatNumber(check.lower / soft.display_scale, 10) + ", " +
+                  FormatNumber(check.upper / soft.display_scale, 10) + "]" +
+                  unit);
+      break;
+    }
+  }
+  const double a = check.law(0.0), c = check.law(T);
+  if (!(std::abs(c - a) <= kPeriodicTolerance * (1.0 + std::abs(a)))) {
+    const double scale = 1.0 / soft.display_scale;
+    r->Fail(check.mark, check.path,
+            "the " + type +
+                " law is not periodic: " + FormatNumber(a * scale, 10) + unit +
+                " at 0, " + FormatNumber(c * scale, 10) + unit +
+                " at T = " + FormatNumber(T, 10) + " s");
+  }
+}
+
 }  // namespace
 
 void ReadConstraints(const AircraftModel& aircraft, const YamlEntries& top,
-                     const YAML::Mark& top_mark,
-                     const std::shared_ptr<const Laws>& laws,
-                     const std::string& source, LawReader* reader,
+                     const YAML::Mark& top_mark, const MotionLaws& motion,
+                     const std::string& file, LawReader* laws,
                      FileConstraints* out, Specification* spec) {
-  YamlReader& r = *reader->reader();
+  YamlReader& r = *laws->reader();
   YAML::Node list;
   if (!r.Find(top, top_mark, "", "constraints", &list, &out->list_mark)) {
     return;
@@ -312,43 +309,14 @@ void ReadConstraints(const AircraftModel& aircraft, const YamlEntries& top,
   }
   for (size_t k = 0; k < list.size(); ++k) {
     ReadConstraint(aircraft, list[k], "constraints[" + std::to_string(k) + "]",
-                   laws, source, reader, out, spec);
+                   motion, file, laws, out, spec);
   }
 }
 
 void CheckConstraintLaws(const FileConstraints& constraints, double T,
-                         YamlReader* r) {
+                         YamlReader* reader) {
   for (const LawCheck& check : constraints.law_checks) {
-    const bool speed = check.type == "airspeed";
-    constexpr int kSamples = 256;
-    for (int k = 0; k <= kSamples; ++k) {
-      const double t = T * k / kSamples;
-      const double value = check.law(t);
-      const double shown = speed ? value : value / kDegree;
-      const bool in_range =
-          speed ? value >= limits::kMinSpeed && value <= limits::kMaxSpeed
-                : std::abs(value) <= 0.5 * kPi;
-      if (!in_range) {
-        r->Fail(check.mark, check.path,
-                check.type + " " + FormatNumber(shown, 10) +
-                    (speed ? " m/s" : " deg") +
-                    " at t = " + FormatNumber(t, 10) + " s is outside " +
-                    (speed ? "[" + FormatNumber(limits::kMinSpeed, 10) + ", " +
-                                 FormatNumber(limits::kMaxSpeed, 10) + "] m/s"
-                           : std::string("[-90, 90] deg")));
-        break;
-      }
-    }
-    const double a = check.law(0.0), c = check.law(T);
-    if (!(std::abs(c - a) <= kPeriodicTolerance * (1.0 + std::abs(a)))) {
-      const double scale = speed ? 1.0 : 1.0 / kDegree;
-      const char* unit = speed ? " m/s" : " deg";
-      r->Fail(check.mark, check.path,
-              "the " + check.type +
-                  " law is not periodic: " + FormatNumber(a * scale, 10) +
-                  unit + " at 0, " + FormatNumber(c * scale, 10) + unit +
-                  " at T = " + FormatNumber(T, 10) + " s");
-    }
+    CheckConstraintLaw(check, T, reader);
   }
 }
 

@@ -15,19 +15,24 @@
 
 #include "ifd/io/yaml_reader.h"
 #include "ifd/maneuvers/constraints/constraint.h"
+#include "ifd/maneuvers/constraints/constraint_kinds.h"
+#include "ifd/maneuvers/constraints/constraint_source.h"
 #include "ifd/maneuvers/constraints/specification.h"
 #include "ifd/maneuvers/files/law_reader.h"
-#include "ifd/maneuvers/files/motion_section.h"
 #include "ifd/model/aircraft_model.h"
 #include "yaml-cpp/yaml.h"
 
 namespace ifd {
 
-// A constraint's own law, checked once the motion is known.
+// A constraint's own law [SI], checked once the motion is known to lie in
+// [lower, upper] and to be periodic (ConstraintSource::CheckLaw); its
+// problems reported at `mark` and `path` in the display unit of its type.
 struct LawCheck {
   YAML::Mark mark;
-  std::string path, type;
-  std::function<double(double)> law;  // [m/s] or [rad]
+  std::string path;
+  const ConstraintKind* kind;
+  std::function<double(double)> law;
+  double lower, upper;
 };
 
 struct FileConstraints {
@@ -39,13 +44,16 @@ struct FileConstraints {
 };
 
 // Reads the list `constraints` of the document's top-level entries, for
-// `aircraft` and the motion's `laws`, into *out, and each constraint's
-// reference (0: its type's default) into spec->references. `source` names
-// the file in the messages given later (a phase node beyond the grid).
+// `aircraft` and the `motion` laws, into *out, and each constraint's
+// reference (0: its type's default) into spec->references: each item's
+// type found in the table, its keys checked against the type's parameters,
+// its laws bound by the type's binding (through a ConstraintSource on the
+// item) and the constraint made by the type's make. `file` names the file
+// in the messages given later (a phase node beyond the grid); `laws` reads
+// the parameters that are laws.
 void ReadConstraints(const AircraftModel& aircraft, const YamlEntries& top,
-                     const YAML::Mark& top_mark,
-                     const std::shared_ptr<const Laws>& laws,
-                     const std::string& source, LawReader* reader,
+                     const YAML::Mark& top_mark, const MotionLaws& motion,
+                     const std::string& file, LawReader* laws,
                      FileConstraints* out, Specification* spec);
 
 // The constraints' own laws: finite, in range and periodic in value

@@ -15,7 +15,6 @@
 #include "ifd/core/text.h"
 #include "ifd/io/csv.h"
 #include "ifd/maneuvers/constraints/constraint_kinds.h"
-#include "ifd/residuals/constraints/pitch_angle_residual.h"
 
 namespace ifd {
 namespace {
@@ -406,13 +405,9 @@ std::unique_ptr<Maneuver> MakeRecordedManeuver(const AircraftModel& aircraft,
     maneuver->AddConstraint(FindConstraintKind("roll_angle")->make(roll));
   }
   if (record.has[kPitch]) {
-    const std::function<double(double)> theta = at(kPitch);
-    maneuver->AddConstraint(std::make_unique<NodeAttitudeConstraint>(
-        "pitch_angle",
-        [theta](double t, const Scales& s) {
-          return PitchAngleResidual::Create(theta(t), s);
-        },
-        /*piloting=*/false));
+    ConstraintLaws pitch;
+    pitch.scalar = at(kPitch);
+    maneuver->AddConstraint(FindConstraintKind("pitch_angle")->make(pitch));
   }
   if (record.has[kHeading]) {
     ConstraintLaws heading;

@@ -167,8 +167,8 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
   int regularized = 0;
   ReadSpecification(aircraft, top, top_mark, &r, &spec, &regularized);
   FileConstraints constraints;
-  ReadConstraints(aircraft, top, top_mark, motion.laws, source_, &laws,
-                  &constraints, &spec);
+  ReadConstraints(aircraft, top, top_mark, ConstraintMotion(motion.laws),
+                  source_, &laws, &constraints, &spec);
   // The checks that evaluate the laws, where the motion is sound.
   if (motion.ok) CheckConstraintLaws(constraints, T, &r);
   if (r.ok() && !constraints.constraints.empty()) {

@@ -227,6 +227,21 @@ void CheckMotionPeriodic(const MotionSection& motion, const YamlEntries& top,
   if (motion.laws->omega) CheckAngularVelocityCloses(motion, T, reader);
 }
 
+MotionLaws ConstraintMotion(const std::shared_ptr<const Laws>& laws) {
+  MotionLaws m;
+  m.position = [laws](double t) { return laws->position.At(t).value; };
+  m.velocity = [laws](double t) { return laws->position.At(t).rate; };
+  if (laws->roll_deg) {
+    m.roll = [laws](double t) { return laws->roll_deg->At(t).value * kDegree; };
+  }
+  if (laws->heading_deg) {
+    m.heading = [laws](double t) {
+      return laws->heading_deg->At(t).value * kDegree;
+    };
+  }
+  return m;
+}
+
 std::unique_ptr<ReferenceMotion> MakeFileMotion(
     std::shared_ptr<const Laws> laws, bool path_prescribed, double gravity) {
   return std::make_unique<FileMotion>(std::move(laws), path_prescribed,

@@ -13,6 +13,7 @@
 
 #include "Eigen/Core"
 #include "ifd/io/yaml_reader.h"
+#include "ifd/maneuvers/constraints/constraint_source.h"
 #include "ifd/maneuvers/files/law_reader.h"
 #include "ifd/maneuvers/files/motion_terms.h"
 #include "ifd/maneuvers/reference_motion.h"
@@ -53,6 +54,11 @@ void CheckMotionPeriodic(const MotionSection& motion, const YamlEntries& top,
                          std::optional<Eigen::Vector3d> offset,
                          double amplitude, const VectorLaw& departures,
                          double T, YamlReader* reader);
+
+// The motion laws as the constraint types take them
+// (maneuvers/constraints/constraint_source.h): in SI, the roll and heading
+// empty where the file has none.
+MotionLaws ConstraintMotion(const std::shared_ptr<const Laws>& laws);
 
 // The trim reference of a file maneuver: v = x_dot; omega given, or derived
 // as the turn rate of the velocity plus the roll rate about it; the

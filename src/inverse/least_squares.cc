@@ -23,17 +23,17 @@ bool AddSpecifiedConstraints(const std::vector<const Constraint*>& constraints,
   for (size_t c = 0; c < constraints.size(); ++c) {
     OutputBlocks out;
     out.name = constraints[c]->name();
-    out.kind = FindSoftOutputKind(out.name);
-    if (soft != nullptr && out.kind == nullptr) {
+    out.unit = FindSoftFormUnit(out.name);
+    if (soft != nullptr && out.unit == nullptr) {
       *error = "constraint " + out.name +
                " has no soft form (no reference unit for its output); the "
                "soft form takes: " +
-               SoftOutputTypes();
+               SoftFormTypes();
       return false;
     }
     const double unit =
-        out.kind != nullptr ? out.kind->residual_unit(scales, dt) : 1.0;
-    out.reference = out.kind != nullptr ? out.kind->default_reference : 1.0;
+        out.unit != nullptr ? out.unit->residual_unit(scales, dt) : 1.0;
+    out.reference = out.unit != nullptr ? out.unit->default_reference : 1.0;
     if (soft != nullptr && c < soft->references.size() &&
         soft->references[c] != 0.0) {
       out.reference = soft->references[c];
@@ -187,9 +187,9 @@ std::vector<OutputDeviation> EvaluateOutputDeviations(
   for (const OutputBlocks& out : outputs) {
     OutputDeviation d;
     d.name = out.name;
-    if (out.kind != nullptr) {
-      d.display_unit = out.kind->display_unit;
-      d.display_scale = out.kind->display_scale;
+    if (out.unit != nullptr) {
+      d.display_unit = out.unit->display_unit;
+      d.display_scale = out.unit->display_scale;
     }
     d.reference = out.reference;
     double sum2 = 0;

@@ -14,6 +14,7 @@
 #include "ceres/problem.h"
 #include "ifd/core/trajectory.h"
 #include "ifd/maneuvers/constraints/constraint.h"
+#include "ifd/maneuvers/constraints/constraint_kinds.h"
 #include "ifd/maneuvers/constraints/specification.h"
 #include "ifd/model/aircraft_model.h"
 #include "ifd/solvers/solver_util.h"
@@ -25,7 +26,9 @@ namespace ifd {
 // weighted in the soft form).
 struct OutputBlocks {
   std::string name;  // the constraint type
-  const SoftOutputKind* kind = nullptr;
+  // Its soft-form unit (maneuvers/constraints/constraint_kinds.h); nullptr
+  // for a type without one.
+  const SoftFormUnit* unit = nullptr;
   double reference = 0;  // [SI] (the soft form's weight is 1/reference)
   double si_per_residual = 1;
   std::vector<ceres::ResidualBlockId> blocks;

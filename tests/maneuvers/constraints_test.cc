@@ -3,12 +3,17 @@
 // equation per node: airspeed and flight_path_angle (one per element, at the
 // element's mid-time) and the phase condition (one equation in all, on one
 // node's attitude), added through the real ConstraintBuilder
-// (tests/testing/constraints.h) so that the counts are the builder's.
+// (tests/testing/constraints.h) so that the counts are the builder's; and
+// of the rows themselves: every make names its type and has the soft-form
+// unit the soft form finds, and the bindings read the motion and the
+// parameters through a ConstraintSource alone (one without a file here).
 #include <cmath>
+#include <map>
 #include <memory>
 #include <random>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -186,6 +191,118 @@ TEST(PhaseConstraint, CheckGridRefusesANodeBeyondTheGrid) {
     laws.index = 0;
     EXPECT_EQ(kind.make(laws)->CheckGrid(3), "") << kind.name;
   }
+}
+
+// Every row makes the constraint it names, and its soft-form unit is the
+// one the soft form finds; only pitch_angle (flight records) has no
+// binding.
+TEST(ConstraintKinds, EveryRowMakesItsNamedConstraintWithItsSoftFormUnit) {
+  const std::string soft_types = SoftFormTypes();
+  for (const ConstraintKind& kind : ConstraintKinds()) {
+    ConstraintLaws laws;
+    laws.scalar = [](double) { return 0.0; };
+    laws.vector = [](double) { return Eigen::Vector3d(190.0, 0, 0); };
+    laws.index = 0;
+    ASSERT_TRUE(kind.make) << kind.name;
+    EXPECT_EQ(kind.make(laws)->name(), kind.name);
+    EXPECT_NE(kind.soft.residual_unit, nullptr) << kind.name;
+    EXPECT_EQ(FindSoftFormUnit(kind.name), &kind.soft);
+    EXPECT_NE(soft_types.find(kind.name), std::string::npos) << kind.name;
+    EXPECT_EQ(static_cast<bool>(kind.bind), kind.name != "pitch_angle")
+        << kind.name;
+  }
+  EXPECT_EQ(FindSoftFormUnit("heading_at_node"), nullptr);
+}
+
+// A source of a type's binding without a file: the motion of a steady
+// climb, the parameters given as numbers, the problems and checks kept.
+class FakeSource final : public ConstraintSource {
+ public:
+  FakeSource(std::string type, std::map<std::string, double> parameters)
+      : type_(std::move(type)), parameters_(std::move(parameters)) {
+    motion_.velocity = [](double) { return Eigen::Vector3d(180, 0, -20); };
+    motion_.position = [](double t) {
+      return Eigen::Vector3d(180 * t, 0, -20 * t);
+    };
+  }
+  const std::string& type() const override { return type_; }
+  const MotionLaws& motion() const override { return motion_; }
+  const AircraftModel& aircraft() const override {
+    return test::A4DModelFromFile();
+  }
+  bool Has(const std::string& key) const override {
+    return parameters_.count(key) > 0;
+  }
+  bool Number(const std::string& key, double* value) override {
+    if (!Has(key)) return false;
+    *value = parameters_.at(key);
+    return true;
+  }
+  bool String(const std::string&, std::string*) override { return false; }
+  bool NumberOrLaw(const std::string& key, ScalarLawFunction* law) override {
+    double value = 0;
+    if (!Number(key, &value)) return false;
+    *law = [value](double) { return value; };
+    return true;
+  }
+  void Fail(const std::string& key, const std::string& message) override {
+    failures.push_back(key + ": " + message);
+  }
+  std::string Where(const std::string& key) const override { return key; }
+  void CheckLaw(const std::string& key, ScalarLawFunction law, double lower,
+                double upper) override {
+    checks.push_back({key, law(0.0), lower, upper});
+  }
+  void PrescribePath() override { path_prescribed = true; }
+
+  struct Check {
+    std::string key;
+    double value_at_0, lower, upper;
+  };
+  std::vector<std::string> failures;
+  std::vector<Check> checks;
+  bool path_prescribed = false;
+
+ private:
+  std::string type_;
+  std::map<std::string, double> parameters_;
+  MotionLaws motion_;
+};
+
+// The bindings take their laws through the source alone: a motion law the
+// maneuver lacks is refused against the type, a number-or-law parameter
+// is scaled to SI and checked, its default is the path's, and a path
+// constraint makes the trims fly the path.
+TEST(ConstraintKinds, BindingsReadTheMotionAndTheParametersThroughTheSource) {
+  ConstraintLaws laws;
+  FakeSource roll("roll_angle", {});
+  EXPECT_FALSE(FindConstraintKind("roll_angle")->bind(&roll, &laws));
+  ASSERT_EQ(roll.failures.size(), 1u);
+  EXPECT_EQ(roll.failures[0], "type: roll_angle needs the law motion.roll_deg");
+
+  FakeSource gamma("flight_path_angle", {{"gamma_deg", 5.0}});
+  ASSERT_TRUE(FindConstraintKind("flight_path_angle")->bind(&gamma, &laws));
+  EXPECT_NEAR(laws.scalar(3.0), 5.0 * kDegree, 1e-16);
+  ASSERT_EQ(gamma.checks.size(), 1u);
+  EXPECT_EQ(gamma.checks[0].key, "gamma_deg");
+  EXPECT_EQ(gamma.checks[0].upper, 0.5 * kPi);
+
+  FakeSource speed("airspeed", {});
+  ASSERT_TRUE(FindConstraintKind("airspeed")->bind(&speed, &laws));
+  EXPECT_NEAR(laws.scalar(1.0), std::hypot(180.0, 20.0), 1e-12);
+  ASSERT_EQ(speed.checks.size(), 1u);
+  EXPECT_EQ(speed.checks[0].key, "type");
+
+  FakeSource path("path", {});
+  ASSERT_TRUE(FindConstraintKind("path")->bind(&path, &laws));
+  EXPECT_TRUE(path.path_prescribed);
+  EXPECT_EQ(laws.vector(2.0), Eigen::Vector3d(360, 0, -40));
+
+  FakeSource phase("phase", {{"node", 3}, {"heading_deg", 90}});
+  ASSERT_TRUE(FindConstraintKind("phase")->bind(&phase, &laws));
+  EXPECT_EQ(laws.index, 2);
+  EXPECT_EQ(laws.origin, "node");
+  EXPECT_NEAR(laws.scalar(0.0), 0.5 * kPi, 1e-15);
 }
 
 }  // namespace
