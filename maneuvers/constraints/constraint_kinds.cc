@@ -10,6 +10,7 @@
 #include "ifd/core/text.h"
 #include "ifd/residuals/constraints/airspeed_residual.h"
 #include "ifd/residuals/constraints/altitude_residual.h"
+#include "ifd/residuals/constraints/climb_rate_residual.h"
 #include "ifd/residuals/constraints/element_velocity_residual.h"
 #include "ifd/residuals/constraints/fixed_control_residual.h"
 #include "ifd/residuals/constraints/flight_path_angle_residual.h"
@@ -330,6 +331,15 @@ const std::vector<ConstraintKind>& ConstraintKinds() {
        "one control delta_i[k] = a constant on every element (1 per element)",
        Keys{"control", "value"}, &BindFixedControl, &MakeFixedControl,
        kControlUnit},
+      {"climb_rate", "-v_i,3 = hdot(t_mid) on every element (1 per element)",
+       Keys{"climb_rate_m_s"},
+       LawParameter("climb_rate_m_s", 1.0, -limits::kMaxSpeed,
+                    limits::kMaxSpeed,
+                    [](const MotionLaws& motion, double t) {
+                      return -motion.velocity(t)[2];
+                    }),
+       OnElements<double>("climb_rate", &ClimbRateResidual::Create),
+       kMetresPerSecond},
       {"airspeed", "|v_i| = V(t_mid) on every element, no wind (1 per element)",
        Keys{"speed_m_s"},
        LawParameter("speed_m_s", 1.0, limits::kMinSpeed, limits::kMaxSpeed,

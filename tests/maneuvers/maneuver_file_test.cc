@@ -4,6 +4,10 @@
 //     give the same controls (to 1e-10) in the same Newton iterations;
 //   - a path with an offset over the period (x(T) = x(0) + d) needs nothing
 //     more: the solution's x_{n+1} - x_1 is d;
+//   - a constraint type added as one row of the table (climb_rate) is
+//     posed from a file as the others are: its steady climb flies as the
+//     same climb posed by its altitude, its law of t is met at the element
+//     mid-times;
 //   - every bad specification is refused before any solve with the file,
 //     line and key.
 #include "ifd/maneuvers/files/maneuver_file.h"
@@ -453,6 +457,82 @@ TEST(ManeuverFileRefusal, PhaseConditionNeedsAnUnknownPeriod) {
                          "  - {type: phase, node: 3, heading_deg: 10}\n"),
                  "the constraints give airspeed 1 + flight_path_angle 1 + "
                  "heading 1 = 3 equations per element and node");
+}
+
+// --- climb_rate -------------------------------------------------------------
+
+// kClimb with its climb angle replaced by `constraint`.
+std::string ClimbBy(const std::string& constraint) {
+  return Replace(kClimb, "{type: flight_path_angle, gamma_deg: 5}", constraint);
+}
+
+// The steady climb of kClimb posed by its climb rate (airspeed 1 +
+// climb_rate 1 per element, heading 1 + roll_angle 1 per node), the rate by
+// default the path's -z_dot, and by its altitude (-x_j,3 = h(t_j) on the
+// node positions, 1 per node), an independent route through the position
+// kinematics: the same controls, and the elements climb at the path's
+// 16.5596 m/s.
+TEST(ManeuverFileConstraints, SteadyClimbRateFliesAsTheAltitudeRoute) {
+  const int n = 31;
+  const InverseSolution rate = SolveFile(ClimbBy("{type: climb_rate}"), n);
+  const InverseSolution altitude = SolveFile(ClimbBy("{type: altitude}"), n);
+  ASSERT_TRUE(rate.converged) << rate.ceres_message;
+  ASSERT_TRUE(altitude.converged) << altitude.ceres_message;
+  double controls = 0, climb = 0;
+  for (int i = 0; i < n; ++i) {
+    controls = std::max(controls, (rate.trajectory.controls(i) -
+                                   altitude.trajectory.controls(i))
+                                      .lpNorm<Eigen::Infinity>());
+    const Eigen::Vector3d v =
+        rate.trajectory.elements[i].segment<3>(ElementLayout::kVelocity);
+    climb = std::max(climb, std::abs(-v[2] - 16.5596));
+  }
+  EXPECT_LE(controls, 1e-8);
+  EXPECT_LE(climb, 1e-8);
+  std::printf(
+      "climb_rate: %d iterations (altitude: %d), control difference %.2g, "
+      "|-v_3 - 16.5596| %.2g m/s\n",
+      rate.iterations, altitude.iterations, controls, climb);
+}
+
+// A climb-rate law of t (terms), taken at the element mid-times: the
+// solution's elements climb at it (-v_3, i_3 down) at the given speed.
+TEST(ManeuverFileConstraints, ClimbRateLawOfTime) {
+  const int n = 31;
+  const InverseSolution s = SolveFile(
+      ClimbBy("{type: climb_rate, climb_rate_m_s: [{polynomial: "
+              "{coefficients: [10]}}, {sinusoid: {amplitude: 3, cycles: "
+              "1}}]}"),
+      n);
+  ASSERT_TRUE(s.converged) << s.ceres_message;
+  double climb = 0, speed = 0;
+  for (int i = 0; i < n; ++i) {
+    const double tm = 0.5 * (s.trajectory.t[i] + s.trajectory.t[i + 1]);
+    const Eigen::Vector3d v =
+        s.trajectory.elements[i].segment<3>(ElementLayout::kVelocity);
+    climb = std::max(
+        climb, std::abs(-v[2] - 10.0 - 3.0 * std::sin(2 * kPi * tm / 10)));
+    speed = std::max(speed, std::abs(v.norm() - 190.0));
+  }
+  EXPECT_LE(climb, 1e-8);
+  EXPECT_LE(speed, 1e-8);
+}
+
+TEST(ManeuverFileRefusal, ClimbRateParameterAndLaw) {
+  EXPECT_EQ(Refusal(ClimbBy("{type: climb_rate, climb_rate_m_s: -4}")), "");
+  EXPECT_REFUSED(ClimbBy("{type: climb_rate, speed_m_s: 3}"),
+                 "test.yaml:14: constraints[1].speed_m_s: is not a parameter "
+                 "of climb_rate (its parameters: climb_rate_m_s)");
+  EXPECT_REFUSED(ClimbBy("{type: climb_rate, climb_rate_m_s: 2e4}"),
+                 "test.yaml:14: constraints[1].climb_rate_m_s: climb_rate "
+                 "20000 m/s at t = 0 s is outside [-10000, 10000] m/s");
+  EXPECT_REFUSED(
+      ClimbBy("{type: climb_rate, climb_rate_m_s: [{ramp: {change: 5}}]}"),
+      "test.yaml:14: constraints[1].climb_rate_m_s: the climb_rate law is "
+      "not periodic: 0 m/s at 0, 5 m/s at T = 10 s");
+  EXPECT_REFUSED(ClimbBy("{type: climb_rate, reference: 0}"),
+                 "test.yaml:14: constraints[1].reference: must be a positive "
+                 "number (in m/s), got 0");
 }
 
 // --- An unknown period -----------------------------------------------------
