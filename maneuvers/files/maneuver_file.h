@@ -10,10 +10,14 @@
 // maneuver for an aircraft and a period and checks what needs them: every
 // key and term, the expressions (parse errors with their position), the
 // tables, the control names, each constraint type's parameters and laws
-// (airspeed and flight-path angle in range and periodic), the equation count
-// (kNumControls per element and node, and none in all while the period is
-// given: a phase condition needs an unknown period) and the periodicity of
-// the motion. Every problem is reported as
+// (the laws of airspeed, flight_path_angle, climb_rate and sideslip in range
+// and periodic), the equation count (kNumControls per element and node, and
+// none in all while the period is given: a phase condition needs an unknown
+// period) and the periodicity of the motion. The steps are in
+// maneuvers/files/: law_reader.h (laws and terms), motion_section.h (the
+// motion and its periodicity), specification_reader.h (limits and the soft
+// form) and constraint_reader.h (the constraints by the table, their laws
+// and their count). Every problem is reported as
 //   <file>:<line>: <key.path>: <problem>
 // (src/io/yaml_reader.h), all of a file's problems together.
 #ifndef IFD_MANEUVERS_FILES_MANEUVER_FILE_H_

@@ -40,7 +40,7 @@ YAML::Mark MarkOf(const MotionSection& motion, const std::string& key) {
 // rate about it, omega = v x a / |v|^2 + phi_dot v / |v|.
 class FileMotion final : public ReferenceMotion {
  public:
-  FileMotion(std::shared_ptr<const Laws> laws, bool path_prescribed,
+  FileMotion(std::shared_ptr<const FileMotionLaws> laws, bool path_prescribed,
              double gravity)
       : laws_(std::move(laws)),
         path_prescribed_(path_prescribed),
@@ -73,7 +73,7 @@ class FileMotion final : public ReferenceMotion {
   }
 
  private:
-  std::shared_ptr<const Laws> laws_;
+  std::shared_ptr<const FileMotionLaws> laws_;
   bool path_prescribed_;
   double gravity_;
 };
@@ -227,7 +227,7 @@ void CheckMotionPeriodic(const MotionSection& motion, const YamlEntries& top,
   if (motion.laws->omega) CheckAngularVelocityCloses(motion, T, reader);
 }
 
-MotionLaws ConstraintMotion(const std::shared_ptr<const Laws>& laws) {
+MotionLaws ConstraintMotion(const std::shared_ptr<const FileMotionLaws>& laws) {
   MotionLaws m;
   m.position = [laws](double t) { return laws->position.At(t).value; };
   m.velocity = [laws](double t) { return laws->position.At(t).rate; };
@@ -243,7 +243,8 @@ MotionLaws ConstraintMotion(const std::shared_ptr<const Laws>& laws) {
 }
 
 std::unique_ptr<ReferenceMotion> MakeFileMotion(
-    std::shared_ptr<const Laws> laws, bool path_prescribed, double gravity) {
+    std::shared_ptr<const FileMotionLaws> laws, bool path_prescribed,
+    double gravity) {
   return std::make_unique<FileMotion>(std::move(laws), path_prescribed,
                                       gravity);
 }

@@ -23,14 +23,14 @@ namespace ifd {
 
 // The laws of the motion section, shared by the reference motion and the
 // constraints' time laws. Angles in degrees as in the file.
-struct Laws {
+struct FileMotionLaws {
   VectorLaw position;  // [m]
   std::optional<ScalarLaw> roll_deg, heading_deg;
   std::optional<VectorLaw> omega;  // explicit [rad/s]; none: derived
 };
 
 struct MotionSection {
-  std::shared_ptr<Laws> laws = std::make_shared<Laws>();
+  std::shared_ptr<FileMotionLaws> laws = std::make_shared<FileMotionLaws>();
   // Where each law's key is written ("position", "roll_deg", ...).
   std::map<std::string, YAML::Mark> marks;
   // The section and every law in it read without a problem.
@@ -58,13 +58,14 @@ void CheckMotionPeriodic(const MotionSection& motion, const YamlEntries& top,
 // The motion laws as the constraint types take them
 // (maneuvers/constraints/constraint_source.h): in SI, the roll and heading
 // empty where the file has none.
-MotionLaws ConstraintMotion(const std::shared_ptr<const Laws>& laws);
+MotionLaws ConstraintMotion(const std::shared_ptr<const FileMotionLaws>& laws);
 
 // The trim reference of a file maneuver: v = x_dot; omega given, or derived
 // as the turn rate of the velocity plus the roll rate about it; the
 // position where `path_prescribed` (a path constraint).
 std::unique_ptr<ReferenceMotion> MakeFileMotion(
-    std::shared_ptr<const Laws> laws, bool path_prescribed, double gravity);
+    std::shared_ptr<const FileMotionLaws> laws, bool path_prescribed,
+    double gravity);
 
 }  // namespace ifd
 
