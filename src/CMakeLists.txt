@@ -46,12 +46,8 @@ ifd_layer(study ifd_report ${src}/study)
 ifd_layer(app ifd_study ${src}/app)
 
 
-# The contract check of residuals and its helpers (src/testing/), header-only
-# GoogleTest code for the tests of ifd's residuals and of a user's own; the
-# user links GoogleTest.
-add_library(ifd_testing INTERFACE)
-target_include_directories(ifd_testing INTERFACE
-  $<BUILD_INTERFACE:${IFD_BUILD_INCLUDEDIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ifd_testing INTERFACE ifd_core)
-set_target_properties(ifd_testing PROPERTIES EXPORT_NAME testing)
+# The contract check of residuals and its helpers (src/testing/), GoogleTest
+# code for the tests of ifd's residuals and of a user's own, compiled once
+# (its Jacobian products are heavy to instantiate in every test file). Its
+# user links GoogleTest (GTest::gtest) after it.
+ifd_layer(testing ifd_core ${src}/testing)

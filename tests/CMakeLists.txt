@@ -1,14 +1,18 @@
 # The GoogleTest suite: one executable per layer, ifd_<layer>_tests from the
 # *_test.cc files of tests/<layer>/ (tests/core/ -> ifd_core_tests, ...),
 # each test registered with ctest by name (ctest -R 'Trim' picks tests
-# across executables; an executable takes --gtest_filter). All executables
-# share one precompiled header of the heavy third-party headers.
+# across executables; an executable takes --gtest_filter). The test files
+# of a layer compile in batches of IFD_TEST_BATCH (a unity build: the
+# headers of GoogleTest, Eigen and Ceres are parsed once a batch, not once a
+# file), so each file keeps its helpers in a namespace named after it
+# (ifd::roll_angle_residual_test).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB ifd_test_folders LIST_DIRECTORIES true
   ${CMAKE_CURRENT_SOURCE_DIR}/*)
-set(ifd_pch_target "")
+set(IFD_TEST_BATCH 8 CACHE STRING
+  "test files compiled together (unity build); 1: each on its own")
 foreach(folder IN LISTS ifd_test_folders)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*_test.cc)
   if(NOT IS_DIRECTORY ${folder} OR NOT sources)
@@ -20,20 +24,13 @@ foreach(folder IN LISTS ifd_test_folders)
   target_link_libraries(${target} PRIVATE ifd_app ifd_testing GTest::gtest
     GTest::gtest_main GTest::gmock)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
-  # The same definitions in every executable, so that they share the
-  # precompiled header: the source tree, and the ifd binary of the
-  # command-line tests.
+  # The source tree, and the ifd binary of the command-line tests.
   target_compile_definitions(${target} PRIVATE
     IFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IFD_BINARY="$<TARGET_FILE:ifd>")
   add_dependencies(${target} ifd)
-  if(ifd_pch_target)
-    target_precompile_headers(${target} REUSE_FROM ${ifd_pch_target})
-  else()
-    set(ifd_pch_target ${target})
-    target_precompile_headers(${target} PRIVATE
-      <gmock/gmock.h> <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
-      <ceres/autodiff_cost_function.h> <ceres/manifold.h> <ceres/problem.h>
-      <ceres/solver.h> <nlohmann/json.hpp>)
+  if(IFD_TEST_BATCH GREATER 1)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON
+      UNITY_BUILD_BATCH_SIZE ${IFD_TEST_BATCH})
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@
 #include "ifd/model/force_laws.h"
 
 namespace ifd {
+namespace run_checks_test {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -149,4 +150,5 @@ TEST(AircraftRangesTest, TinyOrHugeValuesAreRefusedWithTheirKey) {
 }
 
 }  // namespace
+}  // namespace run_checks_test
 }  // namespace ifd

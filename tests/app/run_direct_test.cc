@@ -22,6 +22,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace run_direct_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -224,4 +225,5 @@ TEST_F(RunDirectTest, MissingAircraftIsBadInput) {
 }
 
 }  // namespace
+}  // namespace run_direct_test
 }  // namespace ifd

@@ -15,6 +15,7 @@
 #include "nlohmann/json.hpp"
 
 namespace ifd {
+namespace run_method_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -153,4 +154,5 @@ TEST_F(RunMethodTest, UnknownMethodIsBadInput) {
 }
 
 }  // namespace
+}  // namespace run_method_test
 }  // namespace ifd

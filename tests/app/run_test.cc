@@ -24,6 +24,7 @@
 #include "ifd/trim/trim.h"
 
 namespace ifd {
+namespace run_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -475,4 +476,5 @@ TEST_F(RunTest, DirectFromLevelTrimFliesStraightAndLevel) {
 }
 
 }  // namespace
+}  // namespace run_test
 }  // namespace ifd

@@ -18,6 +18,7 @@
 #include "tests/testing/baselines.h"
 
 namespace ifd {
+namespace differentiation_method_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -130,4 +131,5 @@ TEST(DifferentiationMethodTest, RefusesAnUnknownDifferenceOrder) {
 }
 
 }  // namespace
+}  // namespace differentiation_method_test
 }  // namespace ifd

@@ -18,6 +18,7 @@
 #include "tests/testing/baselines.h"
 
 namespace ifd {
+namespace integration_method_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -122,4 +123,5 @@ TEST(IntegrationMethodTest, RefusesAManeuverWithoutPilotingCondition) {
 }
 
 }  // namespace
+}  // namespace integration_method_test
 }  // namespace ifd

@@ -9,6 +9,7 @@
 #include "ifd/core/notation.h"
 
 namespace ifd {
+namespace atmosphere_test {
 namespace {
 
 struct TableRow {
@@ -115,4 +116,5 @@ TEST(IsaAtmosphereTest, RejectsOutOfRangeAndNonFinite) {
 }
 
 }  // namespace
+}  // namespace atmosphere_test
 }  // namespace ifd

@@ -14,6 +14,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace rotation_test {
 namespace {
 
 using test::AngleAxisWxyz;
@@ -555,4 +556,5 @@ TEST(RotationJets, WrappedAngleDifferenceAcrossTheCut) {
 }
 
 }  // namespace
+}  // namespace rotation_test
 }  // namespace ifd

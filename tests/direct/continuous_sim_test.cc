@@ -23,6 +23,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace continuous_sim_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -591,4 +592,5 @@ TEST(ContinuousSimTest, SingleTimeReturnsTheInitialState) {
 }
 
 }  // namespace
+}  // namespace continuous_sim_test
 }  // namespace ifd

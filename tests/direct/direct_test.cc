@@ -30,6 +30,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace direct_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -479,4 +480,5 @@ TEST_F(DirectBadInputTest, NonFiniteControls) {
 }
 
 }  // namespace
+}  // namespace direct_test
 }  // namespace ifd

@@ -16,6 +16,7 @@
 #include "ifd/trim/trim.h"
 
 namespace ifd {
+namespace direct_tolerance_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -118,4 +119,5 @@ TEST_F(DirectToleranceTest, AnUnevaluableStartIsNamedAsSuch) {
 }
 
 }  // namespace
+}  // namespace direct_tolerance_test
 }  // namespace ifd

@@ -23,6 +23,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace element_jacobian_test {
 namespace {
 
 using Jacobian = Eigen::Matrix<double, kElementEquationRows,
@@ -219,4 +220,5 @@ TEST(LeftJacobianSO3Test, MatchesDifferencesOfTheExponential) {
 }
 
 }  // namespace
+}  // namespace element_jacobian_test
 }  // namespace ifd

@@ -18,6 +18,7 @@
 #include "tests/testing/a4d.h"
 
 namespace ifd {
+namespace continuation_test {
 namespace {
 
 const AircraftModel& A4D() { return test::A4DModelFromFile(); }
@@ -166,4 +167,5 @@ TEST(AmplitudeContinuation, SolvesWhatTheTrimsDoNot) {
 }
 
 }  // namespace
+}  // namespace continuation_test
 }  // namespace ifd

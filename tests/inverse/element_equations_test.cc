@@ -20,6 +20,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace element_equations_test {
 namespace {
 
 using test::A4DModel;
@@ -137,4 +138,5 @@ INSTANTIATE_TEST_SUITE_P(Maneuvers, ElementEquationsTest,
                          ::testing::Values("straight_roll", "helicoidal_roll"));
 
 }  // namespace
+}  // namespace element_equations_test
 }  // namespace ifd

@@ -36,6 +36,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace inverse_test {
 namespace {
 
 using test::A4DModel;
@@ -209,4 +210,5 @@ TEST(SolveInverseTest, EvenNumberOfElementsIsRejectedBeforeAnySolve) {
 }
 
 }  // namespace
+}  // namespace inverse_test
 }  // namespace ifd

@@ -22,6 +22,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace inverse_validation_test {
 namespace {
 
 using test::A4DModel;
@@ -139,4 +140,5 @@ TEST(InverseRefinementTest, ControlsConvergeUnderRefinement) {
 }
 
 }  // namespace
+}  // namespace inverse_validation_test
 }  // namespace ifd

@@ -20,6 +20,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace mesh_sequencing_test {
 namespace {
 
 using test::A4DModel;
@@ -175,4 +176,5 @@ TEST(InterpolatePeriodicTest, ControlsAreLinearInTheMidTimes) {
 }
 
 }  // namespace
+}  // namespace mesh_sequencing_test
 }  // namespace ifd

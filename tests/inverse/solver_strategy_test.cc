@@ -21,6 +21,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace solver_strategy_test {
 namespace {
 
 using test::Cached;
@@ -83,4 +84,5 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
+}  // namespace solver_strategy_test
 }  // namespace ifd

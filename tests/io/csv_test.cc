@@ -14,6 +14,7 @@
 #include "gtest/gtest.h"
 
 namespace ifd {
+namespace csv_test {
 namespace {
 
 // The files' numbers are printf's "%.17g" (docs/method.md section 9): the
@@ -59,4 +60,5 @@ TEST(AppendExactTest, WritesWhatPrintfWrites) {
 }
 
 }  // namespace
+}  // namespace csv_test
 }  // namespace ifd

@@ -15,6 +15,7 @@
 #include "ifd/report/trajectory_files.h"
 
 namespace ifd {
+namespace csv_text_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -132,4 +133,5 @@ TEST(ReadCsvTest, AFolderIsNotAFile) {
 }
 
 }  // namespace
+}  // namespace csv_text_test
 }  // namespace ifd

@@ -17,6 +17,7 @@
 #include "ifd/model/force_laws.h"
 
 namespace ifd {
+namespace data_paths_test {
 namespace {
 
 std::string ReadText(const std::string& path) {
@@ -107,4 +108,5 @@ TEST(DataPathsTest, DefaultAircraftLoads) {
 }
 
 }  // namespace
+}  // namespace data_paths_test
 }  // namespace ifd

@@ -12,6 +12,7 @@
 #include "tests/testing/files.h"
 
 namespace ifd {
+namespace files_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -55,4 +56,5 @@ TEST(WriteFilesTest, UnwritableDirectoryFailsWithoutFiles) {
 }
 
 }  // namespace
+}  // namespace files_test
 }  // namespace ifd

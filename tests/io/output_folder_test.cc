@@ -13,6 +13,7 @@
 #include "ifd/io/files.h"
 
 namespace ifd {
+namespace output_folder_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -179,4 +180,5 @@ TEST_F(OutputFolderTest, RemoveStagedDropsHalfDrawnPlots) {
 }
 
 }  // namespace
+}  // namespace output_folder_test
 }  // namespace ifd

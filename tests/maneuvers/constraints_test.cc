@@ -22,6 +22,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace constraints_test {
 namespace {
 
 using test::ConstraintHarness;
@@ -306,4 +307,5 @@ TEST(ConstraintKinds, BindingsReadTheMotionAndTheParametersThroughTheSource) {
 }
 
 }  // namespace
+}  // namespace constraints_test
 }  // namespace ifd

@@ -21,6 +21,7 @@
 #include "tests/testing/a4d.h"
 
 namespace ifd {
+namespace flight_record_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -219,4 +220,5 @@ TEST(FlightRecordTest, RoundTripOfTheStraightRollGivesTheControlsBack) {
 }
 
 }  // namespace
+}  // namespace flight_record_test
 }  // namespace ifd

@@ -25,6 +25,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace helicoidal_roll_test {
 namespace {
 
 using test::EvaluateResidual;
@@ -254,4 +255,5 @@ TEST(HelicoidalRoll, FourConstraintsPerElementAndNode) {
 }
 
 }  // namespace
+}  // namespace helicoidal_roll_test
 }  // namespace ifd

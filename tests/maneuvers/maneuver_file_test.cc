@@ -26,6 +26,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace maneuver_file_test {
 namespace {
 
 const AircraftModel& A4D() { return test::A4DModelFromFile(); }
@@ -645,4 +646,5 @@ TEST(ManeuverFile, OffsetOverThePeriodIsTheSolutionsDisplacement) {
 }
 
 }  // namespace
+}  // namespace maneuver_file_test
 }  // namespace ifd

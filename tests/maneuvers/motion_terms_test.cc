@@ -16,6 +16,7 @@
 #include "ifd/maneuvers/helicoidal_roll.h"
 
 namespace ifd {
+namespace motion_terms_test {
 namespace {
 
 // Central differences of the value (and of the rate) at t, step h.
@@ -148,4 +149,5 @@ TEST(MotionTerms, TablesInterpolateAndRefuseNonIncreasingTimes) {
 }
 
 }  // namespace
+}  // namespace motion_terms_test
 }  // namespace ifd

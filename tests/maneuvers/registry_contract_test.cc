@@ -34,6 +34,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace registry_contract_test {
 namespace {
 
 const AircraftModel& A4D() { return test::A4DModelFromFile(); }
@@ -250,4 +251,5 @@ INSTANTIATE_TEST_SUITE_P(EveryShippedAircraft, ForceLawContract,
                          });
 
 }  // namespace
+}  // namespace registry_contract_test
 }  // namespace ifd

@@ -18,6 +18,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace registry_test {
 namespace {
 
 struct Expected {
@@ -95,4 +96,5 @@ TEST(Registry, NamesListsEveryManeuverOnce) {
 }
 
 }  // namespace
+}  // namespace registry_test
 }  // namespace ifd

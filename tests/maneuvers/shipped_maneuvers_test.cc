@@ -26,6 +26,7 @@
 #include "tests/testing/a4d.h"
 
 namespace ifd {
+namespace shipped_maneuvers_test {
 namespace {
 
 const AircraftModel& A4D() { return test::A4DModelFromFile(); }
@@ -334,4 +335,5 @@ TEST(Bo105Turn, DiscreteSolutionIsSteadyAndTendsToTheTrim) {
 }
 
 }  // namespace
+}  // namespace shipped_maneuvers_test
 }  // namespace ifd

@@ -22,6 +22,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace straight_roll_test {
 namespace {
 
 using test::EvaluateResidual;
@@ -222,4 +223,5 @@ TEST(StraightRoll, FourConstraintsPerElementAndNode) {
 }
 
 }  // namespace
+}  // namespace straight_roll_test
 }  // namespace ifd

@@ -15,6 +15,7 @@
 #include "ifd/core/atmosphere.h"
 
 namespace ifd {
+namespace aircraft_test {
 namespace {
 
 using ::testing::AllOf;
@@ -451,4 +452,5 @@ TEST(AircraftTest, FailureLeavesTheOutputUntouched) {
 }
 
 }  // namespace
+}  // namespace aircraft_test
 }  // namespace ifd

@@ -14,6 +14,7 @@
 #include "tests/testing/a4d.h"
 
 namespace ifd {
+namespace control_limits_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -96,4 +97,5 @@ TEST(ControlLimitsTest, UnknownControlsAndBadValuesAreRefused) {
 }
 
 }  // namespace
+}  // namespace control_limits_test
 }  // namespace ifd

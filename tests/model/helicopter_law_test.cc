@@ -25,6 +25,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace helicopter_law_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -323,4 +324,5 @@ TEST(HelicopterLawTest, LoaderRefusesUnknownNonFiniteAndOutOfRange) {
 }
 
 }  // namespace
+}  // namespace helicopter_law_test
 }  // namespace ifd

@@ -19,6 +19,7 @@
 #include "ifd/model/aircraft.h"
 
 namespace ifd {
+namespace linear_aero_law_test {
 namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -453,4 +454,5 @@ TEST(LinearAeroLawTest, RejectsZeroAirspeedInTheSymmetryPlane) {
 }
 
 }  // namespace
+}  // namespace linear_aero_law_test
 }  // namespace ifd

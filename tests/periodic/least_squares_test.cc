@@ -25,6 +25,7 @@
 #include "tests/testing/a4d.h"
 
 namespace ifd {
+namespace least_squares_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -323,4 +324,5 @@ TEST(SoftFormTest, RegularizationTendsToItsLimits) {
 }
 
 }  // namespace
+}  // namespace least_squares_test
 }  // namespace ifd

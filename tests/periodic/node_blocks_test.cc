@@ -23,6 +23,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace node_blocks_test {
 namespace {
 
 class NodeBlocksTest : public ::testing::Test {
@@ -148,4 +149,5 @@ TEST_F(NodeBlocksTest, SolvesInTheIterationsAndToTheControlsOfTheOwnBlocks) {
 }
 
 }  // namespace
+}  // namespace node_blocks_test
 }  // namespace ifd

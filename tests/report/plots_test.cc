@@ -23,6 +23,7 @@
 #include "ifd/report/report.h"
 
 namespace ifd {
+namespace plots_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -261,4 +262,5 @@ TEST(PathPlotScriptTest, GnuplotDrawsThePicture) {
 }
 
 }  // namespace
+}  // namespace plots_test
 }  // namespace ifd

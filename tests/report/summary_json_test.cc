@@ -8,6 +8,7 @@
 #include "tests/testing/files.h"
 
 namespace ifd {
+namespace summary_json_test {
 namespace {
 
 using test::ValidJson;
@@ -33,4 +34,5 @@ TEST(SummaryJsonTest, StrictJsonWithNullForNonFinite) {
 }
 
 }  // namespace
+}  // namespace summary_json_test
 }  // namespace ifd

@@ -20,6 +20,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace trajectory_files_test {
 namespace {
 
 using test::kControlsHeader;
@@ -361,4 +362,5 @@ TEST(ReadInitialNodeTest, BadFiles) {
 }
 
 }  // namespace
+}  // namespace trajectory_files_test
 }  // namespace ifd

@@ -12,6 +12,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace airspeed_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -131,4 +132,5 @@ TEST(AirspeedResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace airspeed_residual_test
 }  // namespace ifd

@@ -11,6 +11,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace altitude_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -83,4 +84,5 @@ TEST(AltitudeResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace altitude_residual_test
 }  // namespace ifd

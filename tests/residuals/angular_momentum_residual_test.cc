@@ -13,6 +13,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace angular_momentum_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -224,4 +225,5 @@ TEST(AngularMomentumResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace angular_momentum_residual_test
 }  // namespace ifd

@@ -14,6 +14,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace climb_rate_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -136,4 +137,5 @@ TEST(ClimbRateResidual, WritesEveryEntry) {
 }
 
 }  // namespace
+}  // namespace climb_rate_residual_test
 }  // namespace ifd

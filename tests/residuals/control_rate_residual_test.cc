@@ -11,6 +11,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace control_rate_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -84,4 +85,5 @@ TEST(ControlRateResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace control_rate_residual_test
 }  // namespace ifd

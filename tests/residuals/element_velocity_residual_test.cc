@@ -11,6 +11,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace element_velocity_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -102,4 +103,5 @@ TEST(ElementVelocityResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace element_velocity_residual_test
 }  // namespace ifd

@@ -10,6 +10,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace fixed_control_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -91,4 +92,5 @@ TEST(FixedControlResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace fixed_control_residual_test
 }  // namespace ifd

@@ -15,6 +15,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace flight_path_angle_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -180,4 +181,5 @@ TEST(FlightPathAngleResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace flight_path_angle_residual_test
 }  // namespace ifd

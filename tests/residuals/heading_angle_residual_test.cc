@@ -13,6 +13,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace heading_angle_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -100,4 +101,5 @@ TEST(HeadingAngleResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace heading_angle_residual_test
 }  // namespace ifd

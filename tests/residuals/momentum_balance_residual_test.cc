@@ -14,6 +14,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace momentum_balance_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -436,4 +437,5 @@ TEST(MomentumBalanceResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace momentum_balance_residual_test
 }  // namespace ifd

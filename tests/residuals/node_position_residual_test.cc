@@ -13,6 +13,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace node_position_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -92,4 +93,5 @@ TEST(NodePositionResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace node_position_residual_test
 }  // namespace ifd

@@ -15,6 +15,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace period_residuals_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -276,4 +277,5 @@ TEST(RotationKinematicsPeriodResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace period_residuals_test
 }  // namespace ifd

@@ -13,6 +13,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace pitch_angle_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -95,4 +96,5 @@ TEST(PitchAngleResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace pitch_angle_residual_test
 }  // namespace ifd

@@ -10,6 +10,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace position_kinematics_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -131,4 +132,5 @@ TEST(PositionKinematicsResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace position_kinematics_residual_test
 }  // namespace ifd

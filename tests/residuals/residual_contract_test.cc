@@ -11,6 +11,7 @@
 #include "gtest/gtest.h"
 
 namespace ifd {
+namespace residual_contract_test {
 namespace {
 
 using test::CheckResidualContract;
@@ -116,4 +117,5 @@ TEST(ResidualContract, RefusesBlocksThatDoNotMatch) {
 }
 
 }  // namespace
+}  // namespace residual_contract_test
 }  // namespace ifd

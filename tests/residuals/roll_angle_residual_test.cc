@@ -13,6 +13,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace roll_angle_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -154,4 +155,5 @@ TEST(RollAngleResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace roll_angle_residual_test
 }  // namespace ifd

@@ -12,6 +12,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace rotation_kinematics_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -213,4 +214,5 @@ TEST(RotationKinematicsResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace rotation_kinematics_residual_test
 }  // namespace ifd

@@ -12,6 +12,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace sideslip_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -169,4 +170,5 @@ TEST(SideslipResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace sideslip_residual_test
 }  // namespace ifd

@@ -12,6 +12,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace symmetric_flight_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -109,4 +110,5 @@ TEST(SymmetricFlightResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace symmetric_flight_residual_test
 }  // namespace ifd

@@ -19,6 +19,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace trim_equilibrium_residual_test {
 namespace {
 
 using test::AngleAxisWxyz;
@@ -313,4 +314,5 @@ TEST(TrimEquilibriumResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace trim_equilibrium_residual_test
 }  // namespace ifd

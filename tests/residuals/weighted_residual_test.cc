@@ -12,6 +12,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace weighted_residual_test {
 namespace {
 
 using test::CheckResidualContract;
@@ -75,4 +76,5 @@ TEST(WeightedResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace weighted_residual_test
 }  // namespace ifd

@@ -12,6 +12,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace wing_axis_residual_test {
 namespace {
 
 using test::CheckAllEntriesWritten;
@@ -119,4 +120,5 @@ TEST(WingAxisResidual, MeetsTheContract) {
 }
 
 }  // namespace
+}  // namespace wing_axis_residual_test
 }  // namespace ifd

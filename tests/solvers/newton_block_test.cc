@@ -25,6 +25,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace newton_block_test {
 namespace {
 
 struct Case {
@@ -379,4 +380,5 @@ TEST_F(NewtonBlockTest, AProblemThatDoesNotFitFallsBackToTheSparseLu) {
 }
 
 }  // namespace
+}  // namespace newton_block_test
 }  // namespace ifd

@@ -21,6 +21,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace newton_lu_test {
 namespace {
 
 // r = [x_0^2 - 4, x_0 x_1 - 6, R(q) e_1 - u]: root x = (2, 3) (from
@@ -160,4 +161,5 @@ TEST(SolveNewtonLuTest, StraightRollGivesTheControlsOfTheCeresPath) {
 }
 
 }  // namespace
+}  // namespace newton_lu_test
 }  // namespace ifd

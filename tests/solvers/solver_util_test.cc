@@ -23,6 +23,7 @@
 #include "tests/testing/test_util.h"
 
 namespace ifd {
+namespace solver_util_test {
 namespace {
 
 // r = [a_0 - 1, a_1 - 2, q_x, q_y, q_z]: any residual will do, the stop
@@ -248,4 +249,5 @@ TEST(StopCriterionTest, ReportedConvergenceMeansConvergedControls) {
 }
 
 }  // namespace
+}  // namespace solver_util_test
 }  // namespace ifd

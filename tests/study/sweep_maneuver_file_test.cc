@@ -24,6 +24,7 @@
 #include "ifd/study/sweep_spec.h"
 
 namespace ifd {
+namespace sweep_maneuver_file_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -496,4 +497,5 @@ TEST_F(SweepManeuverShardTest, ResumeCompletesAndRefusesAChangedManeuverFile) {
 }
 
 }  // namespace
+}  // namespace sweep_maneuver_file_test
 }  // namespace ifd

@@ -22,6 +22,7 @@
 #include "ifd/study/sweep_spec.h"
 
 namespace ifd {
+namespace sweep_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -442,4 +443,5 @@ TEST_F(SweepRunTest, ContinuationSavesIterationsAndGivesTheSameControls) {
 }
 
 }  // namespace
+}  // namespace sweep_test
 }  // namespace ifd

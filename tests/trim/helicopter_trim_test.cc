@@ -25,6 +25,7 @@
 #include "ifd/trim/trim.h"
 
 namespace ifd {
+namespace helicopter_trim_test {
 namespace {
 
 // docs/helicopter.md: flight test at 0, 20, ..., 100 kn; Helisim to 120 kn.
@@ -381,4 +382,5 @@ TEST(HelicopterTrimTest, CommandLineTrimEqualsTheLibraryTrim) {
 }
 
 }  // namespace
+}  // namespace helicopter_trim_test
 }  // namespace ifd

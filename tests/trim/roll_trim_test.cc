@@ -22,6 +22,7 @@
 #include "tests/trim/trim_checks.h"
 
 namespace ifd {
+namespace roll_trim_test {
 namespace {
 
 using test::A4DModel;
@@ -121,4 +122,5 @@ TEST(Trim, NewtonTrimEqualsTheCeresSolveOfTheSameResiduals) {
 }
 
 }  // namespace
+}  // namespace roll_trim_test
 }  // namespace ifd

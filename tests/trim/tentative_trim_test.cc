@@ -22,6 +22,7 @@
 #include "tests/trim/trim_checks.h"
 
 namespace ifd {
+namespace tentative_trim_test {
 namespace {
 
 using test::A4DModel;
@@ -118,4 +119,5 @@ TEST(Trim, PaperManeuversTrimAtEveryNode) {
 }
 
 }  // namespace
+}  // namespace tentative_trim_test
 }  // namespace ifd

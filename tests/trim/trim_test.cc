@@ -31,6 +31,7 @@
 #include "tests/trim/trim_checks.h"
 
 namespace ifd {
+namespace trim_test {
 namespace {
 
 using test::A4DModel;
@@ -249,4 +250,5 @@ TEST(Trim, RunExitCodes) {
 }
 
 }  // namespace
+}  // namespace trim_test
 }  // namespace ifd

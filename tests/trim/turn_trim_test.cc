@@ -19,6 +19,7 @@
 #include "tests/trim/trim_checks.h"
 
 namespace ifd {
+namespace turn_trim_test {
 namespace {
 
 using test::A4DModel;
@@ -178,4 +179,5 @@ TEST(Trim, TurnFromLoadFactorAndRateEqualsTurnFromBank) {
 }
 
 }  // namespace
+}  // namespace turn_trim_test
 }  // namespace ifd
