@@ -1,6 +1,7 @@
-# cmake --install (issue 9): the tools in bin/; the libraries in lib/; the
-# headers of src/, residuals/ and maneuvers/ under include/ifd/ with their
-# repository paths; the data in share/ifd/ (where the tools look for them,
+# cmake --install: the tools in bin/; the libraries in lib/; the
+# headers under include/ifd/<layer>/ as the code includes them (src/core/x.h
+# as ifd/core/x.h, residuals/... as ifd/residuals/..., maneuvers/... as
+# ifd/maneuvers/...; cmake/ifdLayout.cmake); the data in share/ifd/ (where the tools look for them,
 # src/io/data_paths.h); and the CMake package in lib/cmake/ifd/, so that another
 # project's find_package(ifd) gives the imported target ifd::ifd (see
 # cmake/ifdConfig.cmake.in, and examples/ for a project that uses it).

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The installed package end to end (issue 9), run by ctest (test
+# The installed package end to end, run by ctest (test
 # install_example, tests/CMakeLists.txt):
 #  1. cmake --install the build into a fresh temporary prefix;
 #  2. configure examples/ out of tree against it (find_package(ifd) through
 #     CMAKE_PREFIX_PATH, the build's generator, compiler and launcher), build
 #     it warning-free and run it: its own maneuver and residual type, solved
-#     for the installed A-4D (exit 0 only if converged and checked);
+#     for the installed A-4D (exit 0 only if converged and checked), and the
+#     residual's tests on the installed contract check (ifd::testing);
 #  3. run the installed ifd --problem=trim, which must find its default
 #     aircraft in <prefix>/share/ifd from its own location, also after the
 #     prefix is moved, and must honour IFD_DATA_DIR.
@@ -63,6 +64,14 @@ step "run the example"
 example=$(find "$work/examples" -type f -name level_turn -perm -u+x | head -1)
 [ -n "$example" ] || fail "no level_turn executable"
 (cd "$work" && "$example") || fail "level_turn failed (exit $?)"
+
+step "run the example's residual tests (the installed contract check)"
+residual_test=$(find "$work/examples" -type f -name flight_path_bank_residual_test \
+  -perm -u+x | head -1)
+[ -n "$residual_test" ] || fail "no flight_path_bank_residual_test executable"
+"$residual_test" --gtest_brief=1 >"$work/residual_test.log" 2>&1 ||
+  fail "flight_path_bank_residual_test" "$work/residual_test.log"
+tail -n 1 "$work/residual_test.log"
 
 step "the installed ifd --problem=trim"
 (cd "$work" && "$prefix/bin/ifd" --problem=trim) >"$work/trim.log" 2>&1 ||

@@ -27,18 +27,18 @@ if(IFD_BUILD_BENCHMARKS)
   target_link_libraries(ifd_benchmark PRIVATE ifd_app benchmark::benchmark)
 endif()
 
-# The Bo105 comparison tables of docs/helicopter.md (README).
+# The Bo105 comparison tables of docs/helicopter.md.
 add_executable(ifd_helicopter_tables helicopter_tables.cc)
 target_link_libraries(ifd_helicopter_tables PRIVATE ifd_trim)
 # The throughput of a sweep: --jobs=1 / 2 in one process against one ifd
-# process per case (README, Sweeps).
+# process per case (docs/sweeps.md).
 add_executable(ifd_sweep_benchmark sweep_benchmark.cc)
 target_link_libraries(ifd_sweep_benchmark PRIVATE ifd_app gflags)
 target_compile_definitions(ifd_sweep_benchmark PRIVATE
   IFD_BINARY="$<TARGET_FILE:ifd>")
 add_dependencies(ifd_sweep_benchmark ifd)
-# The round trip of a recorded trajectory with noise (README, Trajectories
-# from data).
+# The round trip of a recorded trajectory with noise (docs/validation.md
+# section 7).
 add_executable(ifd_round_trip trajectory_round_trip.cc)
 target_link_libraries(ifd_round_trip PRIVATE ifd_app gflags)
 

@@ -1,7 +1,6 @@
 #!/usr/bin/env python3
 """Runs build/bin/ifd_benchmark one case per process (so that peak memory is
-the case's own) and prints the performance tables of docs/performance.md (not
-the README) in Markdown, with the machine, the command and the date: the
+the case's own) and prints the performance tables of docs/performance.md in Markdown, with the machine, the command and the date: the
 scaling of the default path, the solver comparison, the square Newton and the
 direct problem, in that order, each to go under this command in that file.
 

@@ -1,4 +1,4 @@
-// The three inverse methods on one maneuver (README "The three methods",
+// The three inverse methods on one maneuver (docs/validation.md section 5,
 // docs/baselines.md; the paper's Figs. 3-5 and its convergence statement):
 // ifd's periodic time elements, the differentiation method (Kato & Sugiura
 // 1986) and the integration method (Hess, Gao & Wang 1991), on the same

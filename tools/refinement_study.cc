@@ -1,4 +1,4 @@
-// Grid refinement study of an inverse solution (the README's tables):
+// Grid refinement study of an inverse solution (docs/validation.md section 2):
 //  1. the deviation of the continuous 6-DOF flight of the computed controls
 //     from the inverse trajectory, for n, 2n-1, ... (second order in dt);
 //  2. the convergence of the control histories: the max difference between

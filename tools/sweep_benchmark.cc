@@ -1,4 +1,4 @@
-// ifd_sweep_benchmark: the throughput of a sweep (README "Sweeps"), in cases
+// ifd_sweep_benchmark: the throughput of a sweep (docs/sweeps.md), in cases
 // per second, three ways on the same cases (a 10 x 6 sub-grid of the shipped
 // straight-roll sweep, n = 61, no validation, no plots):
 //   --jobs=1 and --jobs=2 in one process (interleaved, medians of

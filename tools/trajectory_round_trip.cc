@@ -1,4 +1,4 @@
-// The round trip of a recorded trajectory (README "Trajectories from data"):
+// The round trip of a recorded trajectory (docs/validation.md section 7):
 // the straight roll's controls (the periodic inverse solution at n elements)
 // flown by the direct problem; the flown nodes written as a record (t, x, y, z,
 // roll, pitch, heading: maneuvers/files/flight_record.h); Gaussian noise of

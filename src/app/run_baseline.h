@@ -1,5 +1,5 @@
 // --problem=inverse --method=differentiation|integration: the marching
-// baselines of src/baselines/ behind the command line (issue 12), with the
+// baselines of src/baselines/ behind the command line, with the
 // output files of the time elements (nodes.csv, elements.csv, summary.json
 // with "method"). src/app/run_inverse.cc branches here for any --method other
 // than time_elements.

@@ -152,8 +152,8 @@ bool ParseGridAndSolver(const RunOptions& options, const std::string& grid,
          ParseSparseLu(options.sparse_lu, &s.sparse_lu, error);
 }
 
-// --limits and --form over the maneuver's specification (README "Limits and
-// the soft form").
+// --limits and --form over the maneuver's specification (docs/running.md
+// section 4, docs/method.md section 10).
 bool ApplySpecificationFlags(const RunOptions& options,
                              const AircraftModel& model, Specification* spec,
                              std::string* error) {

@@ -1,5 +1,5 @@
 // What the two classic time-marching inverse methods share (the baselines
-// of issue 12 against the periodic time elements): their options, their
+// against which the periodic time elements are compared): their options, their
 // result as a Trajectory (so that the reports write the same nodes.csv and
 // elements.csv), the start from the trimmed state at t = 0, and the guard
 // that stops a march honestly where it diverges.

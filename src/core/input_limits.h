@@ -22,7 +22,7 @@ constexpr int kMaxIterations = 10000;
 constexpr int kMaxThreads = 1024;
 // Elements of the periodic problem: Ceres indexes the Jacobian's nonzeros
 // (about 1,000 per element) with int, and the problem needs memory in
-// proportion (kBytesPerElement, measured; README, Performance). Larger
+// proportion (kBytesPerElement, measured; docs/performance.md). Larger
 // requests are refused before any work.
 constexpr int kMaxElements = 1000001;
 constexpr double kBytesPerElement = 40e3;  // peak resident memory per element

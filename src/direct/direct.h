@@ -28,7 +28,7 @@ struct DirectOptions {
   // QR). true: one assembled problem over all elements (node 1 held,
   // SPARSE_SCHUR with the element blocks eliminated) from the explicit
   // prediction, the same equations; the faster one is the default
-  // (README, Performance).
+  // (docs/performance.md section 4).
   bool assembled = false;
 };
 

@@ -36,7 +36,7 @@ struct InverseOptions {
   ceres::SparseLinearAlgebraLibraryType sparse_library = ceres::SUITE_SPARSE;
   // Threads for the Jacobian and the Schur elimination; 0: automatic, two
   // (or the one core there is): the measured best at every n on the 2-core
-  // reference machine (README, Performance).
+  // reference machine (docs/performance.md).
   int threads = 0;
   bool print_iterations = true;
   TrimOptions trim;
@@ -44,7 +44,7 @@ struct InverseOptions {
   // src/periodic/node_blocks.h (one block per node); false: on the trajectory's
   // own blocks (an attitude, momenta and position block per node). Off by
   // default: measured, the layout does not make Ceres 2.1's Schur solve
-  // faster and its wrapped Jacobians are slower (README, issue 15). The
+  // faster and its wrapped Jacobians are slower (docs/performance.md). The
   // square Newton solvers and the soft form use the own blocks always.
   bool node_blocks = false;
   // Mesh sequencing: above this many elements the Newton start is the
@@ -53,7 +53,7 @@ struct InverseOptions {
   // See SolveInverse. 0 disables it.
   int sequencing_above = 1001;
   int coarsening = 8;
-  // Issue 15. The stop also needs the error of the scaled unknowns
+  // The stop also needs the error of the scaled unknowns
   // (PeriodicStepScales) estimated from the last Newton steps at most
   // step_tolerance (see ResidualMaxNormMonitor); 0 turns the step test off.
   double step_tolerance = 1e-6;
@@ -66,7 +66,7 @@ struct InverseOptions {
   // it).
   std::string solver = "ceres";
   SparseLu sparse_lu = SparseLu::kKlu;
-  // Issue 11: the soft form's constrained Gauss-Newton stops when the
+  // The soft form's constrained Gauss-Newton stops when the
   // element equations are below `tolerance` and the scaled step below this.
   double soft_step_tolerance = 1e-9;
 };
@@ -94,7 +94,7 @@ struct InverseSolution {
   int num_residuals = 0;
   int num_parameters = 0;
   std::string ceres_message;
-  // Issue 11 (docs/method.md section 10). Solved in the soft form (the
+  // Solved in the soft form (docs/method.md section 10; the
   // maneuver asks for it, or its limits made the nominal problem
   // infeasible: then `note` says so and nominal_iterations counts the
   // nominal attempt).

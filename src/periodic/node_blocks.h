@@ -1,4 +1,4 @@
-// The node-block layout of the periodic problem on Ceres (issue 15): fewer,
+// The node-block layout of the periodic problem on Ceres: fewer,
 // larger parameter blocks for the Schur elimination of the default solver.
 //
 //   element i   [v, omega, h, delta] (13), as in src/element/time_element.h;
@@ -13,7 +13,7 @@
 // Each element's rows then touch its element block and two node blocks
 // (and x_n for the last), instead of up to six attitude, momenta and
 // position blocks: the reduced Schur system has 12 x 12 blocks, three
-// pairs per element instead of 21 (measured in the README, issue 15).
+// pairs per element instead of 21 (measured in docs/performance.md).
 //
 // The residual functors keep their own blocks (q, pb, x): NodeBlockResidual
 // evaluates a cost function written on them on the node blocks that hold

@@ -55,7 +55,8 @@ double Displayed(const OutputDeviation& d, double si) {
   return si / d.display_scale;
 }
 
-// Issue 11: the form, the prescribed outputs' deviations and the limits.
+// The soft form's summary: the form, the prescribed outputs' deviations and the
+// limits.
 void PrintSpecificationSummary(const InverseReport& r) {
   const InverseSolution& s = *r.solution;
   if (!s.note.empty()) std::printf("%s\n", s.note.c_str());
@@ -438,9 +439,9 @@ std::string LimitsCsv(const InverseReport& r) {
   return csv;
 }
 
-// Issue 11 plots: each limited control with its limits and the elements
-// on them marked (<control>_limits.png); each prescribed output's deviation
-// against time in the soft form (deviation_<output>.png).
+// Plots of the limits and the soft form: each limited control with its limits
+// and the elements on them marked (<control>_limits.png); each prescribed
+// output's deviation against time in the soft form (deviation_<output>.png).
 std::string LimitPlotScript(const InverseReport& r) {
   const std::vector<ControlInfo>& controls = r.model->controls();
   const std::string title = r.maneuver->name();

@@ -49,7 +49,7 @@ struct InverseReport {
   // The amplitude continuation's steps (nullptr or empty: none).
   const std::vector<ContinuationStep>* continuation = nullptr;
   ControlExtremes extremes;
-  // Issue 11: per control its limits and the time on them.
+  // Per control its limits and the time on them.
   std::vector<ControlLimitUse> limit_use;
 };
 
@@ -59,7 +59,7 @@ void WarnControlExtremes(const InverseReport& report);
 void PrintInverseStart(const InverseReport& report);
 void PrintInverseSummary(const InverseReport& report);
 Json InverseSummaryJson(const InverseReport& report, double total_seconds);
-// summary.json's "specification" (issue 11): the form, the prescribed
+// summary.json's "specification": the form, the prescribed
 // outputs' max and RMS deviations, per control its limits and the seconds
 // on each.
 Json SpecificationJson(const InverseReport& report);

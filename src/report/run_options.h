@@ -28,7 +28,7 @@ struct RunOptions {
   std::string solver = "ceres";
   std::string sparse_lu = "klu";
   int threads = 0;  // 0: automatic (InverseOptions::threads)
-  // Issue 11: control limits applied (all | none | control,control,...;
+  // Control limits applied (all | none | control,control,...;
   // empty: the maneuver's) and the form (nominal | soft; empty: the
   // maneuver's).
   std::string limits;

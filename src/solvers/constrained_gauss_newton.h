@@ -1,5 +1,5 @@
-// Gauss-Newton for equality-constrained least squares (the soft form of
-// issue 11, docs/method.md section 10):
+// Gauss-Newton for equality-constrained least squares (the soft form,
+// docs/method.md section 10):
 //
 //   min 1/2 |r_s(x)|^2   subject to   F(x) = 0,
 //

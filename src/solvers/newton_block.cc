@@ -56,7 +56,7 @@ inline __attribute__((always_inline)) bool EliminateColumns(double* a) {
 // the baseline x86-64 and chosen at load time by the CPU (GCC/Clang
 // function multiversioning): the row updates are most of a Newton
 // iteration, and the wider vectors halve them on the machines that have
-// them (measured in the README's benchmark table).
+// them (measured in docs/performance.md section 5).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define IFD_CPU_DISPATCH \
   __attribute__((target_clones("arch=x86-64-v3", "default")))

@@ -1,4 +1,4 @@
-// The element-block Newton of the periodic problem (issue 15): the square
+// The element-block Newton of the periodic problem: the square
 // Newton of src/solvers/newton_lu.h with a linear solver that uses the
 // problem's fixed block structure instead of a general sparse LU.
 //

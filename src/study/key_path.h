@@ -1,7 +1,7 @@
 // The numbers of a YAML file by key path: the aircraft.<key.path> and
-// maneuver.<key.path> parameters of a sweep (src/study/sweep_spec.h, README
-// "Sweeps") read and patch the file's text at that key, so that the file's
-// own loader reads the patched value with its own messages.
+// maneuver.<key.path> parameters of a sweep (src/study/sweep_spec.h,
+// docs/sweeps.md) read and patch the file's text at that key, so that the
+// file's own loader reads the patched value with its own messages.
 #ifndef IFD_STUDY_KEY_PATH_H_
 #define IFD_STUDY_KEY_PATH_H_
 

@@ -74,7 +74,7 @@ std::map<std::string, std::string> FeasibilityFiles(const SweepSpec& spec,
                                                     std::string* why);
 
 // The feasibility boundary in words, from the table: for each control with
-// a limit the cases that exceed it, by axis values (for the README and the
+// a limit the cases that exceed it, by axis values (for docs/sweeps.md and the
 // console).
 std::string DescribeFeasibility(const SweepSpec& spec, const CasesTable& table);
 

@@ -1,4 +1,4 @@
-// A parameter sweep (README "Sweeps"): the sweep file, its cases and their
+// A parameter sweep (docs/sweeps.md): the sweep file, its cases and their
 // slices.
 //
 // The sweep file (strict YAML through src/io/yaml_reader.h; every problem is

@@ -1,7 +1,7 @@
-// Command-line robustness (README "Reliability"): the built `ifd` binary
-// (IFD_BINARY, given by CMake) run through posix_spawn on a table of bad and
-// edge invocations, as a hostile or careless user would type them. Every row
-// asserts the exit code, that no signal ended the process (no CHECK abort,
+// Command-line robustness (docs/validation.md section 8): the built `ifd`
+// binary (IFD_BINARY, given by CMake) run through posix_spawn on a table of bad
+// and edge invocations, as a hostile or careless user would type them. Every
+// row asserts the exit code, that no signal ended the process (no CHECK abort,
 // no std::terminate), a message naming the input, a bounded error output,
 // and that the folder the case works in (its inputs, its --output_dir) is
 // exactly as before unless the run succeeded. The rows of the maneuver files

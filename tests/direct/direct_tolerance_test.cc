@@ -1,4 +1,4 @@
-// The direct problem's per-element stop is scale-aware (issue 16): with a
+// The direct problem's per-element stop is scale-aware: with a
 // fixed 1e-12 the round-off of the position term, eps |x| / (V dt), exceeded
 // it after about 11 s of flight at 1 ms steps (or at once far from the
 // origin). RoundoffFloor raises the stop to what doubles can reach; the

@@ -1,5 +1,5 @@
 // The CSV readers from text (ParseCsv, ParseControls, ParseInitialNode; the
-// file readers are these plus reading the file) on the inputs issue 16 found
+// file readers are these plus reading the file) on malformed inputs
 // accepted or mishandled: a byte-order mark, gaps and overlaps at large
 // absolute times, a quaternion far from unit norm, out-of-range states, a
 // folder given as a file.

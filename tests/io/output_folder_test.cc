@@ -1,5 +1,5 @@
 // OutputFolder (src/io/files.h): a run's output folder holds exactly one run's
-// complete files or is left as it was (issue 16: old plots mixed with new
+// complete files or is left as it was (old plots mixed with new
 // files, a direct run overwriting its inputs, half-renamed .partial files).
 #include <unistd.h>
 

@@ -1,6 +1,6 @@
 // Trajectories from data (maneuvers/files/flight_record.h, --trajectory): the
 // record reader's checks, the periodic fit against a closed form, and the
-// round trip of issue 11: the straight roll's controls flown by the direct
+// round trip: the straight roll's controls flown by the direct
 // problem, the flown nodes written as a record, the record inverted as a
 // redundant problem (x, y, z, roll, pitch, heading: 6 outputs per node for
 // 4 controls) gives the controls back.

@@ -1,4 +1,4 @@
-// Control limits in the aircraft file (issue 11): the optional
+// Control limits in the aircraft file: the optional
 // control_limits section of data/aircraft/*.yaml, read by the aircraft
 // loader and resolved against the force law's controls
 // (src/model/aircraft.cc, src/model/force_laws.cc). The values are checked

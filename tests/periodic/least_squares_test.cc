@@ -1,4 +1,4 @@
-// Control limits and the soft form (issue 11, src/periodic/least_squares.h,
+// Control limits and the soft form (src/periodic/least_squares.h,
 // src/solvers/constrained_gauss_newton.h, docs/method.md section 10). Every
 // result is checked by an independent route: the limits against the numbers of
 // data/aircraft/a4d.yaml, the inactive limits against the unbounded solve,

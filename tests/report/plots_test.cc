@@ -1,5 +1,5 @@
 // RunGnuplot: gnuplot started without a shell in the output folder, whatever
-// characters the folder name holds (issue 16: a quote in --output_dir ran
+// characters the folder name holds (a quote in --output_dir ran
 // arbitrary commands through system()). The path picture: the prescribed
 // path (given, or the integral of the reference velocity, against closed
 // forms), path.csv's columns and values, and path.png drawn by gnuplot.

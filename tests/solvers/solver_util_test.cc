@@ -235,7 +235,7 @@ TEST(StopCriterionTest, ReportedConvergenceMeansConvergedControls) {
   const double tolerance = 1e-7;
   const InverseSolution reference =
       SolveStraightRoll(61, tolerance / 20, InverseOptions().step_tolerance);
-  // The residual test alone is fooled here (the defect of issue 15).
+  // The residual test alone is fooled here (the defect the step test is for).
   const InverseSolution residual_only = SolveStraightRoll(61, tolerance, 0.0);
   EXPECT_EQ(residual_only.iterations, 2);
   EXPECT_GT(

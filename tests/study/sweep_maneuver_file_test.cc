@@ -1,4 +1,4 @@
-// Tests of sweeps over maneuver files (issue 14): the key-path syntax
+// Tests of sweeps over maneuver files: the key-path syntax
 // (maneuver.<key.path>, list items [k]), the patch of a maneuver file's
 // text, the refusal of unknown and non-numeric keys with the sweep file,
 // line and key before any solve, and end to end through ifd::Run: a case

@@ -1,4 +1,4 @@
-// Tests of sweeps (issue 14): the sweep file's range syntax and errors, the
+// Tests of sweeps: the sweep file's range syntax and errors, the
 // cases and their chains, the aircraft-key patch, the control use, and, end
 // to end through ifd::Run, a failing case recorded, --resume, sharded runs
 // merged equal to the single run, a missing shard refused by name, and the
