@@ -17,6 +17,12 @@ include(cmake/ifdLayout.cmake)
 option(IFD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(IFD_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
 option(IFD_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang)" OFF)
+# The sources of a layer (and the test files of a tests/ folder) compile in
+# batches of this many (a unity build: the headers of Ceres, Eigen and
+# GoogleTest, about 5 s a file, are parsed once a batch); 1: each on its own.
+# A file's helpers are in its anonymous namespace, or in a namespace named
+# after it in tests, so that batches do not collide.
+set(IFD_UNITY_BATCH 8 CACHE STRING "source files compiled together (unity build)")
 
 add_compile_options(-Wall -Wextra)
 

@@ -17,6 +17,10 @@ function(ifd_layer name below)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(ifd_${name} PUBLIC ${below})
   set_target_properties(ifd_${name} PROPERTIES EXPORT_NAME ${name})
+  if(IFD_UNITY_BATCH GREATER 1)
+    set_target_properties(ifd_${name} PROPERTIES UNITY_BUILD ON
+      UNITY_BUILD_BATCH_SIZE ${IFD_UNITY_BATCH})
+  endif()
 endfunction()
 
 set(src ${CMAKE_CURRENT_SOURCE_DIR})
@@ -41,6 +45,12 @@ ifd_layer(direct "ifd_trim;Boost::headers" ${src}/direct)
 ifd_layer(periodic ifd_direct ${src}/periodic)
 ifd_layer(inverse ifd_periodic ${src}/inverse)
 ifd_layer(baselines ifd_inverse ${src}/baselines)
+# On its own: batched with differentiation.cc, GCC's speculative
+# devirtualization of PilotingResidual's one-block Evaluate meets the
+# two-block StepEquilibrium of that file and warns of a bounds error on a
+# path that is never taken (-Warray-bounds).
+set_source_files_properties(${src}/baselines/marching.cc PROPERTIES
+  SKIP_UNITY_BUILD_INCLUSION ON)
 ifd_layer(report "ifd_baselines;nlohmann_json::nlohmann_json" ${src}/report)
 ifd_layer(study ifd_report ${src}/study)
 ifd_layer(app ifd_study ${src}/app)

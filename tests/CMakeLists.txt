@@ -2,7 +2,7 @@
 # *_test.cc files of tests/<layer>/ (tests/core/ -> ifd_core_tests, ...),
 # each test registered with ctest by name (ctest -R 'Trim' picks tests
 # across executables; an executable takes --gtest_filter). The test files
-# of a layer compile in batches of IFD_TEST_BATCH (a unity build: the
+# of a layer compile in batches of IFD_UNITY_BATCH (a unity build: the
 # headers of GoogleTest, Eigen and Ceres are parsed once a batch, not once a
 # file), so each file keeps its helpers in a namespace named after it
 # (ifd::roll_angle_residual_test).
@@ -11,8 +11,6 @@ include(GoogleTest)
 
 file(GLOB ifd_test_folders LIST_DIRECTORIES true
   ${CMAKE_CURRENT_SOURCE_DIR}/*)
-set(IFD_TEST_BATCH 8 CACHE STRING
-  "test files compiled together (unity build); 1: each on its own")
 foreach(folder IN LISTS ifd_test_folders)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*_test.cc)
   if(NOT IS_DIRECTORY ${folder} OR NOT sources)
@@ -28,9 +26,9 @@ foreach(folder IN LISTS ifd_test_folders)
   target_compile_definitions(${target} PRIVATE
     IFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IFD_BINARY="$<TARGET_FILE:ifd>")
   add_dependencies(${target} ifd)
-  if(IFD_TEST_BATCH GREATER 1)
+  if(IFD_UNITY_BATCH GREATER 1)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON
-      UNITY_BUILD_BATCH_SIZE ${IFD_TEST_BATCH})
+      UNITY_BUILD_BATCH_SIZE ${IFD_UNITY_BATCH})
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 // Prints the Bo105 trim and derivative comparisons of
-// docs/helicopter.md as Markdown tables (for the README):
+// docs/helicopter.md as Markdown tables (for docs/helicopter.md):
 //   ifd_helicopter_tables [aircraft.yaml] [--gradient]
 // --gradient switches the inflow to the linear (k_x) gradient.
 #include <cstdio>
@@ -10,7 +10,7 @@
 
 #include "ifd/core/notation.h"
 #include "ifd/io/data_paths.h"
-#include "ifd/model/aircraft_model_impl.h"
+#include "ifd/model/force_laws.h"
 #include "ifd/model/helicopter_data.h"
 #include "ifd/model/helicopter_law.h"
 #include "ifd/trim/helicopter_trim.h"
@@ -134,13 +134,8 @@ int Run(const std::string& path, bool gradient) {
     return 1;
   }
   if (gradient) data.main_rotor.inflow = InflowModel::kLinearGradient;
-  RigidBody body;
-  body.mass = data.mass;
-  body.inertia = data.inertia;
   const HelicopterLaw law(data, data.density);
-  const std::unique_ptr<AircraftModel> model =
-      MakeAircraftModel(data.name, body, law, data.airspeed,
-                        data.main_rotor.radius, HelicopterControls());
+  const std::unique_ptr<AircraftModel> model = MakeHelicopterModel(data);
   const std::vector<double> speeds(std::begin(kSpeeds), std::end(kSpeeds));
   std::vector<TrimResult> trims;
   if (!HelicopterLevelSweep(*model, speeds, &trims, &error)) {

@@ -14,9 +14,6 @@
 namespace ifd {
 namespace {
 
-// Constraint laws are periodic to this relative tolerance (as the motion).
-constexpr double kPeriodicTolerance = 1e-6;
-
 // The keys of a constraint: its type, every parameter of the types of
 // maneuver files (in the table's order, once) and the soft form's
 // reference (docs/maneuvers.md), a key of every type.

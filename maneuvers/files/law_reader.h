@@ -18,6 +18,11 @@
 
 namespace ifd {
 
+// A maneuver file's motion and its constraint laws are periodic to this
+// relative tolerance (the expressions' derivatives are differences, good to
+// about 1e-8).
+constexpr double kPeriodicTolerance = 1e-6;
+
 // Reads the laws of a maneuver document for one period T and reference
 // speed V (the terms' T and V).
 class LawReader {

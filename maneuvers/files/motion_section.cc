@@ -13,9 +13,6 @@ namespace {
 
 const std::vector<std::string> kMotionKeys = {
     "position", "roll_deg", "heading_deg", "angular_velocity"};
-// Periodicity is checked to this relative tolerance (the expressions'
-// derivatives are differences, good to about 1e-8).
-constexpr double kPeriodicTolerance = 1e-6;
 
 // A vector of a message, "(x, y, z)".
 std::string FormatVector(const Eigen::Vector3d& v) {

@@ -34,13 +34,7 @@ std::unique_ptr<AircraftModel> ReadHelicopterModel(const AircraftBodyData& body,
   static_cast<AircraftBodyData&>(data) = body;
   ReadHelicopterData(root, reader, &data);
   if (!reader->ok()) return nullptr;
-  RigidBody rigid_body;
-  rigid_body.mass = data.mass;
-  rigid_body.inertia = data.inertia;
-  rigid_body.gravity = kStandardGravity;
-  std::unique_ptr<AircraftModel> model = MakeAircraftModel(
-      data.name, rigid_body, HelicopterLaw(data, data.density), data.airspeed,
-      data.main_rotor.radius, HelicopterControls());
+  std::unique_ptr<AircraftModel> model = MakeHelicopterModel(data);
   // A helicopter's trim start, hover and control limits.
   model->set_trim_profile(HelicopterTrimProfile());
   return model;
@@ -151,6 +145,16 @@ void ApplyControlLimits(const std::vector<ControlLimitEntry>& limits,
     const double scale = model->controls()[found].display_scale;
     model->SetControlLimits(found, entry.lower * scale, entry.upper * scale);
   }
+}
+
+std::unique_ptr<AircraftModel> MakeHelicopterModel(const HelicopterData& data) {
+  RigidBody rigid_body;
+  rigid_body.mass = data.mass;
+  rigid_body.inertia = data.inertia;
+  rigid_body.gravity = kStandardGravity;
+  return MakeAircraftModel(data.name, rigid_body,
+                           HelicopterLaw(data, data.density), data.airspeed,
+                           data.main_rotor.radius, HelicopterControls());
 }
 
 std::unique_ptr<AircraftModel> MakeLinearAircraftModel(

@@ -13,6 +13,7 @@
 #include "ifd/io/yaml_reader.h"
 #include "ifd/model/aircraft.h"
 #include "ifd/model/aircraft_model.h"
+#include "ifd/model/helicopter_data.h"
 
 namespace ifd {
 
@@ -53,6 +54,13 @@ void ApplyControlLimits(const std::vector<ControlLimitEntry>& limits,
 // reference speed and length are its airspeed and mean chord.
 std::unique_ptr<AircraftModel> MakeLinearAircraftModel(
     const AircraftData& aircraft);
+
+// The quasi-steady helicopter model of `data` (law: helicopter_quasi_steady,
+// src/model/helicopter_law.h): reference speed and length are its airspeed
+// and rotor radius; the trim profile is the caller's (the aircraft file's
+// reader sets HelicopterTrimProfile()). Compiled once here, so that a test
+// or tool that edits the data does not instantiate the law's Jets itself.
+std::unique_ptr<AircraftModel> MakeHelicopterModel(const HelicopterData& data);
 
 }  // namespace ifd
 

@@ -17,7 +17,9 @@ namespace ifd {
 namespace {
 
 // Ranges of meaningful values (beyond them the law or its scales lose their
-// meaning in doubles, or the model its validity).
+// meaning in doubles, or the model its validity): the helicopter's own, not
+// those of the fixed-wing reader (src/model/aircraft.cc).
+namespace range {
 constexpr double kMinLength = 1e-3, kMaxLength = 1e3;  // [m]
 constexpr double kMaxOffset = 1e2;                     // cg offsets [m]
 constexpr double kMaxArea = 1e4;                       // [m^2]
@@ -26,6 +28,7 @@ constexpr double kMaxSlope = 20.0;                     // lift slopes [1/rad]
 constexpr double kMaxAngle = 0.5;                      // |angles| [rad]
 constexpr double kMaxCoefficient = 1e9;                // [N], [N m]
 constexpr double kMaxInertia = 1e9;                    // [kg m^2]
+}  // namespace range
 
 // An integer in [lower, upper].
 void ReadInteger(YamlReader* reader, const YamlEntries& entries,
@@ -66,31 +69,32 @@ void ReadMainRotor(const YamlEntries& root, YamlReader* reader,
           &e, &mark)) {
     return;
   }
-  reader->ReadBounded(e, mark, path, "radius_m", kMinLength, false,
-                      &rotor->radius, kMaxLength);
-  reader->ReadBounded(e, mark, path, "rotor_speed_rad_s", kMinSpeed, false,
-                      &rotor->rotor_speed, kMaxSpeed);
+  reader->ReadBounded(e, mark, path, "radius_m", range::kMinLength, false,
+                      &rotor->radius, range::kMaxLength);
+  reader->ReadBounded(e, mark, path, "rotor_speed_rad_s", range::kMinSpeed,
+                      false, &rotor->rotor_speed, range::kMaxSpeed);
   ReadInteger(reader, e, mark, path, "blades", 3, 12, &rotor->blades);
-  reader->ReadBounded(e, mark, path, "chord_m", kMinLength, false,
-                      &rotor->chord, kMaxLength);
-  ReadSigned(reader, e, mark, path, "twist_rad", kMaxAngle, &rotor->twist);
+  reader->ReadBounded(e, mark, path, "chord_m", range::kMinLength, false,
+                      &rotor->chord, range::kMaxLength);
+  ReadSigned(reader, e, mark, path, "twist_rad", range::kMaxAngle,
+             &rotor->twist);
   reader->ReadBounded(e, mark, path, "lift_slope_per_rad", 0.1, false,
-                      &rotor->lift_slope, kMaxSlope);
+                      &rotor->lift_slope, range::kMaxSlope);
   reader->ReadBounded(e, mark, path, "profile_drag_d0", 0.0, false,
                       &rotor->drag_d0, 1.0);
   reader->ReadBounded(e, mark, path, "profile_drag_d2", 0.0, false,
                       &rotor->drag_d2, 1e4);
   reader->ReadBounded(e, mark, path, "flap_inertia_kg_m2", 1e-3, false,
-                      &rotor->flap_inertia, kMaxInertia);
+                      &rotor->flap_inertia, range::kMaxInertia);
   reader->ReadBounded(e, mark, path, "flap_stiffness_N_m_per_rad", 0.0, false,
                       &rotor->flap_stiffness, 1e12);
   double tilt_deg = 0.0;
   reader->ReadBounded(e, mark, path, "shaft_tilt_deg", -20.0, false, &tilt_deg,
                       20.0);
   rotor->shaft_tilt = tilt_deg * kDegree;
-  ReadSigned(reader, e, mark, path, "hub_height_m", kMaxOffset,
+  ReadSigned(reader, e, mark, path, "hub_height_m", range::kMaxOffset,
              &rotor->hub_height);
-  ReadSigned(reader, e, mark, path, "cg_ahead_of_hub_m", kMaxOffset,
+  ReadSigned(reader, e, mark, path, "cg_ahead_of_hub_m", range::kMaxOffset,
              &rotor->cg_ahead_of_hub);
   std::string inflow;
   if (reader->ReadString(e, mark, path, "inflow", &inflow)) {
@@ -122,19 +126,20 @@ void ReadTailRotor(const YamlEntries& root, YamlReader* reader,
           &e, &mark)) {
     return;
   }
-  reader->ReadBounded(e, mark, path, "radius_m", kMinLength, false,
-                      &rotor->radius, kMaxLength);
+  reader->ReadBounded(e, mark, path, "radius_m", range::kMinLength, false,
+                      &rotor->radius, range::kMaxLength);
   ReadInteger(reader, e, mark, path, "blades", 2, 12, &rotor->blades);
-  reader->ReadBounded(e, mark, path, "chord_m", kMinLength, false,
-                      &rotor->chord, kMaxLength);
-  reader->ReadBounded(e, mark, path, "rotor_speed_rad_s", kMinSpeed, false,
-                      &rotor->rotor_speed, kMaxSpeed);
+  reader->ReadBounded(e, mark, path, "chord_m", range::kMinLength, false,
+                      &rotor->chord, range::kMaxLength);
+  reader->ReadBounded(e, mark, path, "rotor_speed_rad_s", range::kMinSpeed,
+                      false, &rotor->rotor_speed, range::kMaxSpeed);
   reader->ReadBounded(e, mark, path, "lift_slope_per_rad", 0.1, false,
-                      &rotor->lift_slope, kMaxSlope);
+                      &rotor->lift_slope, range::kMaxSlope);
   reader->ReadBounded(e, mark, path, "profile_drag_d0", 0.0, false,
                       &rotor->drag_d0, 1.0);
-  ReadSigned(reader, e, mark, path, "arm_m", kMaxOffset, &rotor->arm);
-  ReadSigned(reader, e, mark, path, "height_m", kMaxOffset, &rotor->height);
+  ReadSigned(reader, e, mark, path, "arm_m", range::kMaxOffset, &rotor->arm);
+  ReadSigned(reader, e, mark, path, "height_m", range::kMaxOffset,
+             &rotor->height);
 }
 
 // A polynomial section {c0: , c1: , c2: , c3: } of `fuselage`.
@@ -151,7 +156,7 @@ void ReadPolynomial(const YamlEntries& parent, const YAML::Mark& parent_mark,
   const char* const kKeys[] = {"c0", "c1", "c2", "c3"};
   for (int k = 0; k < 4; ++k) {
     ReadSigned(reader, e, mark, JoinKeyPath(path, key), kKeys[k],
-               kMaxCoefficient, &coefficients[k]);
+               range::kMaxCoefficient, &coefficients[k]);
   }
 }
 
@@ -166,15 +171,15 @@ void ReadFuselage(const YamlEntries& root, YamlReader* reader,
                            &e, &mark)) {
     return;
   }
-  reader->ReadBounded(e, mark, path, "reference_speed_m_s", kMinSpeed, false,
-                      &fuselage->reference_speed, kMaxSpeed);
+  reader->ReadBounded(e, mark, path, "reference_speed_m_s", range::kMinSpeed,
+                      false, &fuselage->reference_speed, range::kMaxSpeed);
   reader->ReadBounded(e, mark, path, "reference_density_kg_m3", 1e-6, false,
                       &fuselage->reference_density, 1e3);
   ReadPolynomial(e, mark, reader, "X_N", fuselage->x);
   ReadPolynomial(e, mark, reader, "Z_N", fuselage->z);
   ReadPolynomial(e, mark, reader, "M_N_m", fuselage->m);
   ReadPolynomial(e, mark, reader, "Y_N", fuselage->y);
-  ReadSigned(reader, e, mark, path, "N_N_m_per_rad", kMaxCoefficient,
+  ReadSigned(reader, e, mark, path, "N_N_m_per_rad", range::kMaxCoefficient,
              &fuselage->n_beta);
 }
 
@@ -191,14 +196,15 @@ void ReadSurface(const YamlEntries& root, YamlReader* reader,
     return;
   }
   reader->ReadBounded(e, mark, path, "area_m2", 0.0, false, &surface->area,
-                      kMaxArea);
-  ReadSigned(reader, e, mark, path, "incidence_rad", kMaxAngle,
+                      range::kMaxArea);
+  ReadSigned(reader, e, mark, path, "incidence_rad", range::kMaxAngle,
              &surface->incidence);
   reader->ReadBounded(e, mark, path, "lift_slope_per_rad", 0.0, false,
-                      &surface->lift_slope, kMaxSlope);
-  ReadSigned(reader, e, mark, path, "arm_m", kMaxOffset, &surface->arm);
+                      &surface->lift_slope, range::kMaxSlope);
+  ReadSigned(reader, e, mark, path, "arm_m", range::kMaxOffset, &surface->arm);
   if (has_height) {
-    ReadSigned(reader, e, mark, path, "height_m", kMaxOffset, &surface->height);
+    ReadSigned(reader, e, mark, path, "height_m", range::kMaxOffset,
+               &surface->height);
   }
 }
 

@@ -18,10 +18,8 @@
 #include "gtest/gtest.h"
 #include "ifd/app/run.h"
 #include "ifd/core/notation.h"
-#include "ifd/model/aircraft_model_impl.h"
 #include "ifd/model/force_laws.h"
 #include "ifd/model/helicopter_data.h"
-#include "ifd/model/helicopter_law.h"
 #include "ifd/trim/trim.h"
 
 namespace ifd {
@@ -45,12 +43,7 @@ std::unique_ptr<AircraftModel> Bo105Model(InflowModel inflow) {
   std::string error;
   EXPECT_TRUE(LoadHelicopter(Bo105Path(), &data, &error)) << error;
   data.main_rotor.inflow = inflow;
-  RigidBody body;
-  body.mass = data.mass;
-  body.inertia = data.inertia;
-  return MakeAircraftModel(data.name, body, HelicopterLaw(data, data.density),
-                           data.airspeed, data.main_rotor.radius,
-                           HelicopterControls());
+  return MakeHelicopterModel(data);
 }
 
 std::vector<TrimResult> Sweep(const AircraftModel& model) {
