@@ -10,19 +10,7 @@ packages=(build-essential cmake ninja-build pkg-config
   libgtest-dev libgmock-dev libyaml-cpp-dev libboost-dev
   libbenchmark-dev nlohmann-json3-dev libmuparser-dev gnuplot-nox python3)
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
-    missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "setup: installing ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  export DEBIAN_FRONTEND=noninteractive
-  $sudo apt-get update -qq
-  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+tools/install_packages.sh "${packages[@]}"
 
 if [ ! -f build/build.ninja ]; then
   launcher=()
