@@ -5,12 +5,14 @@ add_executable(ifd ifd_main.cc)
 target_link_libraries(ifd PRIVATE ifd_app gflags)
 target_compile_definitions(ifd PRIVATE IFD_VERSION="${PROJECT_VERSION}")
 
-# The study tools, and ifd_tools: every executable cmake --install installs
-# (tools/demo.sh builds it, so that an install works after the demo).
+# The study tools, and ifd_tools: everything cmake --install installs, the
+# executables and the one library the tools do not link, ifd_testing (the
+# contract check of residuals); tools/demo.sh builds it, so that an install
+# works after the demo.
 option(IFD_BUILD_TOOLS "Build the study tools besides ifd" ON)
 set(ifd_installed_tools ifd)
 if(NOT IFD_BUILD_TOOLS)
-  add_custom_target(ifd_tools DEPENDS ${ifd_installed_tools})
+  add_custom_target(ifd_tools DEPENDS ${ifd_installed_tools} ifd_testing)
   set(IFD_INSTALLED_TOOLS ${ifd_installed_tools} PARENT_SCOPE)
   return()
 endif()
@@ -47,5 +49,5 @@ list(APPEND ifd_installed_tools ifd_refinement ifd_method_comparison
 if(TARGET ifd_benchmark)
   list(APPEND ifd_installed_tools ifd_benchmark)
 endif()
-add_custom_target(ifd_tools DEPENDS ${ifd_installed_tools})
+add_custom_target(ifd_tools DEPENDS ${ifd_installed_tools} ifd_testing)
 set(IFD_INSTALLED_TOOLS ${ifd_installed_tools} PARENT_SCOPE)
