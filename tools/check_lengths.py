@@ -4,7 +4,7 @@
 No function of the C++ sources is over MAX_FUNCTION lines and no source
 file over MAX_FILE lines, in the library, the tools, the tests, the
 examples and the fuzz targets. Function extents come from pmccabe (Debian's
-package of the same name, installed by tools/setup.sh), fed each file with
+package of the same name, installed by tools/check.sh), fed each file with
 GCC attributes removed (pmccabe does not parse them). Prints each violation
 as FILE:LINE: message and exits 1 if there is any.
 
