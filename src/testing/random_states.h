@@ -111,6 +111,14 @@ inline ElementBlock MakeElement(const Eigen::Vector3d& v,
   return e;
 }
 
+// An element block with the velocity `v` and random omega, h and controls
+// of A-4D-like magnitudes (for functors of the velocity alone).
+inline ElementBlock ElementWithVelocity(const Eigen::Vector3d& v,
+                                        std::mt19937* rng) {
+  return MakeElement(v, RandomVector3(1.0, rng), RandomVector3(3e4, rng),
+                     RandomVector(4, -0.1, 0.5, rng));
+}
+
 // An element block with the controls `delta` and random v, omega, h of
 // A-4D-like magnitudes (for functors of the controls alone).
 inline ElementBlock ElementWithControls(const Eigen::Vector4d& delta,

@@ -20,9 +20,9 @@ using test::CheckJacobians;
 using test::CheckResidualContract;
 using test::ContractBlock;
 using test::ElementBlock;
+using test::ElementWithVelocity;
 using test::Euclidean;
 using test::EvaluateResidual;
-using test::MakeElement;
 using test::RandomVector3;
 
 const std::vector<const ceres::Manifold*> kManifolds = {Euclidean()};
@@ -32,12 +32,6 @@ Scales TestScales() {
   Scales s;
   s.speed = kSpeedScale;
   return s;
-}
-
-// An element block with velocity v and noise everywhere else.
-ElementBlock Element(const Eigen::Vector3d& v, std::mt19937* rng) {
-  return MakeElement(v, RandomVector3(1.0, rng), RandomVector3(3e4, rng),
-                     test::RandomVector(4, -0.1, 0.5, rng));
 }
 
 double Residual(double speed_ref, const ElementBlock& e) {
@@ -53,13 +47,15 @@ TEST(AirspeedResidual, ZeroAtPrescribedSpeedInAnyDirection) {
   for (int trial = 0; trial < 20; ++trial) {
     const double speed = test::RandomUniform(50.0, 300.0, &rng);
     const Eigen::Vector3d v = speed * RandomVector3(1.0, &rng).normalized();
-    const ElementBlock e = Element(v, &rng);
+    const ElementBlock e = ElementWithVelocity(v, &rng);
     EXPECT_LT(std::abs(Residual(speed, e)), 1e-15);
     EXPECT_NEAR(Residual(speed - 2.5, e), 2.5 / kSpeedScale, 1e-15);
   }
   // A 3-4-12 velocity has speed 13 exactly.
   std::mt19937 rng2(1401);
-  EXPECT_EQ(Residual(13.0, Element(Eigen::Vector3d(3, -4, 12), &rng2)), 0.0);
+  EXPECT_EQ(
+      Residual(13.0, ElementWithVelocity(Eigen::Vector3d(3, -4, 12), &rng2)),
+      0.0);
 }
 
 // 2. Jacobians at random points, and against the closed-form gradient
@@ -70,7 +66,7 @@ TEST(AirspeedResidual, JacobiansAtRandomPoints) {
     std::unique_ptr<ceres::CostFunction> cost(AirspeedResidual::Create(
         test::RandomUniform(50.0, 300.0, &rng), TestScales()));
     const Eigen::Vector3d v = RandomVector3(250.0, &rng);
-    const ElementBlock e = Element(v, &rng);
+    const ElementBlock e = ElementWithVelocity(v, &rng);
     EXPECT_TRUE(CheckJacobians(*cost, {e.data()}, kManifolds));
     double r = 0;
     Eigen::Matrix<double, 1, ElementLayout::kSize, Eigen::RowMajor> jacobian;
@@ -99,7 +95,8 @@ TEST(AirspeedResidual, RestZeroReferenceAndTinyVelocity) {
     EXPECT_TRUE(CheckAllEntriesWritten(*cost, {rest.data()}));
   }
   std::mt19937 rng(1403);
-  const ElementBlock tiny = Element(Eigen::Vector3d(1e-150, -1e-150, 0), &rng);
+  const ElementBlock tiny =
+      ElementWithVelocity(Eigen::Vector3d(1e-150, -1e-150, 0), &rng);
   std::unique_ptr<ceres::CostFunction> cost(
       AirspeedResidual::Create(0.0, TestScales()));
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {tiny.data()}));
@@ -111,7 +108,7 @@ TEST(AirspeedResidual, WritesEveryEntry) {
   std::mt19937 rng(1404);
   std::unique_ptr<ceres::CostFunction> cost(
       AirspeedResidual::Create(193.2432, TestScales()));
-  const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+  const ElementBlock e = ElementWithVelocity(RandomVector3(250.0, &rng), &rng);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {e.data()}));
 }
 
@@ -121,8 +118,8 @@ TEST(AirspeedResidual, MeetsTheContract) {
   const auto element =
       ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
         const double speed = test::RandomUniform(50.0, 250.0, rng);
-        Eigen::Map<ElementBlock>{block} =
-            Element(speed * RandomVector3(1.0, rng).normalized(), rng);
+        Eigen::Map<ElementBlock>{block} = ElementWithVelocity(
+            speed * RandomVector3(1.0, rng).normalized(), rng);
       });
   for (double speed_ref : {0.0, 193.2432, 300.0}) {
     std::unique_ptr<ceres::CostFunction> cost(

@@ -22,9 +22,9 @@ using test::CheckJacobians;
 using test::CheckResidualContract;
 using test::ContractBlock;
 using test::ElementBlock;
+using test::ElementWithVelocity;
 using test::Euclidean;
 using test::EvaluateResidual;
-using test::MakeElement;
 using test::RandomUniform;
 using test::RandomVector3;
 
@@ -35,12 +35,6 @@ Scales TestScales() {
   Scales s;
   s.speed = kSpeedScale;
   return s;
-}
-
-// An element block with velocity v and noise everywhere else.
-ElementBlock Element(const Eigen::Vector3d& v, std::mt19937* rng) {
-  return MakeElement(v, RandomVector3(1.0, rng), RandomVector3(3e4, rng),
-                     test::RandomVector(4, -0.1, 0.5, rng));
 }
 
 double Residual(double climb_rate_ref, const ElementBlock& e) {
@@ -57,15 +51,18 @@ TEST(ClimbRateResidual, ZeroAtThePrescribedClimbRate) {
     const double climb = RandomUniform(-30.0, 30.0, &rng);
     const Eigen::Vector3d v(RandomUniform(-250.0, 250.0, &rng),
                             RandomUniform(-50.0, 50.0, &rng), -climb);
-    const ElementBlock e = Element(v, &rng);
+    const ElementBlock e = ElementWithVelocity(v, &rng);
     EXPECT_LT(std::abs(Residual(climb, e)), 1e-15);
     EXPECT_NEAR(Residual(climb - 2.5, e), 2.5 / kSpeedScale, 1e-15);
   }
   // Climbing at 10 m/s is v_3 = -10 m/s, not +10.
   std::mt19937 rng2(1701);
-  EXPECT_EQ(Residual(10.0, Element(Eigen::Vector3d(190, 0, -10), &rng2)), 0.0);
-  EXPECT_NEAR(Residual(10.0, Element(Eigen::Vector3d(190, 0, 10), &rng2)),
-              -20.0 / kSpeedScale, 1e-15);
+  EXPECT_EQ(
+      Residual(10.0, ElementWithVelocity(Eigen::Vector3d(190, 0, -10), &rng2)),
+      0.0);
+  EXPECT_NEAR(
+      Residual(10.0, ElementWithVelocity(Eigen::Vector3d(190, 0, 10), &rng2)),
+      -20.0 / kSpeedScale, 1e-15);
 }
 
 // 2. Jacobians at random points, and the closed form: -1 / V_s on v_3.
@@ -74,7 +71,8 @@ TEST(ClimbRateResidual, JacobiansAtRandomPoints) {
   for (int trial = 0; trial < 10; ++trial) {
     std::unique_ptr<ceres::CostFunction> cost(ClimbRateResidual::Create(
         RandomUniform(-30.0, 30.0, &rng), TestScales()));
-    const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+    const ElementBlock e =
+        ElementWithVelocity(RandomVector3(250.0, &rng), &rng);
     EXPECT_TRUE(CheckJacobians(*cost, {e.data()}, kManifolds));
     double r = 0;
     Eigen::Matrix<double, 1, ElementLayout::kSize, Eigen::RowMajor> jacobian;
@@ -94,7 +92,7 @@ TEST(ClimbRateResidual, MeetsTheContract) {
   const auto element =
       ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
         Eigen::Map<ElementBlock>{block} =
-            Element(RandomVector3(250.0, rng), rng);
+            ElementWithVelocity(RandomVector3(250.0, rng), rng);
       });
   for (double climb : {0.0, 15.0, -40.0}) {
     std::unique_ptr<ceres::CostFunction> cost(
@@ -117,9 +115,11 @@ TEST(ClimbRateResidual, RestVerticalFlightAndTinyVelocity) {
     EXPECT_TRUE(CheckAllEntriesWritten(*cost, {rest.data()}));
   }
   std::mt19937 rng(1703);
-  const ElementBlock up = Element(Eigen::Vector3d(0, 0, -60.0), &rng);
+  const ElementBlock up =
+      ElementWithVelocity(Eigen::Vector3d(0, 0, -60.0), &rng);
   EXPECT_EQ(Residual(60.0, up), 0.0);
-  const ElementBlock tiny = Element(Eigen::Vector3d(1e-150, 0, -1e-150), &rng);
+  const ElementBlock tiny =
+      ElementWithVelocity(Eigen::Vector3d(1e-150, 0, -1e-150), &rng);
   std::unique_ptr<ceres::CostFunction> cost(
       ClimbRateResidual::Create(0.0, TestScales()));
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {tiny.data()}));
@@ -132,7 +132,7 @@ TEST(ClimbRateResidual, WritesEveryEntry) {
   std::mt19937 rng(1704);
   std::unique_ptr<ceres::CostFunction> cost(
       ClimbRateResidual::Create(-5.0, TestScales()));
-  const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+  const ElementBlock e = ElementWithVelocity(RandomVector3(250.0, &rng), &rng);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {e.data()}));
 }
 

@@ -19,9 +19,9 @@ using test::CheckJacobians;
 using test::CheckResidualContract;
 using test::ContractBlock;
 using test::ElementBlock;
+using test::ElementWithVelocity;
 using test::Euclidean;
 using test::EvaluateResidual;
-using test::MakeElement;
 using test::RandomVector3;
 
 const std::vector<const ceres::Manifold*> kManifolds = {Euclidean()};
@@ -32,11 +32,6 @@ Scales TestScales() {
   return s;
 }
 
-ElementBlock Element(const Eigen::Vector3d& v, std::mt19937* rng) {
-  return MakeElement(v, RandomVector3(1.0, rng), RandomVector3(3e4, rng),
-                     test::RandomVector(4, -0.1, 0.5, rng));
-}
-
 // 1. Zero at the reference; only v enters (the rest of the block is noise).
 TEST(ElementVelocityResidual, ZeroAtReference) {
   std::mt19937 rng(900);
@@ -44,7 +39,7 @@ TEST(ElementVelocityResidual, ZeroAtReference) {
     const Eigen::Vector3d v_ref = RandomVector3(250.0, &rng);
     std::unique_ptr<ceres::CostFunction> cost(
         ElementVelocityResidual::Create(v_ref, TestScales()));
-    const ElementBlock e = Element(v_ref, &rng);
+    const ElementBlock e = ElementWithVelocity(v_ref, &rng);
     EXPECT_EQ(EvaluateResidual(*cost, {e.data()}).norm(), 0.0);
   }
 }
@@ -54,7 +49,7 @@ TEST(ElementVelocityResidual, ResidualIsTheScaledDefect) {
   std::unique_ptr<ceres::CostFunction> cost(
       ElementVelocityResidual::Create(v_ref, TestScales()));
   std::mt19937 rng(901);
-  const ElementBlock e = Element(v_ref + dv, &rng);
+  const ElementBlock e = ElementWithVelocity(v_ref + dv, &rng);
   EXPECT_LT((EvaluateResidual(*cost, {e.data()}) - dv / 193.2432).norm(),
             1e-15);
 }
@@ -65,7 +60,8 @@ TEST(ElementVelocityResidual, JacobiansAtRandomPoints) {
   for (int trial = 0; trial < 5; ++trial) {
     std::unique_ptr<ceres::CostFunction> cost(ElementVelocityResidual::Create(
         RandomVector3(250.0, &rng), TestScales()));
-    const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+    const ElementBlock e =
+        ElementWithVelocity(RandomVector3(250.0, &rng), &rng);
     EXPECT_TRUE(CheckJacobians(*cost, {e.data()}, kManifolds));
   }
 }
@@ -84,7 +80,7 @@ TEST(ElementVelocityResidual, WritesEveryEntry) {
   std::mt19937 rng(903);
   std::unique_ptr<ceres::CostFunction> cost(ElementVelocityResidual::Create(
       Eigen::Vector3d(193.2432, 0, 0), TestScales()));
-  const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+  const ElementBlock e = ElementWithVelocity(RandomVector3(250.0, &rng), &rng);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {e.data()}));
 }
 
@@ -94,8 +90,8 @@ TEST(ElementVelocityResidual, MeetsTheContract) {
   const auto element =
       ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
         const double speed = test::RandomUniform(50.0, 250.0, rng);
-        Eigen::Map<ElementBlock>{block} =
-            Element(speed * RandomVector3(1.0, rng).normalized(), rng);
+        Eigen::Map<ElementBlock>{block} = ElementWithVelocity(
+            speed * RandomVector3(1.0, rng).normalized(), rng);
       });
   std::unique_ptr<ceres::CostFunction> cost(ElementVelocityResidual::Create(
       Eigen::Vector3d(193.2432, 5.0, -10.0), TestScales()));

@@ -23,9 +23,9 @@ using test::CheckJacobians;
 using test::CheckResidualContract;
 using test::ContractBlock;
 using test::ElementBlock;
+using test::ElementWithVelocity;
 using test::Euclidean;
 using test::EvaluateResidual;
-using test::MakeElement;
 using test::RandomUniform;
 using test::RandomVector3;
 
@@ -35,11 +35,6 @@ Eigen::Vector3d Velocity(double speed, double gamma, double chi) {
   return speed * Eigen::Vector3d(std::cos(gamma) * std::cos(chi),
                                  std::cos(gamma) * std::sin(chi),
                                  -std::sin(gamma));
-}
-
-ElementBlock Element(const Eigen::Vector3d& v, std::mt19937* rng) {
-  return MakeElement(v, RandomVector3(1.0, rng), RandomVector3(3e4, rng),
-                     test::RandomVector(4, -0.1, 0.5, rng));
 }
 
 double Residual(double gamma_ref, const ElementBlock& e,
@@ -56,9 +51,9 @@ TEST(FlightPathAngleResidual, ZeroAtPrescribedAngleAndScaledDifference) {
   for (int trial = 0; trial < 20; ++trial) {
     const double gamma = RandomUniform(-1.5, 1.5, &rng);
     const ElementBlock e =
-        Element(Velocity(RandomUniform(1.0, 300.0, &rng), gamma,
-                         RandomUniform(-kPi, kPi, &rng)),
-                &rng);
+        ElementWithVelocity(Velocity(RandomUniform(1.0, 300.0, &rng), gamma,
+                                     RandomUniform(-kPi, kPi, &rng)),
+                            &rng);
     EXPECT_LT(std::abs(Residual(gamma, e)), 2e-15);
     EXPECT_NEAR(Residual(gamma - 0.1, e), 0.1, 2e-15);
     Scales s;
@@ -67,11 +62,12 @@ TEST(FlightPathAngleResidual, ZeroAtPrescribedAngleAndScaledDifference) {
   }
   // A 3-4-5 climb: sin(gamma) = 3/5 with v_3 = -3 (i_3 down).
   std::mt19937 rng2(1501);
+  EXPECT_NEAR(Residual(std::asin(0.6),
+                       ElementWithVelocity(Eigen::Vector3d(4, 0, -3), &rng2)),
+              0.0, 1e-16);
   EXPECT_NEAR(
-      Residual(std::asin(0.6), Element(Eigen::Vector3d(4, 0, -3), &rng2)), 0.0,
-      1e-16);
-  EXPECT_NEAR(Residual(0.0, Element(Eigen::Vector3d(0, 2.4, 1.8), &rng2)),
-              -std::asin(0.6), 1e-15);
+      Residual(0.0, ElementWithVelocity(Eigen::Vector3d(0, 2.4, 1.8), &rng2)),
+      -std::asin(0.6), 1e-15);
 }
 
 // The closed-form gradient of asin(u), u = -v_3 / |v|, in the element
@@ -109,7 +105,7 @@ TEST(FlightPathAngleResidual, JacobiansAtRandomPoints) {
     const Eigen::Vector3d v = Velocity(RandomUniform(10.0, 300.0, &rng),
                                        RandomUniform(-1.55, 1.55, &rng),
                                        RandomUniform(-kPi, kPi, &rng));
-    const ElementBlock e = Element(v, &rng);
+    const ElementBlock e = ElementWithVelocity(v, &rng);
     EXPECT_TRUE(CheckJacobians(*cost, {e.data()}, kManifolds));
     const auto expected = ClosedFormGradient(v);
     EXPECT_LT((Jacobian(*cost, e) - expected).lpNorm<Eigen::Infinity>(),
@@ -127,10 +123,13 @@ TEST(FlightPathAngleResidual, VerticalRestLevelAndNearlyVertical) {
   std::mt19937 rng(1503);
   std::unique_ptr<ceres::CostFunction> cost(
       FlightPathAngleResidual::Create(0.3, Scales()));
-  const ElementBlock up = Element(Eigen::Vector3d(0, 0, -150), &rng);
-  const ElementBlock down = Element(Eigen::Vector3d(0, 0, 150), &rng);
+  const ElementBlock up =
+      ElementWithVelocity(Eigen::Vector3d(0, 0, -150), &rng);
+  const ElementBlock down =
+      ElementWithVelocity(Eigen::Vector3d(0, 0, 150), &rng);
   const ElementBlock rest = ElementBlock::Zero();
-  const ElementBlock level = Element(Eigen::Vector3d(0, -190, 0), &rng);
+  const ElementBlock level =
+      ElementWithVelocity(Eigen::Vector3d(0, -190, 0), &rng);
   EXPECT_NEAR(EvaluateResidual(*cost, {up.data()})[0], kPi / 2 - 0.3, 1e-15);
   EXPECT_NEAR(EvaluateResidual(*cost, {down.data()})[0], -kPi / 2 - 0.3, 1e-15);
   EXPECT_EQ(EvaluateResidual(*cost, {rest.data()})[0], -0.3);
@@ -144,11 +143,12 @@ TEST(FlightPathAngleResidual, VerticalRestLevelAndNearlyVertical) {
   for (const ElementBlock* e : {&up, &down, &rest}) {
     EXPECT_EQ(Jacobian(*cost, *e).norm(), 0.0);
   }
-  const ElementBlock steep = Element(Velocity(190.0, 85 * kDegree, 2.0), &rng);
+  const ElementBlock steep =
+      ElementWithVelocity(Velocity(190.0, 85 * kDegree, 2.0), &rng);
   EXPECT_TRUE(CheckJacobians(*cost, {steep.data()}, kManifolds));
   const double gamma = kPi / 2 - 1e-4 * kDegree;
   const Eigen::Vector3d v = Velocity(190.0, gamma, 0.7);
-  const ElementBlock nearly = Element(v, &rng);
+  const ElementBlock nearly = ElementWithVelocity(v, &rng);
   EXPECT_NEAR(EvaluateResidual(*cost, {nearly.data()})[0], gamma - 0.3, 1e-12);
   const auto expected = ClosedFormGradient(v);
   EXPECT_LT((Jacobian(*cost, nearly) - expected).lpNorm<Eigen::Infinity>(),
@@ -160,7 +160,7 @@ TEST(FlightPathAngleResidual, WritesEveryEntry) {
   std::mt19937 rng(1504);
   std::unique_ptr<ceres::CostFunction> cost(
       FlightPathAngleResidual::Create(0.1, Scales()));
-  const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+  const ElementBlock e = ElementWithVelocity(RandomVector3(250.0, &rng), &rng);
   EXPECT_TRUE(CheckAllEntriesWritten(*cost, {e.data()}));
 }
 
@@ -170,8 +170,8 @@ TEST(FlightPathAngleResidual, MeetsTheContract) {
   const auto element =
       ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
         const double speed = RandomUniform(50.0, 250.0, rng);
-        Eigen::Map<ElementBlock>{block} =
-            Element(speed * RandomVector3(1.0, rng).normalized(), rng);
+        Eigen::Map<ElementBlock>{block} = ElementWithVelocity(
+            speed * RandomVector3(1.0, rng).normalized(), rng);
       });
   for (double gamma_ref : {0.0, 0.3}) {
     std::unique_ptr<ceres::CostFunction> cost(

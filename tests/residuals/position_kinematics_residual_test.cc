@@ -18,9 +18,9 @@ using test::CheckJacobians;
 using test::CheckResidualContract;
 using test::ContractBlock;
 using test::ElementBlock;
+using test::ElementWithVelocity;
 using test::Euclidean;
 using test::EvaluateResidual;
-using test::MakeElement;
 using test::RandomVector3;
 
 const std::vector<const ceres::Manifold*> kManifolds = {
@@ -32,11 +32,6 @@ Scales TestScales() {
   return s;
 }
 
-ElementBlock Element(const Eigen::Vector3d& v, std::mt19937* rng) {
-  return MakeElement(v, RandomVector3(1.0, rng), RandomVector3(3e4, rng),
-                     test::RandomVector(4, -0.1, 0.5, rng));
-}
-
 // 1. x_{i+1} = x_i + dt v_i by construction (a straight segment).
 TEST(PositionKinematicsResidual, ZeroOnStraightSegment) {
   std::mt19937 rng(200);
@@ -45,7 +40,7 @@ TEST(PositionKinematicsResidual, ZeroOnStraightSegment) {
         PositionKinematicsResidual::Create(dt, TestScales()));
     for (int trial = 0; trial < 10; ++trial) {
       const Eigen::Vector3d v = RandomVector3(250.0, &rng);
-      const ElementBlock e = Element(v, &rng);
+      const ElementBlock e = ElementWithVelocity(v, &rng);
       const Eigen::Vector3d x_i = RandomVector3(5e3, &rng);
       const Eigen::Vector3d x_next = x_i + dt * v;
       EXPECT_LT(EvaluateResidual(*cost, {e.data(), x_i.data(), x_next.data()})
@@ -62,7 +57,7 @@ TEST(PositionKinematicsResidual, ResidualIsTheScaledDefect) {
       PositionKinematicsResidual::Create(dt, TestScales()));
   std::mt19937 rng(201);
   const Eigen::Vector3d v(190.0, -3.0, 4.0);
-  const ElementBlock e = Element(v, &rng);
+  const ElementBlock e = ElementWithVelocity(v, &rng);
   const Eigen::Vector3d x_i(100.0, 200.0, -300.0);
   const Eigen::Vector3d defect(0.5, -1.5, 2.0);
   const Eigen::Vector3d x_next = x_i + dt * v + defect;
@@ -77,7 +72,8 @@ TEST(PositionKinematicsResidual, JacobiansAtRandomPoints) {
   std::unique_ptr<ceres::CostFunction> cost(
       PositionKinematicsResidual::Create(6.0 / 61.0, TestScales()));
   for (int trial = 0; trial < 5; ++trial) {
-    const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+    const ElementBlock e =
+        ElementWithVelocity(RandomVector3(250.0, &rng), &rng);
     const Eigen::Vector3d x_i = RandomVector3(5e3, &rng);
     const Eigen::Vector3d x_next = RandomVector3(5e3, &rng);
     EXPECT_TRUE(CheckJacobians(*cost, {e.data(), x_i.data(), x_next.data()},
@@ -103,7 +99,7 @@ TEST(PositionKinematicsResidual, WritesEveryEntry) {
   std::mt19937 rng(203);
   std::unique_ptr<ceres::CostFunction> cost(
       PositionKinematicsResidual::Create(0.1, TestScales()));
-  const ElementBlock e = Element(RandomVector3(250.0, &rng), &rng);
+  const ElementBlock e = ElementWithVelocity(RandomVector3(250.0, &rng), &rng);
   const Eigen::Vector3d x_i = RandomVector3(5e3, &rng);
   const Eigen::Vector3d x_next = RandomVector3(5e3, &rng);
   EXPECT_TRUE(
@@ -117,8 +113,8 @@ TEST(PositionKinematicsResidual, MeetsTheContract) {
   const auto element =
       ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
         const double speed = test::RandomUniform(50.0, 250.0, rng);
-        Eigen::Map<ElementBlock>{block} =
-            Element(speed * RandomVector3(1.0, rng).normalized(), rng);
+        Eigen::Map<ElementBlock>{block} = ElementWithVelocity(
+            speed * RandomVector3(1.0, rng).normalized(), rng);
       });
   const auto position =
       ContractBlock::Euclidean([](std::mt19937* rng, double* block) {
