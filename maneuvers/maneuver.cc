@@ -6,6 +6,18 @@
 
 namespace ifd {
 
+const char* BoundaryFormName(BoundaryForm form) {
+  switch (form) {
+    case BoundaryForm::kPeriodic:
+      return "periodic";
+    case BoundaryForm::kSplit:
+      return "split";
+    case BoundaryForm::kInitialValue:
+      return "initial_value";
+  }
+  return "?";
+}
+
 Maneuver::Maneuver(std::string name, double period,
                    std::unique_ptr<ReferenceMotion> reference)
     : name_(std::move(name)),

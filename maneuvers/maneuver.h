@@ -22,6 +22,20 @@
 
 namespace ifd {
 
+// How the ends of the maneuver are posed (docs/method.md section 11). A
+// periodic maneuver closes on itself: node n+1 is node 1 in attitude and
+// momenta. A two-point maneuver runs from trim A (the trim at t = 0) to
+// trim B (the trim at t = T) on n+1 distinct nodes, with 12 boundary
+// conditions: x_1 held and, in the split form, the rest of trim A at node 1
+// except the rates that the constraints leave free, and trim B's attitude at
+// node n+1 where the constraints do not prescribe it; in the initial-value
+// form the whole of trim A at node 1 and nothing at the end. The soft form
+// of a two-point maneuver holds both end states exactly.
+enum class BoundaryForm { kPeriodic, kSplit, kInitialValue };
+
+// "periodic", "split", "initial_value".
+const char* BoundaryFormName(BoundaryForm form);
+
 class Maneuver {
  public:
   Maneuver(std::string name, double period,
@@ -38,6 +52,12 @@ class Maneuver {
   bool period_unknown() const { return period_unknown_; }
   void SetPeriodUnknown(bool unknown) { period_unknown_ = unknown; }
   const ReferenceMotion& reference() const { return *reference_; }
+
+  // The ends (default: periodic). A two-point maneuver has a known period
+  // (its duration T).
+  BoundaryForm boundary() const { return boundary_; }
+  void set_boundary(BoundaryForm form) { boundary_ = form; }
+  bool periodic() const { return boundary_ == BoundaryForm::kPeriodic; }
 
   // The constraints, in the order they are added to the problem.
   void AddConstraint(std::unique_ptr<Constraint> constraint);
@@ -58,6 +78,7 @@ class Maneuver {
   std::string name_;
   double period_;
   bool period_unknown_ = false;
+  BoundaryForm boundary_ = BoundaryForm::kPeriodic;
   std::unique_ptr<ReferenceMotion> reference_;
   std::vector<std::unique_ptr<Constraint>> constraints_;
   Specification specification_;

@@ -7,11 +7,13 @@ namespace ifd {
 
 ConstraintBuilder::ConstraintBuilder(Trajectory* trajectory,
                                      const Scales& scales,
-                                     ceres::Problem* problem, double law_period)
+                                     ceres::Problem* problem, double law_period,
+                                     bool periodic)
     : trajectory_(trajectory),
       t_(trajectory->t),
       scales_(scales),
-      problem_(problem) {
+      problem_(problem),
+      periodic_(periodic) {
   CHECK(!t_.empty());
   if (law_period > 0 && t_.back() > t_.front()) {
     ScaleGridToPeriod(law_period, &t_);
@@ -25,7 +27,7 @@ double* ConstraintBuilder::element(int i) {
 
 double* ConstraintBuilder::attitude(int j) {
   CHECK(j >= 0 && j <= num_elements()) << j;
-  return trajectory_->nodes[j % num_elements()].q.data();
+  return trajectory_->nodes[j % num_state_nodes()].q.data();
 }
 
 double* ConstraintBuilder::position(int j) {
@@ -35,7 +37,7 @@ double* ConstraintBuilder::position(int j) {
 
 double* ConstraintBuilder::momenta(int j) {
   CHECK(j >= 0 && j <= num_elements()) << j;
-  return trajectory_->nodes[j % num_elements()].pb.data();
+  return trajectory_->nodes[j % num_state_nodes()].pb.data();
 }
 
 void ConstraintBuilder::Add(ceres::CostFunction* cost,

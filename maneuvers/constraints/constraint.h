@@ -26,25 +26,31 @@ namespace ifd {
 // The blocks of a periodic problem on the grid t_1 < ... < t_{n+1}
 // (indices from 0 here: elements i = 0..n-1, nodes j = 0..n). Attitude and
 // momenta of node n are those of node 0; node 0's position is held (the
-// translation gauge).
+// translation gauge). In a two-point problem (periodic false) the n+1
+// nodes are distinct, and the constraints on node attitudes and states are
+// posed at all of them (docs/method.md section 11).
 class ConstraintBuilder {
  public:
   // `law_period` > 0: the times t() at which the constraints evaluate their
   // laws are the grid's scaled to span [t_0, t_0 + law_period] (the phase
   // of an unknown period, see Maneuver::period_unknown); 0: the grid's.
   ConstraintBuilder(Trajectory* trajectory, const Scales& scales,
-                    ceres::Problem* problem, double law_period = 0);
+                    ceres::Problem* problem, double law_period = 0,
+                    bool periodic = true);
 
   // The times of the nodes for the constraints' laws (see above).
   const std::vector<double>& t() const { return t_; }
   int num_elements() const { return trajectory_->num_elements(); }
+  // The nodes with attitudes and momenta of their own: n (periodic) or n+1.
+  int num_state_nodes() const { return num_elements() + (periodic_ ? 0 : 1); }
+  bool periodic() const { return periodic_; }
   const Scales& scales() const { return scales_; }
 
   // The parameter blocks (see src/element/time_element.h for their layouts).
   double* element(int i);   // [v, omega, h, delta], i = 0..n-1
-  double* attitude(int j);  // q, j = 0..n (n is 0)
+  double* attitude(int j);  // q, j = 0..n (periodic: n is 0)
   double* position(int j);  // x, j = 0..n
-  double* momenta(int j);   // [lb, hb], j = 0..n (n is 0)
+  double* momenta(int j);   // [lb, hb], j = 0..n (periodic: n is 0)
 
   // Adds `cost` (the builder's problem takes ownership) on the blocks it
   // names, in order, and counts its residuals as constraint equations.
@@ -72,6 +78,7 @@ class ConstraintBuilder {
   std::vector<double> t_;
   Scales scales_;
   ceres::Problem* problem_;
+  bool periodic_ = true;
   int equations_ = 0;
   double weight_ = 1.0;
   std::vector<ceres::ResidualBlockId> blocks_;

@@ -8,7 +8,7 @@
 namespace ifd {
 
 void NodeAttitudeConstraint::AddTo(ConstraintBuilder* builder) const {
-  for (int j = 0; j < builder->num_elements(); ++j) {
+  for (int j = 0; j < builder->num_state_nodes(); ++j) {
     builder->AddOnAttitude(j, make_(builder->t()[j], builder->scales()));
   }
 }
@@ -33,7 +33,7 @@ void NodePositionConstraint::AddTo(ConstraintBuilder* builder) const {
 }
 
 void NodeStateConstraint::AddTo(ConstraintBuilder* builder) const {
-  for (int j = 0; j < builder->num_elements(); ++j) {
+  for (int j = 0; j < builder->num_state_nodes(); ++j) {
     builder->Add(make_(builder->t()[j], builder->scales()),
                  {builder->attitude(j), builder->momenta(j)});
   }

@@ -25,7 +25,8 @@ using ElementResidualFactory = std::function<ceres::CostFunction*(
 using PositionResidualFactory = std::function<ceres::CostFunction*(
     double t, double dt, const Scales& scales)>;
 
-// On q_j of the distinct nodes j = 0..n-1; also the trim's piloting
+// On q_j of the distinct nodes j = 0..n-1 (a two-point problem's
+// j = 0..n); also the trim's piloting
 // condition at any t when `piloting`.
 class NodeAttitudeConstraint final : public Constraint {
  public:
@@ -93,9 +94,9 @@ class PhaseConstraint final : public Constraint {
 };
 
 // On the attitude and boundary momenta of every distinct node j = 0..n-1
-// (a condition on the node's own velocity, such as its sideslip); the trims'
-// piloting condition at t from `piloting` (on q alone, at the trim's given
-// velocity), if set.
+// (a two-point problem's j = 0..n; a condition on the node's own velocity, such
+// as its sideslip); the trims' piloting condition at t from `piloting` (on q
+// alone, at the trim's given velocity), if set.
 class NodeStateConstraint final : public Constraint {
  public:
   NodeStateConstraint(std::string name, NodeResidualFactory make,

@@ -259,7 +259,8 @@ Counts CountAll(const FileConstraints& constraints, const Scales& scales) {
 
 // The law of one check: in [lower, upper] at 257 times over the period,
 // and back to its value at 0 after T; shown in the type's display unit.
-void CheckConstraintLaw(const LawCheck& check, double T, YamlReader* r) {
+void CheckConstraintLaw(const LawCheck& check, double T, bool periodic,
+                        YamlReader* r) {
   const std::string& type = check.kind->name;
   const SoftFormUnit& soft = check.kind->soft;
   const std::string unit = std::string(" ") + soft.display_unit;
@@ -278,13 +279,15 @@ void CheckConstraintLaw(const LawCheck& check, double T, YamlReader* r) {
     }
   }
   const double a = check.law(0.0), c = check.law(T);
-  if (!(std::abs(c - a) <= kPeriodicTolerance * (1.0 + std::abs(a)))) {
+  if (periodic &&
+      !(std::abs(c - a) <= kPeriodicTolerance * (1.0 + std::abs(a)))) {
     const double scale = 1.0 / soft.display_scale;
     r->Fail(check.mark, check.path,
             "the " + type +
                 " law is not periodic: " + FormatNumber(a * scale, 10) + unit +
                 " at 0, " + FormatNumber(c * scale, 10) + unit +
-                " at T = " + FormatNumber(T, 10) + " s");
+                " at T = " + FormatNumber(T, 10) +
+                " s (a maneuver between two trims: boundary: split)");
   }
 }
 
@@ -311,16 +314,17 @@ void ReadConstraints(const AircraftModel& aircraft, const YamlEntries& top,
 }
 
 void CheckConstraintLaws(const FileConstraints& constraints, double T,
-                         YamlReader* reader) {
+                         bool periodic, YamlReader* reader) {
   for (const LawCheck& check : constraints.law_checks) {
-    CheckConstraintLaw(check, T, reader);
+    CheckConstraintLaw(check, T, periodic, reader);
   }
 }
 
 void CheckEquationCount(const FileConstraints& constraints,
                         const AircraftModel& aircraft,
                         const Specification& spec, int regularized,
-                        bool period_unknown, YamlReader* reader) {
+                        bool period_unknown, bool periodic,
+                        YamlReader* reader) {
   const Counts count = CountAll(constraints, aircraft.scales());
   const int total = count.per_element, total_in_all = count.in_all;
   const std::string& counts = count.per_element_terms;
@@ -341,8 +345,9 @@ void CheckEquationCount(const FileConstraints& constraints,
     reader->Fail(
         constraints.list_mark, "constraints",
         "the constraints give " + counts + " = " + std::to_string(total) +
-            " equations per element and node; a periodic problem needs " +
-            std::to_string(kNumControls) + ", one per control (" +
+            " equations per element and node; " +
+            (periodic ? "a periodic problem" : "a problem between two trims") +
+            " needs " + std::to_string(kNumControls) + ", one per control (" +
             NamesOf(aircraft.controls()) +
             "); or form: soft for a redundant specification");
   } else if (total_in_all != extra_unknowns) {

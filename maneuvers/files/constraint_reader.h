@@ -56,10 +56,10 @@ void ReadConstraints(const AircraftModel& aircraft, const YamlEntries& top,
                      const std::string& file, LawReader* laws,
                      FileConstraints* out, Specification* spec);
 
-// The constraints' own laws: finite, in range and periodic in value
-// (sampled at 257 times over the period T).
+// The constraints' own laws: finite, in range (sampled at 257 times over
+// the period T) and, where the problem is periodic, periodic in value.
 void CheckConstraintLaws(const FileConstraints& constraints, double T,
-                         YamlReader* reader);
+                         bool periodic, YamlReader* reader);
 
 // The count: kNumControls equations per element and node (at least that
 // with the regularization in the soft form), as many in all (phase
@@ -70,7 +70,7 @@ void CheckConstraintLaws(const FileConstraints& constraints, double T,
 void CheckEquationCount(const FileConstraints& constraints,
                         const AircraftModel& aircraft,
                         const Specification& spec, int regularized,
-                        bool period_unknown, YamlReader* reader);
+                        bool period_unknown, bool periodic, YamlReader* reader);
 
 }  // namespace ifd
 

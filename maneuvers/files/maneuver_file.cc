@@ -13,6 +13,7 @@
 #include "ifd/io/yaml_reader.h"
 #include "ifd/maneuvers/constraints/specification.h"
 #include "ifd/maneuvers/files/constraint_reader.h"
+#include "ifd/maneuvers/files/end_trims.h"
 #include "ifd/maneuvers/files/law_reader.h"
 #include "ifd/maneuvers/files/motion_section.h"
 #include "ifd/maneuvers/files/specification_reader.h"
@@ -23,6 +24,8 @@ namespace {
 const std::vector<std::string> kTopKeys = {
     "name", "description", "aircraft", "period_s", "period_guess_s", "elements",
     "speed_m_s", "offset_m", "motion", "constraints",
+    // The ends (docs/maneuvers.md, "Maneuvers between two trims").
+    "boundary", "start", "end",
     // The specification (docs/maneuvers.md, "Limits and the soft form").
     "limits", "form", "regularization", "regularization_rate"};
 
@@ -77,12 +80,25 @@ void ReadPeriod(const YamlEntries& top, const YAML::Mark& mark, YamlReader* r,
   }
 }
 
-// elements: an odd whole number in [3, kMaxElements].
+// elements: an odd whole number in [3, kMaxElements]; a two-point
+// maneuver's any whole number in [2, kMaxElements].
 void ReadElements(const YamlEntries& top, const YAML::Mark& mark, YamlReader* r,
-                  int* n) {
+                  bool periodic, int* n) {
   double elements = 0;
   YAML::Mark elements_mark;
   if (!r->ReadNumber(top, mark, "", "elements", &elements, &elements_mark)) {
+    return;
+  }
+  if (!periodic) {
+    if (!(elements >= 2 && elements <= limits::kMaxElements &&
+          elements == std::floor(elements))) {
+      r->Fail(elements_mark, "elements",
+              "must be a whole number in [2, " +
+                  std::to_string(limits::kMaxElements) + "], got " +
+                  FormatNumber(elements, 10));
+    } else {
+      *n = static_cast<int>(elements);
+    }
     return;
   }
   if (!(elements >= 3 && elements <= limits::kMaxElements &&
@@ -140,7 +156,15 @@ std::unique_ptr<ManeuverFile> ManeuverFile::Parse(const std::string& text,
     }
     ReadAircraftKey(top, mark, &r, &file->aircraft_, &file->aircraft_path_);
     ReadPeriod(top, mark, &r, &file->period_, &file->period_unknown_);
-    ReadElements(top, mark, &r, &file->elements_);
+    file->boundary_ = ReadBoundary(top, mark, &r);
+    if (file->boundary_ != BoundaryForm::kPeriodic && file->period_unknown_) {
+      r.Fail(top.at("period_s").key_mark, "period_s",
+             "a maneuver between two trims (boundary: " +
+                 std::string(BoundaryFormName(file->boundary_)) +
+                 ") has a known duration; an unknown period is for periodic "
+                 "maneuvers");
+    }
+    ReadElements(top, mark, &r, file->periodic(), &file->elements_);
   }
   if (!r.ok()) {
     *error = r.ErrorText();
@@ -170,14 +194,24 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
   ReadConstraints(aircraft, top, top_mark, ConstraintMotion(motion.laws),
                   source_, &laws, &constraints, &spec);
   // The checks that evaluate the laws, where the motion is sound.
-  if (motion.ok) CheckConstraintLaws(constraints, T, &r);
+  if (motion.ok) CheckConstraintLaws(constraints, T, periodic(), &r);
   if (r.ok() && !constraints.constraints.empty()) {
     CheckEquationCount(constraints, aircraft, spec, regularized,
-                       period_unknown_, &r);
+                       period_unknown_, periodic(), &r);
   }
-  if (motion.ok) {
+  if (motion.ok && periodic()) {
     CheckMotionPeriodic(motion, top, offset, amplitude, laws.departures(), T,
                         &r);
+  }
+  if (!periodic() && top.count("offset_m")) {
+    r.Fail(top.at("offset_m").key_mark, "offset_m",
+           "a maneuver between two trims has no offset: its path gives both "
+           "ends (the offset is x(T) - x(0) of a periodic maneuver)");
+  }
+  // The end trims are the full maneuver's (a continuation's intermediate
+  // amplitudes move the ends of a two-point path with its departures).
+  if (motion.ok && amplitude == 1.0) {
+    CheckEndTrims(top, top_mark, motion, T, aircraft.body().gravity, &r);
   }
   if (!r.ok()) {
     *error = r.ErrorText();
@@ -188,6 +222,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
       MakeFileMotion(motion.laws, constraints.path_prescribed,
                      aircraft.body().gravity));
   maneuver->SetPeriodUnknown(period_unknown_);
+  maneuver->set_boundary(boundary_);
   for (std::unique_ptr<Constraint>& c : constraints.constraints) {
     maneuver->AddConstraint(std::move(c));
   }

@@ -51,6 +51,10 @@ class ManeuverFile {
   double period() const { return period_; }
   bool period_unknown() const { return period_unknown_; }
   int elements() const { return elements_; }  // the file's n
+  // `boundary:` (ReadBoundary of end_trims.h): periodic, or a maneuver
+  // between two trims.
+  BoundaryForm boundary() const { return boundary_; }
+  bool periodic() const { return boundary_ == BoundaryForm::kPeriodic; }
   // The aircraft the file is written for (its optional `aircraft:` key: the
   // name of a shipped aircraft file, data/aircraft/<name>.yaml), or "".
   // `ifd` flies it when --aircraft is not given.
@@ -80,6 +84,7 @@ class ManeuverFile {
   std::string name_, description_, aircraft_, aircraft_path_;
   double period_ = 0;
   bool period_unknown_ = false;
+  BoundaryForm boundary_ = BoundaryForm::kPeriodic;
   int elements_ = 0;
 };
 

@@ -85,7 +85,9 @@ void CheckVelocityPeriodic(const MotionSection& motion, double T,
         MarkOf(motion, "position"), "motion.position",
         "the velocity is not periodic: x_dot(0) = " + FormatVector(x0.rate) +
             " m/s, x_dot(T) = " + FormatVector(x1.rate) +
-            " m/s (T = " + FormatNumber(T, 10) + " s)");
+            " m/s (T = " + FormatNumber(T, 10) +
+            " s); a maneuver between two trims is posed with boundary: "
+            "split (docs/maneuvers.md)");
   }
 }
 

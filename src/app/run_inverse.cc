@@ -117,7 +117,8 @@ bool ParseInverse(const RunOptions& options, InverseSetup* setup,
 // maneuver.
 bool ParseGridAndSolver(const RunOptions& options, const std::string& grid,
                         InverseSetup* setup, std::string* error) {
-  if (!CheckPeriodicGrid(setup->elements, setup->period, error)) {
+  if (!CheckPeriodicGrid(setup->elements, setup->period, error,
+                         setup->file == nullptr || setup->file->periodic())) {
     *error = grid + ": " + *error;
     return false;
   }

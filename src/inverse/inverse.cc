@@ -24,7 +24,7 @@
 namespace ifd {
 Trajectory InterpolatePeriodic(const Trajectory& coarse,
                                const std::vector<double>& t,
-                               const Eigen::Matrix3d& inertia) {
+                               const Eigen::Matrix3d& inertia, bool periodic) {
   const int nc = coarse.num_elements();
   const int n = static_cast<int>(t.size()) - 1;
   const double period = coarse.t.back() - coarse.t.front();
@@ -59,7 +59,11 @@ Trajectory InterpolatePeriodic(const Trajectory& coarse,
     const double tm = 0.5 * (t[i] + t[i + 1]);
     int e0, e1;
     double m0, m1;
-    if (tm < mid(0)) {
+    if (!periodic && (tm < mid(0) || tm >= mid(nc - 1))) {
+      // A two-point grid's ends: the end element's values.
+      e0 = e1 = tm < mid(0) ? 0 : nc - 1;
+      m0 = mid(e0), m1 = m0 + 1.0;
+    } else if (tm < mid(0)) {
       e0 = nc - 1, e1 = 0, m0 = mid(nc - 1) - period, m1 = mid(0);
     } else if (tm >= mid(nc - 1)) {
       e0 = nc - 1, e1 = 0, m0 = mid(nc - 1), m1 = mid(0) + period;
@@ -68,7 +72,7 @@ Trajectory InterpolatePeriodic(const Trajectory& coarse,
       e0 = bracket;
       e1 = e0 + 1, m0 = mid(e0), m1 = mid(e1);
     }
-    const double s = (tm - m0) / (m1 - m0);
+    const double s = e0 == e1 ? 0.0 : (tm - m0) / (m1 - m0);
     ElementVector& e = fine.elements[i];
     e = (1 - s) * coarse.elements[e0] + s * coarse.elements[e1];
     FillRotationFromAttitudes(fine.nodes[i].q, fine.nodes[i + 1].q,
@@ -88,7 +92,7 @@ bool StartFromCoarserGrid(const AircraftModel& model, const Maneuver& maneuver,
   const auto start = Now();
   const int n = static_cast<int>(t.size()) - 1;
   int nc = n / std::max(options.coarsening, 2);
-  if (nc % 2 == 0) ++nc;
+  if (nc % 2 == 0 && maneuver.periodic()) ++nc;
   nc = std::max(nc, 3);
   InverseOptions coarse_options = options;
   coarse_options.print_iterations = false;
@@ -109,8 +113,8 @@ bool StartFromCoarserGrid(const AircraftModel& model, const Maneuver& maneuver,
     ScaleGridToPeriod(coarse.trajectory.t.back() - coarse.trajectory.t[0],
                       &fine_t);
   }
-  solution->trajectory =
-      InterpolatePeriodic(coarse.trajectory, fine_t, model.body().inertia);
+  solution->trajectory = InterpolatePeriodic(
+      coarse.trajectory, fine_t, model.body().inertia, maneuver.periodic());
   solution->sequencing_seconds = SecondsSince(start);
   return true;
 }
@@ -249,6 +253,50 @@ bool SolveWithinLimits(const AircraftModel& model, const Maneuver& maneuver,
 
 }  // namespace
 
+bool MeasureTwoPoint(const AircraftModel& model, const Maneuver& maneuver,
+                     const InverseOptions& options, InverseSolution* solution,
+                     std::string* error) {
+  const Trajectory& trims = solution->tentative.trajectory;
+  auto measure = [&](const TwoPointForm& form, BoundaryGrowth* growth) {
+    Trajectory copy = trims;
+    std::unique_ptr<PeriodicProblem> problem =
+        PeriodicProblem::Create(model, maneuver, &copy, error, false, &trims,
+                                ProblemLayout::kTrajectory, &form);
+    if (problem == nullptr) return false;
+    *growth = MeasureBoundaryGrowth(&problem->problem(), copy,
+                                    problem->element_equations()[0].momentum);
+    return true;
+  };
+  // The unstable directions one at a time, fastest first: each found where
+  // a start defect grows most, then conditioned at the end, until a defect
+  // no longer grows (docs/method.md section 11.2).
+  BoundaryGrowth& iv = solution->initial_value_growth;
+  if (!measure({BoundaryForm::kInitialValue, nullptr}, &iv)) return false;
+  solution->split_measured = iv.ok;
+  Eigen::MatrixXd& u = solution->unstable_directions;
+  u.resize(0, 3);
+  BoundaryGrowth growth = iv;
+  while (growth.ok && growth.unstable > 0 && u.rows() < 3) {
+    u.conservativeResize(u.rows() + 1, 3);
+    u.row(u.rows() - 1) = growth.directions.row(0);
+    if (!measure({BoundaryForm::kSplit, &u}, &growth)) return false;
+  }
+  solution->split_measured = iv.ok && growth.ok;
+  solution->growth = maneuver.boundary() == BoundaryForm::kSplit ? growth : iv;
+  if (options.print_iterations && iv.ok &&
+      maneuver.boundary() == BoundaryForm::kInitialValue && u.rows() > 0) {
+    std::fprintf(stderr,
+                 "ifd: warning: the initial-value form amplifies a defect at "
+                 "the start as e^(%.3g t), by 10^%.3g over T = %g s (the zero "
+                 "dynamics of these constraints are unstable in %d "
+                 "attitude direction%s): boundary: split bounds it "
+                 "(docs/method.md section 11)\n",
+                 iv.rate, iv.log10_factor, maneuver.period(),
+                 static_cast<int>(u.rows()), u.rows() == 1 ? "" : "s");
+  }
+  return true;
+}
+
 bool SolvePeriodicFrom(const AircraftModel& model, const Maneuver& maneuver,
                        const InverseOptions& options, InverseSolution* solution,
                        std::string* error) {
@@ -288,7 +336,9 @@ TrimOptions TrimOptionsOf(const InverseOptions& options) {
 bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
                   const InverseOptions& options, InverseSolution* solution,
                   std::string* error) {
-  if (!CheckPeriodicGrid(n, maneuver.period(), error)) return false;
+  if (!CheckPeriodicGrid(n, maneuver.period(), error, maneuver.periodic())) {
+    return false;
+  }
   *solution = InverseSolution();
   const std::vector<double> t = UniformGrid(maneuver.period(), n);
   // 1. The tentative solution: the trims.
@@ -298,6 +348,13 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
     return false;
   }
   solution->tentative_seconds = SecondsSince(tentative_start);
+  // A two-point maneuver: the zero dynamics' unstable directions, from the
+  // initial-value form on the tentative solution.
+  if (!maneuver.periodic() &&
+      maneuver.specification().form != SpecificationForm::kSoft &&
+      !MeasureTwoPoint(model, maneuver, options, solution, error)) {
+    return false;
+  }
   // 2. The Newton start: the trims, or a coarser grid's solution.
   if (options.sequencing_above > 0 && n > options.sequencing_above) {
     if (!StartFromCoarserGrid(model, maneuver, t, options, solution, error)) {
@@ -307,7 +364,18 @@ bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
     solution->trajectory = solution->tentative.trajectory;
   }
   // 3. The periodic problem and its Newton solve.
-  return SolvePeriodicFrom(model, maneuver, options, solution, error);
+  if (!SolvePeriodicFrom(model, maneuver, options, solution, error)) {
+    return false;
+  }
+  if (!maneuver.periodic()) {
+    const Trajectory& ends = solution->tentative.trajectory;
+    const Trajectory& traj = solution->trajectory;
+    solution->start_deviation =
+        EndStateDeviation(model.body(), traj.nodes[0], ends.nodes[0]);
+    solution->end_deviation =
+        EndStateDeviation(model.body(), traj.nodes[n], ends.nodes[n]);
+  }
+  return true;
 }
 
 }  // namespace ifd

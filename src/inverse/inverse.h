@@ -18,6 +18,7 @@
 #include "ifd/element/time_element.h"
 #include "ifd/maneuvers/maneuver.h"
 #include "ifd/model/aircraft_model.h"
+#include "ifd/periodic/boundary_conditions.h"
 #include "ifd/periodic/least_squares.h"
 #include "ifd/periodic/periodic_problem.h"
 #include "ifd/periodic/problem_checks.h"
@@ -79,6 +80,15 @@ struct InverseSolution {
   double sequencing_seconds = 0;  // solving the coarser levels
   Trajectory trajectory;          // the dynamic solution
   std::vector<IterationRecord> history;
+  // A two-point maneuver: how the linearization of its initial-value form
+  // at the tentative solution carries a defect at the start
+  // (MeasureBoundaryGrowth; not measured in the soft form), whose unstable
+  // directions the split form conditions at the end; the same of the form
+  // solved; and the solution's end states against the end trims.
+  BoundaryGrowth initial_value_growth, growth;
+  Eigen::MatrixXd unstable_directions;  // rows; empty: none
+  bool split_measured = false;
+  EndDeviation start_deviation, end_deviation;
   bool converged = false;
   int iterations = 0;
   double final_residual_max_norm = 0;
@@ -115,11 +125,13 @@ struct InverseSolution {
 // The periodic trajectory `coarse` interpolated onto the grid t (same
 // period): attitudes by slerp, positions and boundary momenta linearly,
 // element velocities and controls linearly between element mid-times
-// (periodically), omega_i from the interpolated attitudes by the log map and
-// h_i from (e), so that (d) and (e) hold exactly.
+// (periodically; periodic false, a two-point grid: the end elements' values
+// beyond the end mid-times), omega_i from the interpolated attitudes by the
+// log map and h_i from (e), so that (d) and (e) hold exactly.
 Trajectory InterpolatePeriodic(const Trajectory& coarse,
                                const std::vector<double>& t,
-                               const Eigen::Matrix3d& inertia);
+                               const Eigen::Matrix3d& inertia,
+                               bool periodic = true);
 
 // Solves the periodic inverse problem with n elements on [0, T].
 // The Newton start is the tentative (trimmed) solution for n up to
@@ -146,6 +158,15 @@ TrimOptions TrimOptionsOf(const InverseOptions& options);
 bool SolvePeriodicFrom(const AircraftModel& model, const Maneuver& maneuver,
                        const InverseOptions& options, InverseSolution* solution,
                        std::string* error);
+
+// A two-point maneuver's boundary analysis on solution->tentative: the
+// initial-value form's growth and unstable directions, and the growth of
+// the maneuver's own form (InverseSolution's fields; a warning where the
+// initial-value form amplifies and options.print_iterations). False with
+// *error if the problem cannot be posed.
+bool MeasureTwoPoint(const AircraftModel& model, const Maneuver& maneuver,
+                     const InverseOptions& options, InverseSolution* solution,
+                     std::string* error);
 
 bool SolveInverse(const AircraftModel& model, const Maneuver& maneuver, int n,
                   const InverseOptions& options, InverseSolution* solution,

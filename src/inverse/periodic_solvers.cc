@@ -172,12 +172,13 @@ const std::vector<PeriodicSolver>& PeriodicSolvers() {
   static const std::vector<PeriodicSolver> kSolvers = {
       {"ceres", "the Ceres solver", ProblemLayout::kTrajectory,
        /*node_blocks=*/true, /*schur_ordering=*/true, /*unknown_period=*/true,
-       /*limits=*/true, /*newton_trims=*/false, &SolveByCeres},
+       /*two_point=*/true, /*limits=*/true, /*newton_trims=*/false,
+       &SolveByCeres},
       {"newton_lu", "the square Newton with a sparse LU",
-       ProblemLayout::kTrajectory, false, false, false, false, true,
+       ProblemLayout::kTrajectory, false, false, false, true, false, true,
        &SolveByNewtonLu},
       {"newton_block", "the square Newton with the element-block elimination",
-       ProblemLayout::kListed, false, false, false, false, true,
+       ProblemLayout::kListed, false, false, false, false, false, true,
        &SolveByNewtonBlock},
   };
   return kSolvers;
@@ -215,6 +216,7 @@ ProblemLayout LayoutOf(const PeriodicSolver& solver,
                        const InverseOptions& options, const Maneuver& maneuver,
                        bool soft, const ControlHolds* holds,
                        bool allow_listed) {
+  if (!maneuver.periodic()) return ProblemLayout::kTrajectory;
   if (options.node_blocks && !soft && solver.node_blocks) {
     return ProblemLayout::kNodeBlocks;
   }
@@ -274,10 +276,21 @@ bool SolveOnceOn(const AircraftModel& model, const Maneuver& maneuver,
   const auto solve_start = Now();
   const PeriodicSolver* solver = FindPeriodicSolver(options.solver, error);
   if (solver == nullptr) return false;
+  if (!solver->two_point && !maneuver.periodic()) {
+    *error = "--solver=" + options.solver + ": maneuver " + maneuver.name() +
+             " is a two-point problem (boundary: " +
+             BoundaryFormName(maneuver.boundary()) + "), which only " +
+             SolversThatTake(&PeriodicSolver::two_point) + " takes";
+    return false;
+  }
   Trajectory& traj = solution->trajectory;
+  const TwoPointForm two_point{
+      maneuver.boundary(),
+      solution->split_measured ? &solution->unstable_directions : nullptr};
   std::unique_ptr<PeriodicProblem> periodic = PeriodicProblem::Create(
       model, maneuver, &traj, error, soft, &solution->tentative.trajectory,
-      LayoutOf(*solver, options, maneuver, soft, holds, allow_listed));
+      LayoutOf(*solver, options, maneuver, soft, holds, allow_listed),
+      maneuver.periodic() ? nullptr : &two_point);
   if (periodic == nullptr) return false;
   ceres::Solver::Options solver_options;
   if (!MakeSolverOptions(options, *solver, *periodic, &solver_options, error)) {

@@ -51,6 +51,7 @@ struct PeriodicSolver {
   bool node_blocks;     // takes InverseOptions::node_blocks
   bool schur_ordering;  // its Ceres options carry the Schur ordering
   bool unknown_period;  // takes a maneuver whose period is unknown
+  bool two_point;       // takes a two-point maneuver (docs/method.md 11)
   bool limits;          // takes control limits and the soft form
   bool newton_trims;    // its trims by plain Newton (TrimOptionsOf)
   SolveStart (*solve)(const PeriodicSolve& call, std::string* error);

@@ -6,6 +6,7 @@
 #include "ifd/core/notation.h"
 #include "ifd/core/text.h"
 #include "ifd/maneuvers/constraints/constraint.h"
+#include "ifd/periodic/boundary_conditions.h"
 #include "ifd/periodic/node_blocks.h"
 #include "ifd/periodic/periodic_scales.h"
 
@@ -35,7 +36,7 @@ ResidualAdder PeriodicProblem::AddBlocks(ProblemLayout layout) {
           return list->Add(cost, blocks);
         };
   }
-  AddTrajectoryBlocks(trajectory, /*periodic=*/true, nullptr, &problem);
+  AddTrajectoryBlocks(trajectory, periodic_, nullptr, &problem);
   problem.SetParameterBlockConstant(trajectory->nodes[0].x.data());
   return ResidualAdder();
 }
@@ -64,7 +65,8 @@ bool PeriodicProblem::AddConstraints(const AircraftModel& model,
   // With an unknown period the constraints' laws are laws of the phase, on
   // the maneuver's first-guess period.
   ConstraintBuilder builder(trajectory_, model.scales(), &problem_,
-                            period != nullptr ? maneuver.period() : 0.0);
+                            period != nullptr ? maneuver.period() : 0.0,
+                            periodic_);
   builder.set_adder(add);
   std::vector<std::string> kinds;
   std::vector<const Constraint*> constraints;
@@ -101,6 +103,18 @@ std::string PeriodicProblem::CountMessage(const Maneuver& maneuver,
   const bool period = period_unknown_;
   const int needed = kNumControls * n + (period ? 1 : 0);
   std::ostringstream message;
+  if (!periodic_) {
+    message << "maneuver " << maneuver.name() << " adds " << equations
+            << " constraint equations for " << n << " elements and " << n + 1
+            << " nodes (" << (names.empty() ? "no constraints" : names)
+            << ") and " << boundary_rows_ << " boundary conditions of the "
+            << BoundaryFormName(boundary_form_)
+            << " form besides the held x_1; a two-point problem needs "
+            << kNumControls << " x " << n << " + 9 = " << needed + 9
+            << " in all (" << kNumControls
+            << " per element and node, one per control, and the ends' 9)";
+    return message.str();
+  }
   message << "maneuver " << maneuver.name() << " adds " << equations
           << " constraint equations for " << n << " elements ("
           << (names.empty() ? "no constraints" : names)
@@ -119,25 +133,48 @@ std::string PeriodicProblem::CountMessage(const Maneuver& maneuver,
 std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
     const AircraftModel& model, const Maneuver& maneuver,
     Trajectory* trajectory, std::string* error, bool soft,
-    const Trajectory* regularization_start, ProblemLayout layout) {
+    const Trajectory* regularization_start, ProblemLayout layout,
+    const TwoPointForm* two_point) {
   std::unique_ptr<PeriodicProblem> periodic(new PeriodicProblem(trajectory));
   const int n = trajectory->num_elements();
   CHECK_EQ(static_cast<int>(trajectory->nodes.size()), n + 1);
   CHECK(layout != ProblemLayout::kListed ||
         (!soft && !maneuver.period_unknown()))
       << "the listed layout is for the nominal form with a known period";
+  periodic->periodic_ = maneuver.periodic();
+  CHECK(periodic->periodic_ ||
+        (layout == ProblemLayout::kTrajectory && !maneuver.period_unknown()))
+      << "a two-point problem has a known duration, on the trajectory's "
+         "own blocks";
   const ResidualAdder add = periodic->AddBlocks(layout);
   periodic->AddPeriodBlock(maneuver.period_unknown());
   double* period = periodic->period_block();
   periodic->element_equations_ = AddAllElementEquations(
-      model, trajectory, /*periodic=*/true, &periodic->problem_, period, add);
+      model, trajectory, periodic->periodic_, &periodic->problem_, period, add);
   int equations = 0;
   std::string names;
   if (!periodic->AddConstraints(model, maneuver, soft, regularization_start,
                                 add, &equations, &names, error)) {
     return nullptr;
   }
-  const int needed = kNumControls * n + (period != nullptr ? 1 : 0);
+  int needed = kNumControls * n + (period != nullptr ? 1 : 0);
+  if (!periodic->periodic_) {
+    // The ends of a two-point problem: the trims of the tentative solution
+    // (regularization_start), or the trajectory's own ends.
+    const Trajectory& ends = regularization_start != nullptr &&
+                                     regularization_start->num_elements() == n
+                                 ? *regularization_start
+                                 : *trajectory;
+    const TwoPointForm form = two_point != nullptr
+                                  ? *two_point
+                                  : TwoPointForm{maneuver.boundary(), nullptr};
+    periodic->boundary_form_ = form.form;
+    periodic->boundary_blocks_ = AddBoundaryConditions(
+        model, form, soft, ends, periodic->soft_blocks_, trajectory,
+        &periodic->problem_, &periodic->boundary_rows_);
+    equations += periodic->boundary_rows_;
+    needed += 9;
+  }
   if (!soft && equations != needed) {
     *error = periodic->CountMessage(maneuver, equations, names);
     return nullptr;
@@ -149,7 +186,7 @@ std::vector<BlockScales> PeriodicProblem::StepScales(
     const AircraftModel& model) const {
   return layout_ == ProblemLayout::kNodeBlocks
              ? NodeBlockStepScales(*trajectory_, model)
-             : PeriodicStepScales(*trajectory_, model);
+             : PeriodicStepScales(*trajectory_, model, periodic_);
 }
 
 ceres::Problem& PeriodicProblem::problem() {
@@ -164,7 +201,7 @@ ResidualLookup PeriodicProblem::lookup() const {
 }
 
 std::vector<ParameterBlockInfo> PeriodicProblem::ListedParameterBlocks() const {
-  CHECK(layout_ == ProblemLayout::kListed);
+  CHECK(layout_ == ProblemLayout::kListed && periodic_);
   Trajectory& traj = *trajectory_;
   const int n = traj.num_elements();
   std::vector<ParameterBlockInfo> blocks;
@@ -197,6 +234,7 @@ std::vector<ceres::ResidualBlockId> PeriodicProblem::HardBlocks() const {
       if (id != nullptr) ids.push_back(id);
     }
   }
+  ids.insert(ids.end(), boundary_blocks_.begin(), boundary_blocks_.end());
   return ids;
 }
 
@@ -211,8 +249,10 @@ void PeriodicProblem::FinishSolution() {
     // The grid of the period found: t_j = t_0 + s_j T.
     ScaleGridToPeriod(period_, &traj.t);
   }
-  traj.nodes[n].q = traj.nodes[0].q;
-  traj.nodes[n].pb = traj.nodes[0].pb;
+  if (periodic_) {
+    traj.nodes[n].q = traj.nodes[0].q;
+    traj.nodes[n].pb = traj.nodes[0].pb;
+  }
   MakeQuaternionsContinuous(&traj);
 }
 

@@ -18,6 +18,7 @@
 #include "ifd/element/time_element.h"
 #include "ifd/maneuvers/maneuver.h"
 #include "ifd/model/aircraft_model.h"
+#include "ifd/periodic/boundary_conditions.h"
 #include "ifd/periodic/least_squares.h"
 #include "ifd/solvers/solver_util.h"
 
@@ -49,11 +50,20 @@ class PeriodicProblem {
   // the trajectory's own).
   // layout: see ProblemLayout (kListed: nominal form and known period
   // only, CHECKed).
+  // A two-point maneuver (Maneuver::boundary, docs/method.md section 11):
+  // n+1 distinct nodes, the node constraints at all of them, and the
+  // boundary conditions of src/periodic/boundary_conditions.h towards the
+  // end trims of `regularization_start` (the tentative solution; nullptr:
+  // the trajectory's own ends), in the form of `two_point` (nullptr: the
+  // maneuver's, the split's end directions all the free ones); the
+  // trajectory layout only (CHECKed), a known period, and the count 4 per
+  // element and node plus 9.
   static std::unique_ptr<PeriodicProblem> Create(
       const AircraftModel& model, const Maneuver& maneuver,
       Trajectory* trajectory, std::string* error, bool soft = false,
       const Trajectory* regularization_start = nullptr,
-      ProblemLayout layout = ProblemLayout::kTrajectory);
+      ProblemLayout layout = ProblemLayout::kTrajectory,
+      const TwoPointForm* two_point = nullptr);
 
   // The Ceres problem (not of the listed layout, CHECKed).
   ceres::Problem& problem();
@@ -75,8 +85,9 @@ class PeriodicProblem {
   const std::vector<OutputBlocks>& outputs() const { return outputs_; }
   // Max-norm of (a)-(e) at the current values.
   double DynamicsResidualMaxNorm() const;
-  // The residual blocks of (a)-(e), element by element; those of the
-  // constraints (and the soft form's regularization), as added.
+  // The residual blocks of (a)-(e), element by element, and a two-point
+  // problem's boundary conditions; those of the constraints (and the soft
+  // form's regularization), as added.
   std::vector<ceres::ResidualBlockId> HardBlocks() const;
   const std::vector<ceres::ResidualBlockId>& soft_blocks() const {
     return soft_blocks_;
@@ -86,7 +97,15 @@ class PeriodicProblem {
   std::vector<BlockScales> StepScales(const AircraftModel& model) const;
   // MakeSchurOrdering: group 0 all element blocks, group 1 the rest.
   std::shared_ptr<ceres::ParameterBlockOrdering> MakeOrdering() const;
-  // After a solve: node n copies node 0, quaternions made continuous, and
+  // Whether node n is node 0 (false: a two-point problem).
+  bool periodic() const { return periodic_; }
+  // A two-point problem's boundary conditions (their rows: boundary_rows).
+  const std::vector<ceres::ResidualBlockId>& boundary_blocks() const {
+    return boundary_blocks_;
+  }
+  int boundary_rows() const { return boundary_rows_; }
+  // After a solve: node n copies node 0 (periodic), quaternions made
+  // continuous, and
   // with an unknown period the grid scaled to the period found.
   void FinishSolution();
 
@@ -114,7 +133,11 @@ class PeriodicProblem {
                            const std::string& names) const;
   Trajectory* trajectory_;
   ProblemLayout layout_ = ProblemLayout::kTrajectory;
+  bool periodic_ = true;
   bool period_unknown_ = false;
+  std::vector<ceres::ResidualBlockId> boundary_blocks_;
+  int boundary_rows_ = 0;
+  BoundaryForm boundary_form_ = BoundaryForm::kPeriodic;
   double period_ = 0;
   ceres::Problem problem_;
   ResidualList listed_;

@@ -5,7 +5,8 @@
 namespace ifd {
 
 std::vector<BlockScales> PeriodicStepScales(const Trajectory& trajectory,
-                                            const AircraftModel& model) {
+                                            const AircraftModel& model,
+                                            bool periodic) {
   const Scales& s = model.scales();
   const double length = model.reference_length();
   const double rate = model.reference_speed() / length;
@@ -33,7 +34,7 @@ std::vector<BlockScales> PeriodicStepScales(const Trajectory& trajectory,
   for (int i = 0; i < n; ++i) {
     scales.push_back({trajectory.elements[i].data(), element});
   }
-  for (int j = 0; j < n; ++j) {
+  for (int j = 0; j < (periodic ? n : n + 1); ++j) {
     scales.push_back({trajectory.nodes[j].q.data(), attitude});
     scales.push_back({trajectory.nodes[j].pb.data(), momenta});
   }

@@ -22,8 +22,11 @@ namespace ifd {
 //            half-angle), lb: m V_ref, hb: J_ref V_ref / c, x: c [m]
 // A scaled step of 1e-8 is then 1e-8 rad of control or attitude, 1e-8 of
 // the reference speed, momentum or rate, 1e-8 c of position.
+// periodic: node n shares node 0's attitude and momenta (false: a
+// two-point problem's n+1 distinct nodes).
 std::vector<BlockScales> PeriodicStepScales(const Trajectory& trajectory,
-                                            const AircraftModel& model);
+                                            const AircraftModel& model,
+                                            bool periodic = true);
 
 }  // namespace ifd
 

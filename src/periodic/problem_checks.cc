@@ -10,11 +10,17 @@
 
 namespace ifd {
 
-bool CheckPeriodicGrid(int n, double period, std::string* error) {
+bool CheckPeriodicGrid(int n, double period, std::string* error,
+                       bool periodic) {
   std::ostringstream message;
   if (!(period > 0.0) || !std::isfinite(period)) {
     message << "period " << period << " s: the period of a periodic "
             << "maneuver must be a positive number of seconds";
+  } else if (!periodic) {
+    // A two-point grid: the ends' conditions fix the alternating mode.
+    if (n >= 2) return true;
+    message << "elements " << n << ": a two-point problem needs at least 2 "
+            << "elements";
   } else if (n < 3) {
     message << "elements " << n << ": a periodic problem needs at least 3 "
             << "elements";

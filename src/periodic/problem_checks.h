@@ -13,7 +13,10 @@ namespace ifd {
 // Checks a periodic problem's inputs: n >= 3 and odd, period > 0. With
 // constant force interpolation an even n makes the averaging
 // pb_i + pb_{i+1} = 2 p_i around the cycle singular (a spurious mode).
-bool CheckPeriodicGrid(int n, double period, std::string* error);
+// periodic false: a two-point problem's grid, n >= 2 of either parity (the
+// boundary conditions fix that mode, docs/method.md section 11).
+bool CheckPeriodicGrid(int n, double period, std::string* error,
+                       bool periodic = true);
 
 // The memory a periodic problem of n elements needs, against the machine's
 // physical memory; false with *error naming --elements.

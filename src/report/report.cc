@@ -214,9 +214,14 @@ void PrintInverseStart(const InverseReport& r) {
         r.elements, r.options->tolerance);
     return;
   }
-  std::printf("ifd: %s, %s, T = %g s, n = %d elements, tolerance %.1e\n",
+  std::printf("ifd: %s, %s, T = %g s, n = %d elements, tolerance %.1e%s\n",
               r.maneuver->name().c_str(), r.model->name().c_str(), r.period,
-              r.elements, r.options->tolerance);
+              r.elements, r.options->tolerance,
+              r.maneuver->periodic()
+                  ? ""
+                  : (std::string(", from trim A to trim B (") +
+                     BoundaryFormName(r.maneuver->boundary()) + " form)")
+                        .c_str());
 }
 
 void PrintInverseSummary(const InverseReport& r) {
@@ -245,6 +250,7 @@ void PrintInverseSummary(const InverseReport& r) {
     std::printf("period found: T = %.10g s (first guess %g s)\n",
                 SolvedPeriod(s), r.period);
   }
+  if (!r.maneuver->periodic()) PrintTwoPointSummary(r);
   std::printf(
       "time: tentative %.4f s, periodic solve %.4f s (Jacobians %.4f s, "
       "linear solver %.4f s)\n",
@@ -319,6 +325,8 @@ Json InverseSummaryJson(const InverseReport& r, double total_seconds) {
   }
   summary["control_extremes"] = extremes;
   if (r.maneuver->period_unknown()) summary["period_guess_s"] = r.period;
+  summary["boundary"] = BoundaryFormName(r.maneuver->boundary());
+  if (!r.maneuver->periodic()) summary["two_point"] = TwoPointJson(r);
   if (r.continuation != nullptr && !r.continuation->empty()) {
     Json steps = Json::array();
     for (const ContinuationStep& step : *r.continuation) {

@@ -59,6 +59,11 @@ void WarnControlExtremes(const InverseReport& report);
 void PrintInverseStart(const InverseReport& report);
 void PrintInverseSummary(const InverseReport& report);
 Json InverseSummaryJson(const InverseReport& report, double total_seconds);
+// A maneuver between two trims (src/report/two_point_report.cc): the
+// lines of its boundary analysis and end states, and summary.json's
+// "two_point".
+void PrintTwoPointSummary(const InverseReport& report);
+Json TwoPointJson(const InverseReport& report);
 // summary.json's "specification": the form, the prescribed
 // outputs' max and RMS deviations, per control its limits and the seconds
 // on each.

@@ -11,17 +11,25 @@
 namespace ifd {
 namespace {
 
-// Step 1: the trims of the distinct nodes t_0..t_{n-1}, by continuation
-// (the first from the model's DefaultTrimGuess), into tentative->trims and the
-// node attitudes.
+// Which end trim node j of a two-point grid of n elements is ("" inside).
+std::string EndTrimName(int j, int n) {
+  if (j == 0) return "the start trim (trim A, t = 0)";
+  if (j == n) return "the end trim (trim B, t = T)";
+  return "";
+}
+
+// Step 1: the trims of the distinct nodes t_0..t_{n-1} (a two-point
+// maneuver's t_0..t_n), by continuation (the first from the model's
+// DefaultTrimGuess), into tentative->trims and the node attitudes.
 bool TrimNodes(const AircraftModel& model, const Maneuver& maneuver,
                const std::vector<double>& t, const TrimOptions& options,
                TentativeSolution* tentative, std::string* error) {
   const int n = static_cast<int>(t.size()) - 1;
+  const int distinct = maneuver.periodic() ? n : n + 1;
   const ReferenceMotion& reference = maneuver.reference();
   Trajectory& traj = tentative->trajectory;
   int iterations_sum = 0;
-  for (int j = 0; j < n; ++j) {
+  for (int j = 0; j < distinct; ++j) {
     const SteadyCondition condition = SteadyConditionOf(maneuver, t[j]);
     TrimResult& trim = tentative->trims[j];
     if (j == 0) {
@@ -38,8 +46,10 @@ bool TrimNodes(const AircraftModel& model, const Maneuver& maneuver,
     }
     std::string trim_error;
     if (!SolveTrim(model, condition, options, &trim, &trim_error)) {
-      *error = "tentative solution: node " + std::to_string(j + 1) + ": " +
-               trim_error;
+      const std::string end =
+          maneuver.periodic() ? std::string() : EndTrimName(j, n);
+      *error = "tentative solution: node " + std::to_string(j + 1) +
+               (end.empty() ? "" : " (" + end + ")") + ": " + trim_error;
       return false;
     }
     iterations_sum += trim.iterations;
@@ -47,8 +57,9 @@ bool TrimNodes(const AircraftModel& model, const Maneuver& maneuver,
         std::max(tentative->trim_iterations_max, trim.iterations);
     traj.nodes[j].q = trim.q;
   }
-  tentative->trim_iterations_mean = static_cast<double>(iterations_sum) / n;
-  traj.nodes[n].q = traj.nodes[0].q;
+  tentative->trim_iterations_mean =
+      static_cast<double>(iterations_sum) / distinct;
+  if (maneuver.periodic()) traj.nodes[n].q = traj.nodes[0].q;
   MakeQuaternionsContinuous(&traj);
 
   return true;
@@ -56,7 +67,7 @@ bool TrimNodes(const AircraftModel& model, const Maneuver& maneuver,
 
 // Steps 2-4: positions, elements and boundary momenta from the trims.
 void FillFromTrims(const RigidBody& body, const ReferenceMotion& reference,
-                   TentativeSolution* tentative) {
+                   bool periodic, TentativeSolution* tentative) {
   Trajectory& traj = tentative->trajectory;
   const std::vector<double>& t = traj.t;
   const int n = traj.num_elements();
@@ -83,8 +94,9 @@ void FillFromTrims(const RigidBody& body, const ReferenceMotion& reference,
     e.segment<3>(ElementLayout::kVelocity) = v;
     FillRotationFromAttitudes(traj.nodes[i].q, traj.nodes[i + 1].q, dt,
                               body.inertia, &e);
+    const int next = periodic ? (i + 1) % n : i + 1;
     e.segment<4>(ElementLayout::kDelta) =
-        0.5 * (tentative->trims[i].delta + tentative->trims[(i + 1) % n].delta);
+        0.5 * (tentative->trims[i].delta + tentative->trims[next].delta);
   }
 
   // 4. Boundary momenta: the mean of the adjacent element momenta,
@@ -94,13 +106,26 @@ void FillFromTrims(const RigidBody& body, const ReferenceMotion& reference,
   // (pb enters the equations linearly, and the first step lands on the same
   // point); this one needs no force evaluation. What limits the trimmed
   // start at large n is the control correction, see SolveInverse.
-  for (int j = 0; j < n; ++j) {
+  for (int j = periodic ? 0 : 1; j < n; ++j) {
     const int prev = (j + n - 1) % n;
     const ElementVector mean = 0.5 * (traj.elements[prev] + traj.elements[j]);
     traj.nodes[j].pb << body.mass * mean.segment<3>(ElementLayout::kVelocity),
         mean.segment<3>(ElementLayout::kH);
   }
-  traj.nodes[n].pb = traj.nodes[0].pb;
+  if (periodic) {
+    traj.nodes[n].pb = traj.nodes[0].pb;
+    return;
+  }
+  // A two-point maneuver's ends: the end trims' own momenta, the trim's
+  // velocity and angular velocity at t_0 and t_n (lb = m v, hb = alpha J_bar
+  // alpha^T omega), the states the boundary conditions hold.
+  for (int j : {0, n}) {
+    NodeState& node = traj.nodes[j];
+    const Eigen::Matrix3d alpha = QuaternionToMatrix(node.q.data());
+    node = MakeNodeState(body, node.q, node.x,
+                         alpha.transpose() * reference.Velocity(t[j]),
+                         alpha.transpose() * reference.AngularVelocity(t[j]));
+  }
 }
 
 }  // namespace
@@ -149,13 +174,14 @@ bool BuildTentativeSolution(const AircraftModel& model,
   traj.t = t;
   traj.nodes.resize(n + 1);
   traj.elements.resize(n);
-  tentative->trims.resize(n);
+  tentative->trims.resize(maneuver.periodic() ? n : n + 1);
 
-  // 1. Trim every distinct node (node n is node 0), by continuation.
+  // 1. Trim every distinct node (periodic: node n is node 0), by
+  // continuation.
   if (!TrimNodes(model, maneuver, t, options, tentative, error)) return false;
   tentative->trim_seconds = SecondsSince(start);
   const auto fill_start = Now();
-  FillFromTrims(body, reference, tentative);
+  FillFromTrims(body, reference, maneuver.periodic(), tentative);
   tentative->fill_seconds = SecondsSince(fill_start);
   return true;
 }

@@ -130,7 +130,12 @@ TEST_P(ShippedManeuver, ConvergesAndFliesAtSecondOrder) {
     std::string error;
     ASSERT_TRUE(ValidateByFlying(*model, solution.trajectory, &report, &error))
         << error;
-    EXPECT_LE(report.direct.max_position, 1e-5);
+    // The direct problem reproduces the solution to the solve's residual:
+    // 1e-5 m, or 1e-8 of a long path's extent (the 30 s acceleration's
+    // 5 km).
+    const Trajectory& t = solution.trajectory;
+    const double extent = (t.nodes.back().x - t.nodes.front().x).norm();
+    EXPECT_LE(report.direct.max_position, std::max(1e-5, 1e-8 * extent));
     const double d = report.continuous.max_position;
     std::printf(
         "%s n = %d: %d iterations, continuous deviation %.4e m, "
