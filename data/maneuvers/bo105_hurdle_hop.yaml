@@ -12,7 +12,6 @@ aircraft: bo105
 period_s: 10
 elements: 61
 speed_m_s: 30.866666667      # 60 kn
-offset_m: [308.66666667, 0, 0]   # V t_m along i_1, back at the same height
 motion:
   position:
     - line: {direction: [1, 0, 0]}

@@ -12,7 +12,6 @@ aircraft: bo105
 period_s: 9.881209503
 elements: 61
 speed_m_s: 30.866666667      # 60 kn
-offset_m: [305, 0, 0]        # one wavelength along i_1
 motion:
   position:
     - line: {direction: [1, 0, 0]}

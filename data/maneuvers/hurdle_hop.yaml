@@ -8,7 +8,6 @@ description: 40 m cosine bump in altitude over 10 s, wings level
 period_s: 10
 elements: 61
 speed_m_s: aircraft
-offset_m: [1932.432, 0, 0]     # V T along i_1, back to the same altitude
 motion:
   position:
     - line: {direction: [1, 0, 0]}

@@ -9,7 +9,6 @@ description: 150 m quintic climb over 16 s, wings level, level to level
 period_s: 20
 elements: 61
 speed_m_s: aircraft
-offset_m: [3864.864, 0, -150]  # V T ahead and 150 m up (i_3 is down)
 motion:
   position:
     - line: {direction: [1, 0, 0]}

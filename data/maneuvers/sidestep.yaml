@@ -8,7 +8,6 @@ description: 100 m quintic lateral offset over 12 s, coordinated
 period_s: 16
 elements: 61
 speed_m_s: aircraft
-offset_m: [3091.8912, 100, 0]
 motion:
   position:
     - line: {direction: [1, 0, 0]}

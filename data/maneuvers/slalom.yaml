@@ -7,7 +7,6 @@ description: sinusoidal lateral path, 100 m amplitude, 24 s, coordinated
 period_s: 24
 elements: 61
 speed_m_s: aircraft
-offset_m: [4637.8368, 0, 0]
 motion:
   position:
     - line: {direction: [1, 0, 0]}

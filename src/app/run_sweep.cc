@@ -532,6 +532,23 @@ int ReportSweep(const RunOptions& options, const SweepSetup& setup,
     return Fail(kExitFailure, error);
   }
   if (!options.quiet) PrintSummary(dir, summary, map);
+  // A whole sweep of which no case converged has no answer: a failure,
+  // with the first case's reason (all are in cases.csv, column failure).
+  // (A shard's cases are part of one: its exit says only that it ran.)
+  const int cases = summary["cases"].get<int>();
+  if (setup.shard_n == 1 && cases > 0 && summary["converged"].get<int>() == 0) {
+    const int c_failure = table.Column("failure");
+    std::string first;
+    if (c_failure >= 0 && !table.rows.empty()) {
+      first = table.rows.begin()->second[c_failure];
+    }
+    return Fail(
+        kExitFailure,
+        "sweep: none of the " + std::to_string(cases) + " cases converged" +
+            (first.empty() ? std::string() : " (case 1: " + first + ")") +
+            "; every case's reason is in " + dir +
+            "/cases.csv, column failure");
+  }
   return kExitOk;
 }
 

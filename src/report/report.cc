@@ -220,7 +220,7 @@ void PrintInverseStart(const InverseReport& r) {
               r.maneuver->periodic()
                   ? ""
                   : (std::string(", from trim A to trim B (") +
-                     BoundaryFormName(r.maneuver->boundary()) + " form)")
+                     TwoPointFormName(*r.maneuver) + " form)")
                         .c_str());
 }
 

@@ -61,8 +61,11 @@ void PrintInverseSummary(const InverseReport& report);
 Json InverseSummaryJson(const InverseReport& report, double total_seconds);
 // A maneuver between two trims (src/report/two_point_report.cc): the
 // lines of its boundary analysis and end states, and summary.json's
-// "two_point".
+// "two_point" (its "form": TwoPointFormName).
 void PrintTwoPointSummary(const InverseReport& report);
+// "split", "initial_value", or "soft" (the soft form: both end states
+// held).
+std::string TwoPointFormName(const Maneuver& maneuver);
 Json TwoPointJson(const InverseReport& report);
 // summary.json's "specification": the form, the prescribed
 // outputs' max and RMS deviations, per control its limits and the seconds

@@ -1,6 +1,7 @@
 // The report of a maneuver between two trims (docs/method.md section 11):
 // the console lines and summary.json's "two_point".
 #include <cstdio>
+#include <string>
 
 #include "ifd/report/report.h"
 
@@ -15,6 +16,12 @@ Json EndJson(const EndDeviation& d) {
 
 }  // namespace
 
+std::string TwoPointFormName(const Maneuver& maneuver) {
+  return maneuver.specification().form == SpecificationForm::kSoft
+             ? "soft"
+             : BoundaryFormName(maneuver.boundary());
+}
+
 void PrintTwoPointSummary(const InverseReport& r) {
   const InverseSolution& s = *r.solution;
   const BoundaryGrowth& iv = s.initial_value_growth;
@@ -23,7 +30,7 @@ void PrintTwoPointSummary(const InverseReport& r) {
         "two-point (%s form): the initial-value form grows as e^(%.3g t) "
         "(10^%.3g over T), %d attitude direction%s unstable; this form "
         "as e^(%.3g t)\n",
-        BoundaryFormName(r.maneuver->boundary()), iv.rate, iv.log10_factor,
+        TwoPointFormName(*r.maneuver).c_str(), iv.rate, iv.log10_factor,
         static_cast<int>(s.unstable_directions.rows()),
         s.unstable_directions.rows() == 1 ? "" : "s", s.growth.rate);
   }
@@ -38,7 +45,7 @@ void PrintTwoPointSummary(const InverseReport& r) {
 Json TwoPointJson(const InverseReport& r) {
   const InverseSolution& s = *r.solution;
   return {
-      {"form", BoundaryFormName(r.maneuver->boundary())},
+      {"form", TwoPointFormName(*r.maneuver)},
       {"growth_measured", s.growth.ok},
       {"growth_rate_per_s", s.growth.rate},
       {"growth_log10_factor", s.growth.log10_factor},

@@ -128,8 +128,7 @@ TEST(AmplitudeContinuation, EndsOnTheSolutionFromTheTrims) {
 // controls reproduces its path.
 TEST(AmplitudeContinuation, SolvesWhatTheTrimsDoNot) {
   const std::string text =
-      Replace(Replace(ShippedText("slalom"), "period_s: 24", "period_s: 3"),
-              "offset_m: [4637.8368, 0, 0]", "offset_m: [579.7296, 0, 0]");
+      Replace(ShippedText("slalom"), "period_s: 24", "period_s: 3");
   const std::unique_ptr<ManeuverFile> file = Parse(text);
   ASSERT_NE(file, nullptr);
   std::string error;

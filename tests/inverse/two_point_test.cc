@@ -132,7 +132,32 @@ TEST_P(ShippedTwoPoint, FliesAtSecondOrderFromTrimAToTrimB) {
 INSTANTIATE_TEST_SUITE_P(Files, ShippedTwoPoint,
                          ::testing::Values("level_acceleration", "climb_entry",
                                            "bo105_transition",
-                                           "bo105_acceleration_deceleration"));
+                                           "bo105_acceleration_deceleration"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           return std::string(p.param);
+                         });
+
+// The soft form between two trims: both end states held whole, the path
+// and roll in least squares. The level acceleration's laws meet both trims,
+// so the closest feasible transition flies them to a few micrometres, and
+// its controls fly as the nominal solution's do.
+TEST(TwoPoint, SoftFormHoldsBothEndStates) {
+  const AircraftModel* model = nullptr;
+  const std::unique_ptr<Maneuver> m =
+      Make(ShippedText("level_acceleration") + "form: soft\n", &model);
+  ASSERT_NE(m, nullptr);
+  const InverseSolution s = Solve(*model, *m, 61);
+  ASSERT_TRUE(s.converged) << s.ceres_message;
+  EXPECT_TRUE(s.soft);
+  EXPECT_LE(s.start_deviation.attitude_deg, 1e-10);
+  EXPECT_LE(s.start_deviation.rate_deg_s, 1e-10);
+  EXPECT_LE(s.end_deviation.attitude_deg, 1e-10);
+  EXPECT_LE(s.end_deviation.velocity_m_s, 1e-10);
+  EXPECT_LE(s.end_deviation.rate_deg_s, 1e-10);
+  ASSERT_FALSE(s.outputs.empty());
+  EXPECT_LE(s.outputs[0].max, 1e-4);  // the path [m]
+  EXPECT_LE(Flown(*model, s), 0.1);   // the nominal form's 7.8e-2 m
+}
 
 // The A-4D on a path with a roll law has two saddles in its zero dynamics
 // (pitch by the elevator's lift, yaw by the rudder's side force): the

@@ -65,8 +65,8 @@ TEST(SweepKeyPathTest, PatchOfAManeuverFileKeepsLinesAndReachesDeepKeys) {
   ASSERT_TRUE(PatchYamlNumber(text, "motion.position[1].cosine_bump.amplitude",
                               -65.5, &patched, &error, "maneuver file"))
       << error;
-  ASSERT_TRUE(PatchYamlNumber(patched, "offset_m[2]", 3, &patched, &error,
-                              "maneuver file"))
+  ASSERT_TRUE(PatchYamlNumber(patched, "motion.position[0].line.direction[2]",
+                              3, &patched, &error, "maneuver file"))
       << error;
   ASSERT_TRUE(PatchYamlNumber(patched, "period_s", 12.25, &patched, &error,
                               "maneuver file"))
@@ -76,7 +76,7 @@ TEST(SweepKeyPathTest, PatchOfAManeuverFileKeepsLinesAndReachesDeepKeys) {
   // Independently: the lines as written by hand.
   EXPECT_THAT(patched, HasSubstr("cosine_bump: {axis: z, amplitude: -65.5, "
                                  "start_s: 0, end_s: 10}"));
-  EXPECT_THAT(patched, HasSubstr("offset_m: [1932.432, 0, 3]"));
+  EXPECT_THAT(patched, HasSubstr("line: {direction: [1, 0, 3]}"));
   double value = 0;
   ASSERT_TRUE(ReadYamlNumber(patched,
                              "motion.position[1].cosine_bump.amplitude", &value,
@@ -104,8 +104,8 @@ TEST(SweepKeyPathTest, PatchOfAManeuverFileKeepsLinesAndReachesDeepKeys) {
   EXPECT_FALSE(PatchYamlNumber(text, "motion.position[1]", 1, &patched, &error,
                                "maneuver file"));
   EXPECT_THAT(error, HasSubstr("is not a plain number (it is a mapping)"));
-  EXPECT_FALSE(
-      PatchYamlNumber(text, "offset_m", 1, &patched, &error, "maneuver file"));
+  EXPECT_FALSE(PatchYamlNumber(text, "motion.position[0].line.direction", 1,
+                               &patched, &error, "maneuver file"));
   EXPECT_THAT(error, HasSubstr("(it is a list of 3 items)"));
   EXPECT_FALSE(PatchYamlNumber("a: '5'\n", "a", 1, &patched, &error));
   EXPECT_THAT(error, HasSubstr("not a plain number (it is the quoted text"));
@@ -305,6 +305,31 @@ class SweepManeuverRunTest : public ::testing::Test {
   fs::path root_;
   std::string stderr_;
 };
+
+// A sweep of the shipped slalom over the airspeed: its path's displacement
+// over the period (V T along i_1) is not stated in the file but given by the
+// path, so every case solves. A sweep of which no case converges fails
+// (exit 1, with the first case's reason), though it writes its folder.
+TEST_F(SweepManeuverRunTest,
+       SpeedSweepOfTheSlalomSolvesAndAllFailedIsAFailure) {
+  const std::string slalom =
+      WriteSweep("slalom.yaml",
+                 "maneuver: slalom\nelements: 31\nvary:\n"
+                 "  aircraft.flight_condition.airspeed_m_s: [180, 200]\n");
+  RunOptions o = Options(slalom, "slalom");
+  ASSERT_EQ(RunQuietly(o), 0) << stderr_;
+  const CasesTable t = Table("slalom");
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (const auto& [index, fields] : t.rows) {
+    EXPECT_EQ(fields[t.Column("converged")], "1") << index;
+  }
+  o = Options(slalom, "slalom_one_iteration");
+  o.max_iterations = 1;
+  EXPECT_EQ(RunQuietly(o), 1);
+  EXPECT_THAT(stderr_, HasSubstr("sweep: none of the 2 cases converged (case "
+                                 "1: "));
+  EXPECT_TRUE(fs::exists(root_ / "slalom_one_iteration" / "cases.csv"));
+}
 
 // A case whose maneuver-file key has the value v equals a direct run of the
 // maneuver file with v written into it (by a regular expression here, not
