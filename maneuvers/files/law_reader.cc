@@ -31,10 +31,11 @@ const std::vector<TermType>& ScalarTermTypes() {
 }
 
 // The position law's own terms.
-const char* const kGeometricTerms[] = {"line", "helix", "circle"};
+const char* const kGeometricTerms[] = {"line", "helix", "circle", "turn"};
 
 bool IsGeometric(const std::string& type) {
-  return type == "line" || type == "helix" || type == "circle";
+  return type == "line" || type == "helix" || type == "circle" ||
+         type == "turn";
 }
 
 // A required number (LawReader::Number's fallback).
@@ -294,6 +295,8 @@ void LawReader::ReadGeometricTerm(const std::string& type,
     ReadLine(params, mark, p, law);
   } else if (type == "helix") {
     ReadHelix(params, mark, p, law);
+  } else if (type == "turn") {
+    ReadTurn(params, mark, p, law);
   } else {
     ReadCircle(params, mark, p, law);
   }
@@ -370,6 +373,38 @@ void LawReader::ReadCircle(const YAML::Node& params, const YAML::Mark& mark,
                                V_ * T_ / (2.0 * kPi * std::abs(turns)), &ok);
   if (ok) {
     law->Add(MakeCircle(radius, turns, direction == "right" ? 1 : -1, T_));
+  }
+}
+
+// turn: a level turn at V between straight legs (MakeTurn).
+void LawReader::ReadTurn(const YAML::Node& params, const YAML::Mark& mark,
+                         const std::string& p, VectorLaw* law) {
+  YamlEntries e;
+  if (!r_.ReadMap(params, mark, p,
+                  {"change_deg", "start_s", "end_s", "entry_s"}, &e)) {
+    return;
+  }
+  bool ok = true;
+  const double change = Number(e, mark, p, "change_deg", kRequired, &ok);
+  const double t0 = Number(e, mark, p, "start_s", kRequired, &ok);
+  const double t1 = Number(e, mark, p, "end_s", kRequired, &ok);
+  const double entry = Number(e, mark, p, "entry_s", kRequired, &ok);
+  if (!ok) return;
+  if (!(change != 0.0)) {
+    r_.Fail(mark, JoinKeyPath(p, "change_deg"), "must not be zero");
+  } else if (!(t0 >= 0 && t0 < t1 && t1 <= T_)) {
+    r_.Fail(mark, p,
+            "needs 0 <= start_s < end_s <= T = " + FormatNumber(T_, 10) +
+                ", got " + FormatNumber(t0, 10) + " and " +
+                FormatNumber(t1, 10));
+  } else if (!(entry > 0 && 2 * entry <= t1 - t0)) {
+    r_.Fail(mark, JoinKeyPath(p, "entry_s"),
+            "must be in (0, (end_s - start_s) / 2], got " +
+                FormatNumber(entry, 10));
+  } else if (!(V_ > 0)) {
+    r_.Fail(mark, p, "needs a positive speed_m_s, its speed");
+  } else {
+    law->Add(MakeTurn(change * kDegree, t0, t1, entry, V_));
   }
 }
 

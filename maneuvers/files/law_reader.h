@@ -95,6 +95,8 @@ class LawReader {
                  const std::string& p, VectorLaw* law);
   void ReadCircle(const YAML::Node& params, const YAML::Mark& mark,
                   const std::string& p, VectorLaw* law);
+  void ReadTurn(const YAML::Node& params, const YAML::Mark& mark,
+                const std::string& p, VectorLaw* law);
 
   YamlReader& r_;
   double T_, V_;

@@ -236,7 +236,10 @@ bool ManeuverFile::HasDepartures() const {
   for (const YAML::Node& term : motion["position"]) {
     if (!term.IsMap() || term.size() != 1) continue;
     const std::string type = term.begin()->first.as<std::string>();
-    if (type != "line" && type != "helix" && type != "circle") return true;
+    if (type != "line" && type != "helix" && type != "circle" &&
+        type != "turn") {
+      return true;
+    }
   }
   return false;
 }

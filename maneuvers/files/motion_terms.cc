@@ -298,6 +298,98 @@ class Circle final : public VectorTerm {
   int sense_;
 };
 
+// A level turn at speed V between straight legs (MakeTurn): the heading
+// rate rises by a quintic step over the entry, holds, and falls by one over
+// the exit; the heading psi(t) is its integral in closed form, the position
+// the integral of V (cos psi, sin psi, 0), by 8-point Gauss-Legendre on a
+// table of kTurnPanels panels across the turn (to rounding: psi is a
+// polynomial of t on each piece).
+class Turn final : public VectorTerm {
+ public:
+  Turn(double change, double t0, double t1, double entry, double speed)
+      : change_(change), t0_(t0), t1_(t1), entry_(entry), speed_(speed) {
+    rate_max_ = change / ((t1 - t0) - entry);
+    const double h = (t1 - t0) / kTurnPanels;
+    table_.resize(kTurnPanels + 1, Eigen::Vector2d::Zero());
+    for (int k = 0; k < kTurnPanels; ++k) {
+      table_[k + 1] = table_[k] + Integral(t0 + k * h, t0 + (k + 1) * h);
+    }
+  }
+
+  VectorSample At(double t) const override {
+    VectorSample v;
+    const double psi = Heading(t), rate = rate_max_ * Shape(t);
+    v.rate << speed_ * std::cos(psi), speed_ * std::sin(psi), 0.0;
+    v.acceleration << -speed_ * rate * std::sin(psi),
+        speed_ * rate * std::cos(psi), 0.0;
+    Eigen::Vector2d xy;
+    if (t <= t0_) {
+      xy << speed_ * t, 0.0;
+    } else if (t >= t1_) {
+      xy = Eigen::Vector2d(speed_ * t0_, 0.0) + table_.back() +
+           speed_ * (t - t1_) *
+               Eigen::Vector2d(std::cos(change_), std::sin(change_));
+    } else {
+      const double h = (t1_ - t0_) / kTurnPanels;
+      const int k = std::min(kTurnPanels - 1,
+                             static_cast<int>(std::floor((t - t0_) / h)));
+      xy = Eigen::Vector2d(speed_ * t0_, 0.0) + table_[k] +
+           Integral(t0_ + k * h, t);
+    }
+    v.value << xy[0], xy[1], 0.0;
+    return v;
+  }
+
+ private:
+  static constexpr int kTurnPanels = 512;
+
+  // The heading rate's shape in [0, 1]: 0 outside [t0, t1], the quintic
+  // step w(s) = 10 s^3 - 15 s^4 + 6 s^5 over the entry and its mirror over
+  // the exit, 1 between. Its integral from t0: W.
+  double Shape(double t) const {
+    if (t <= t0_ || t >= t1_) return 0.0;
+    const double s = std::min(t - t0_, t1_ - t) / entry_;
+    if (s >= 1.0) return 1.0;
+    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+  }
+  static double RampIntegral(double s) {  // int_0^s w, s in [0, 1]
+    return s * s * s * s * (2.5 - 3.0 * s + s * s);
+  }
+  double Heading(double t) const {
+    if (t <= t0_) return 0.0;
+    if (t >= t1_) return change_;
+    const double e = entry_;
+    double w;
+    if (t - t0_ <= e) {
+      w = e * RampIntegral((t - t0_) / e);
+    } else if (t1_ - t <= e) {
+      w = (t1_ - t0_ - e) - e * RampIntegral((t1_ - t) / e);
+    } else {
+      w = 0.5 * e + (t - t0_ - e);
+    }
+    return rate_max_ * w;
+  }
+  // int_a^b V (cos psi, sin psi) dt, 8-point Gauss-Legendre.
+  Eigen::Vector2d Integral(double a, double b) const {
+    static const double x[4] = {0.1834346424956498, 0.5255324099163290,
+                                0.7966664774136267, 0.9602898564975363};
+    static const double w[4] = {0.3626837833783620, 0.3137066458778873,
+                                0.2223810344533745, 0.1012285362903763};
+    const double m = 0.5 * (a + b), r = 0.5 * (b - a);
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int k = 0; k < 4; ++k) {
+      for (double sign : {-1.0, 1.0}) {
+        const double psi = Heading(m + sign * r * x[k]);
+        sum += w[k] * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+      }
+    }
+    return speed_ * r * sum;
+  }
+
+  double change_, t0_, t1_, entry_, speed_, rate_max_;
+  std::vector<Eigen::Vector2d> table_;
+};
+
 }  // namespace
 
 std::shared_ptr<const ScalarTerm> MakePolynomial(std::vector<double> c) {
@@ -388,6 +480,12 @@ std::shared_ptr<const VectorTerm> MakeCircle(double radius, double turns,
   CHECK_GT(period, 0.0);
   CHECK(sense == 1 || sense == -1);
   return std::make_shared<Circle>(radius, turns, sense, period);
+}
+
+std::shared_ptr<const VectorTerm> MakeTurn(double change, double t0, double t1,
+                                           double entry, double speed) {
+  CHECK(t0 < t1 && entry > 0 && 2 * entry <= t1 - t0 && speed > 0);
+  return std::make_shared<Turn>(change, t0, t1, entry, speed);
 }
 
 }  // namespace ifd

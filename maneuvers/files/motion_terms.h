@@ -120,6 +120,16 @@ std::shared_ptr<const VectorTerm> MakeHelix(double radius, double pitch,
 // chi = 2 pi turns t / T.
 std::shared_ptr<const VectorTerm> MakeCircle(double radius, double turns,
                                              int sense, double period);
+// A level turn at speed V from the origin along i_1 between straight legs:
+// the heading changes by `change` [rad] (positive to the right) between t0
+// and t1, its rate rising over the first `entry` seconds by the quintic
+// step 10 s^3 - 15 s^4 + 6 s^5, holding change / (t1 - t0 - entry), and
+// falling over the last `entry` seconds (2 entry <= t1 - t0): the roll-in,
+// the steady turn and the roll-out of a coordinated turn. The position is
+// the integral of V (cos psi, sin psi, 0); before t0 and after t1 straight
+// legs at V.
+std::shared_ptr<const VectorTerm> MakeTurn(double change, double t0, double t1,
+                                           double entry, double speed);
 
 }  // namespace ifd
 

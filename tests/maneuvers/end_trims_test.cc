@@ -137,6 +137,29 @@ TEST(EndTrims, WhatATwoPointFileMayNotSay) {
                  "two trims is posed with boundary: split");
 }
 
+// The turn between straight legs (a position term): its heading at T is
+// the end trim's, and its parameters are checked.
+TEST(EndTrims, TurnTermAndItsChecks) {
+  const std::string turn =
+      "name: turn\nperiod_s: 32\nelements: 61\nspeed_m_s: aircraft\n"
+      "end: {heading_deg: 90, bank_deg: 0, turn_rate_deg_s: 0}\n"
+      "motion:\n  position:\n"
+      "    - turn: {change_deg: 90, start_s: 5, end_s: 26.8708, entry_s: 4}\n"
+      "constraints:\n  - type: path\n  - type: symmetric_flight\n";
+  EXPECT_EQ(Refusal(turn), "");
+  EXPECT_REFUSED(Replace(turn, "heading_deg: 90", "heading_deg: 80"),
+                 "test.yaml:5: end.heading_deg: the laws give 90 deg at t = "
+                 "32 s, not the trim's 80 deg");
+  EXPECT_REFUSED(Replace(turn, "entry_s: 4", "entry_s: 12"),
+                 "motion.position[0].turn.entry_s: must be in (0, (end_s - "
+                 "start_s) / 2], got 12");
+  EXPECT_REFUSED(Replace(turn, "end_s: 26.8708", "end_s: 40"),
+                 "motion.position[0].turn: needs 0 <= start_s < end_s <= T = "
+                 "32, got 5 and 40");
+  EXPECT_REFUSED(Replace(turn, "change_deg: 90", "change_deg: 0"),
+                 "motion.position[0].turn.change_deg: must not be zero");
+}
+
 }  // namespace
 }  // namespace end_trims_test
 }  // namespace ifd

@@ -3,7 +3,8 @@
 // differences of its own value (an independent route), the closed forms at
 // the ends of the transitions, the helix against the C++ helicoidal roll,
 // expressions (values, derivatives, parse errors with their position) and
-// tables (interpolation, non-increasing times).
+// tables (interpolation, non-increasing times), the turn between straight
+// legs against an independent quadrature.
 #include "ifd/maneuvers/files/motion_terms.h"
 
 #include <cmath>
@@ -92,6 +93,59 @@ TEST(MotionTerms, CircleAndLine) {
   const std::shared_ptr<const VectorTerm> on_y =
       MakeOnAxis(1, MakeRamp(10.0, 5.0));
   EXPECT_EQ(on_y->At(2.5).value, Eigen::Vector3d(0, 5, 0));
+}
+
+// The turn between straight legs: its rate and acceleration against central
+// differences of its value and rate; its heading change, turn rate and
+// straight legs; its position against a composite Simpson integral of
+// V (cos psi, sin psi) with psi from the rate's own differences (an
+// independent quadrature, 20,000 panels); and during the steady part a
+// circle of radius V / r.
+TEST(MotionTerms, TurnBetweenStraightLegs) {
+  const double V = 193.2432, t0 = 5, t1 = 26.8708, entry = 4;
+  const double change = 90 * kDegree;
+  const std::shared_ptr<const VectorTerm> turn =
+      MakeTurn(change, t0, t1, entry, V);
+  auto heading = [&](double t) {
+    const Eigen::Vector3d v = turn->At(t).rate;
+    return std::atan2(v[1], v[0]);
+  };
+  for (double t : {1.0, 5.5, 8.0, 15.0, 24.0, 26.5, 30.0}) {
+    const VectorSample s = turn->At(t);
+    const double h = 1e-4;
+    const Eigen::Vector3d rate =
+        (turn->At(t + h).value - turn->At(t - h).value) / (2 * h);
+    const Eigen::Vector3d acceleration =
+        (turn->At(t + h).rate - turn->At(t - h).rate) / (2 * h);
+    EXPECT_LE((s.rate - rate).norm(), 1e-6 * V) << t;
+    EXPECT_LE((s.acceleration - acceleration).norm(), 1e-5) << t;
+    EXPECT_NEAR(s.rate.norm(), V, 1e-9 * V);
+    EXPECT_EQ(s.value[2], 0.0);
+  }
+  EXPECT_NEAR(heading(2.0), 0.0, 1e-12);
+  EXPECT_NEAR(heading(30.0), change, 1e-12);
+  const double r = change / (t1 - t0 - entry);
+  EXPECT_NEAR((heading(15.0 + 1e-3) - heading(15.0 - 1e-3)) / 2e-3, r, 1e-9);
+  // Simpson's rule on V (cos psi, sin psi) from 0 to t.
+  for (double t : {12.0, 26.8708, 32.0}) {
+    const int panels = 20000;
+    const double dt = t / panels;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int k = 0; k <= panels; ++k) {
+      const double psi = heading(k * dt);
+      const double weight = (k == 0 || k == panels) ? 1 : (k % 2 ? 4 : 2);
+      sum += weight * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+    }
+    const Eigen::Vector2d simpson = V * dt / 3 * sum;
+    EXPECT_LE((turn->At(t).value.head<2>() - simpson).norm(), 1e-6) << t;
+  }
+  // The steady part is a circle of radius V / r: equidistant from a centre.
+  const Eigen::Vector3d p = turn->At(15).value, v = turn->At(15).rate;
+  const Eigen::Vector3d centre =
+      p + V / r * Eigen::Vector3d(-v[1], v[0], 0).normalized();
+  for (double t : {10.0, 15.0, 20.0}) {
+    EXPECT_NEAR((turn->At(t).value - centre).norm(), V / r, 1e-7 * V / r);
+  }
 }
 
 TEST(MotionTerms, ExpressionsOfTAndPeriod) {
