@@ -12,6 +12,7 @@
 #include "ifd/core/stopwatch.h"
 #include "ifd/inverse/inverse.h"
 #include "ifd/io/files.h"
+#include "ifd/maneuvers/files/maneuver_file.h"
 #include "ifd/maneuvers/registry.h"
 #include "ifd/report/report.h"
 
@@ -137,12 +138,46 @@ std::string OverlayScript(const std::string& title, int n,
 
 namespace {
 
-// What --compare is asked for, checked before any work.
+// What --compare is asked for, checked before any work: a C++ maneuver, or
+// a maneuver file (--maneuver_file, or a shipped one by --maneuver).
 struct CompareSetup {
   const ManeuverInfo* maneuver = nullptr;
+  std::unique_ptr<ManeuverFile> file;
   double period = 0;
   int elements = 0;
 };
+
+bool ParseCompareManeuver(const RunOptions& options, CompareSetup* setup,
+                          std::string* error) {
+  if (options.maneuver_file.empty()) {
+    setup->maneuver = FindManeuver(options.maneuver);
+    if (setup->maneuver != nullptr) {
+      setup->period = setup->maneuver->default_period;
+      setup->elements = setup->maneuver->default_elements;
+      return true;
+    }
+  }
+  const std::string path = options.maneuver_file.empty()
+                               ? ShippedManeuverFile(options.maneuver)
+                               : options.maneuver_file;
+  if (path.empty()) {
+    *error = "--maneuver=" + options.maneuver +
+             ": unknown maneuver (known: " + ManeuverNames() +
+             ", or a file of data/maneuvers; or --maneuver_file)";
+    return false;
+  }
+  setup->file = ManeuverFile::Load(path, error);
+  if (setup->file == nullptr) return false;
+  if (setup->file->period_unknown()) {
+    *error = path +
+             ": --compare: the marching methods need a known period "
+             "(period_s: unknown is solved by the time elements only)";
+    return false;
+  }
+  setup->period = setup->file->period();
+  setup->elements = setup->file->elements();
+  return true;
+}
 
 bool ParseCompare(const RunOptions& options, CompareSetup* setup,
                   std::string* error) {
@@ -154,17 +189,11 @@ bool ParseCompare(const RunOptions& options, CompareSetup* setup,
     *error = "--compare runs every method: leave --method at its default";
     return false;
   }
-  setup->maneuver = FindManeuver(options.maneuver);
-  if (setup->maneuver == nullptr) {
-    *error = "--maneuver=" + options.maneuver +
-             ": unknown maneuver (known: " + ManeuverNames() + ")";
-    return false;
-  }
-  setup->period =
-      options.period > 0 ? options.period : setup->maneuver->default_period;
-  setup->elements = options.elements != 0 ? options.elements
-                                          : setup->maneuver->default_elements;
-  if (!CheckPeriodicGrid(setup->elements, setup->period, error)) {
+  if (!ParseCompareManeuver(options, setup, error)) return false;
+  if (options.period > 0) setup->period = options.period;
+  if (options.elements != 0) setup->elements = options.elements;
+  if (!CheckPeriodicGrid(setup->elements, setup->period, error,
+                         setup->file == nullptr || setup->file->periodic())) {
     *error = "--elements=" + std::to_string(setup->elements) + ": " + *error;
     return false;
   }
@@ -202,14 +231,22 @@ int RunCompare(const RunOptions& options) {
     return Fail(kExitBadInput, error);
   }
   const int n = setup.elements;
-  // Load.
+  // Load (without --aircraft, a maneuver file that names its aircraft
+  // flies it).
+  RunOptions load = options;
+  if (options.aircraft_default && setup.file &&
+      !setup.file->aircraft_path().empty()) {
+    load.aircraft = setup.file->aircraft_path();
+  }
   std::unique_ptr<AircraftModel> model;
-  if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
+  if (!LoadModel(load, &model, &error)) return Fail(kExitBadInput, error);
   const std::unique_ptr<Maneuver> maneuver =
-      setup.maneuver->make(*model, setup.period);
+      setup.file ? setup.file->Make(*model, setup.period, &error)
+                 : setup.maneuver->make(*model, setup.period);
+  if (maneuver == nullptr) return Fail(kExitBadInput, error);
   OutputFolder output;
-  if (!output.Open(options.output_dir, options.overwrite, {options.aircraft},
-                   &error)) {
+  if (!output.Open(options.output_dir, options.overwrite,
+                   {load.aircraft, options.maneuver_file}, &error)) {
     return Fail(kExitBadInput, error);
   }
   // Solve, each method.

@@ -139,6 +139,32 @@ TEST_F(RunMethodTest, CompareRunsTheThreeMethods) {
   EXPECT_EQ(header, "t,aileron_deg,elevator_deg,rudder_deg,throttle");
 }
 
+// --compare on a maneuver between two trims (a shipped file by name): the
+// climb entry, whose time elements converge in the split form, while both
+// marches from trim A diverge through the A-4D's pitch saddle within the
+// first second (docs/method.md section 11.2).
+TEST_F(RunMethodTest, CompareTakesAManeuverFileBetweenTwoTrims) {
+  RunOptions o = Options("time_elements");
+  o.maneuver = "climb_entry";
+  o.compare = true;
+  o.elements = 61;
+  ASSERT_EQ(RunCapturingStderr(o), 0) << stderr_;
+  const nlohmann::json summary = Summary();
+  EXPECT_EQ(summary["maneuver"], "climb_entry");
+  ASSERT_EQ(summary["methods"].size(), 3u);
+  EXPECT_EQ(summary["methods"][0]["completed"], true);
+  for (int k : {1, 2}) {
+    EXPECT_EQ(summary["methods"][k]["completed"], false);
+    EXPECT_THAT(summary["methods"][k]["failure"].get<std::string>(),
+                HasSubstr("stopped at step"));
+  }
+  o.maneuver = "coordinated_turn_unknown_period";
+  o.overwrite = true;
+  EXPECT_EQ(RunCapturingStderr(o), 2);
+  EXPECT_THAT(stderr_, HasSubstr("--compare: the marching methods need a "
+                                 "known period"));
+}
+
 TEST_F(RunMethodTest, CompareWithAMethodIsBadInput) {
   RunOptions o = Options("integration");
   o.compare = true;
