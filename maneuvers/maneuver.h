@@ -58,6 +58,15 @@ class Maneuver {
   BoundaryForm boundary() const { return boundary_; }
   void set_boundary(BoundaryForm form) { boundary_ = form; }
   bool periodic() const { return boundary_ == BoundaryForm::kPeriodic; }
+  // A periodic maneuver up to a heading change (docs/method.md section
+  // 11.6): node n+1 is node 1 turned by heading_change [rad] about the
+  // vertical (0: plain periodic). Then the n+1 nodes are distinct blocks
+  // closed by RotatedClosureResidual.
+  double heading_change() const { return heading_change_; }
+  void set_heading_change(double dpsi) { heading_change_ = dpsi; }
+  // Whether node n+1 is the same block as node 1 (periodic, no heading
+  // change).
+  bool closes_on_itself() const { return periodic() && heading_change_ == 0; }
 
   // The constraints, in the order they are added to the problem.
   void AddConstraint(std::unique_ptr<Constraint> constraint);
@@ -79,6 +88,7 @@ class Maneuver {
   double period_;
   bool period_unknown_ = false;
   BoundaryForm boundary_ = BoundaryForm::kPeriodic;
+  double heading_change_ = 0;
   std::unique_ptr<ReferenceMotion> reference_;
   std::vector<std::unique_ptr<Constraint>> constraints_;
   Specification specification_;

@@ -8,6 +8,7 @@
 
 #include "glog/logging.h"
 #include "ifd/core/input_limits.h"
+#include "ifd/core/notation.h"
 #include "ifd/core/text.h"
 #include "ifd/io/data_paths.h"
 #include "ifd/io/yaml_reader.h"
@@ -25,7 +26,7 @@ const std::vector<std::string> kTopKeys = {
     "name", "description", "aircraft", "period_s", "period_guess_s", "elements",
     "speed_m_s", "offset_m", "motion", "constraints",
     // The ends (docs/maneuvers.md, "Maneuvers between two trims").
-    "boundary", "start", "end",
+    "boundary", "start", "end", "heading_change_deg",
     // The specification (docs/maneuvers.md, "Limits and the soft form").
     "limits", "form", "regularization", "regularization_rate"};
 
@@ -128,6 +129,36 @@ double ReadReferenceSpeed(const AircraftModel& aircraft, const YamlEntries& top,
   return V;
 }
 
+// heading_change_deg: a periodic maneuver up to a turn about the vertical
+// (docs/method.md section 11.6), 0 without the key. Not 180 deg (mod 360):
+// singular; not with a two-point boundary.
+double ReadHeadingChange(const YamlEntries& top, const YAML::Mark& mark,
+                         bool periodic, YamlReader* r) {
+  if (!top.count("heading_change_deg")) return 0.0;
+  double dpsi = 0;
+  YAML::Mark value_mark;
+  if (!r->ReadNumber(top, mark, "", "heading_change_deg", &dpsi, &value_mark)) {
+    return 0.0;
+  }
+  if (!periodic) {
+    r->Fail(value_mark, "heading_change_deg",
+            "a heading change closes a periodic maneuver in the turned frame; "
+            "a maneuver between two trims has its own ends (boundary: "
+            "periodic, or leave the key out)");
+    return 0.0;
+  }
+  if (std::abs(std::abs(std::remainder(dpsi, 360.0)) - 180.0) < 1e-9) {
+    r->Fail(value_mark, "heading_change_deg",
+            FormatNumber(dpsi, 10) +
+                " deg: a periodic maneuver turned by 180 deg is singular (the "
+                "alternating mode of the boundary momenta closes in the "
+                "horizontal; docs/method.md section 11.6): pose the reversal "
+                "between two trims (boundary: split)");
+    return 0.0;
+  }
+  return dpsi;
+}
+
 }  // namespace
 
 std::unique_ptr<ManeuverFile> ManeuverFile::Load(const std::string& path,
@@ -199,9 +230,10 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
     CheckEquationCount(constraints, aircraft, spec, regularized,
                        period_unknown_, periodic(), &r);
   }
+  const double dpsi = ReadHeadingChange(top, top_mark, periodic(), &r);
   if (motion.ok && periodic()) {
     CheckMotionPeriodic(motion, top, offset, amplitude, laws.departures(), T,
-                        &r);
+                        dpsi * kDegree, &r);
   }
   if (!periodic() && top.count("offset_m")) {
     r.Fail(top.at("offset_m").key_mark, "offset_m",
@@ -223,6 +255,7 @@ std::unique_ptr<Maneuver> ManeuverFile::Make(const AircraftModel& aircraft,
                      aircraft.body().gravity));
   maneuver->SetPeriodUnknown(period_unknown_);
   maneuver->set_boundary(boundary_);
+  maneuver->set_heading_change(dpsi * kDegree);
   for (std::unique_ptr<Constraint>& c : constraints.constraints) {
     maneuver->AddConstraint(std::move(c));
   }

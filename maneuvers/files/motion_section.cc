@@ -75,10 +75,28 @@ class FileMotion final : public ReferenceMotion {
   double gravity_;
 };
 
-void CheckVelocityPeriodic(const MotionSection& motion, double T,
+// R_3(dpsi): the heading change's turn about the vertical.
+Eigen::Matrix3d HeadingTurn(double dpsi) {
+  return Eigen::AngleAxisd(dpsi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+void CheckVelocityPeriodic(const MotionSection& motion, double T, double dpsi,
                            YamlReader* r) {
   const VectorSample x0 = motion.laws->position.At(0.0);
   const VectorSample x1 = motion.laws->position.At(T);
+  if (dpsi != 0.0) {
+    const Eigen::Vector3d turned = HeadingTurn(dpsi) * x0.rate;
+    if (!((x1.rate - turned).norm() <=
+          kPeriodicTolerance * (1.0 + x0.rate.norm()))) {
+      r->Fail(MarkOf(motion, "position"), "motion.position",
+              "the velocity does not close up to the heading change: "
+              "x_dot(T) = " +
+                  FormatVector(x1.rate) + " m/s, x_dot(0) turned by " +
+                  FormatNumber(dpsi / kDegree, 10) +
+                  " deg = " + FormatVector(turned) + " m/s");
+    }
+    return;
+  }
   if (!((x1.rate - x0.rate).norm() <=
         kPeriodicTolerance * (1.0 + x0.rate.norm()))) {
     r->Fail(
@@ -113,21 +131,29 @@ void CheckOffset(const MotionSection& motion, const YamlEntries& top,
   }
 }
 
-// The roll and heading laws change by whole turns, at a periodic rate.
-void CheckAnglesClose(const MotionSection& motion, double T, YamlReader* r) {
+// The roll and heading laws change by whole turns (the heading by the
+// heading change besides), at a periodic rate.
+void CheckAnglesClose(const MotionSection& motion, double T, double dpsi,
+                      YamlReader* r) {
   for (const char* key : {"roll_deg", "heading_deg"}) {
     const std::optional<ScalarLaw>& law = std::string(key) == "roll_deg"
                                               ? motion.laws->roll_deg
                                               : motion.laws->heading_deg;
     if (!law) continue;
     const ScalarSample a = law->At(0.0), c = law->At(T);
-    const double change = c.value - a.value;
+    const double change =
+        c.value - a.value -
+        (std::string(key) == "heading_deg" ? dpsi / kDegree : 0.0);
     const double turns = std::round(change / 360.0);
     if (!Close(change, 360.0 * turns, 0.0)) {
       r->Fail(MarkOf(motion, key), std::string("motion.") + key,
-              "changes by " + FormatNumber(change, 10) +
-                  " deg over the period, not a multiple of 360 deg: the "
-                  "attitude does not close");
+              "changes by " + FormatNumber(c.value - a.value, 10) +
+                  " deg over the period, not " +
+                  (std::string(key) == "heading_deg" && dpsi != 0.0
+                       ? "the heading change " +
+                             FormatNumber(dpsi / kDegree, 10) + " deg plus "
+                       : std::string()) +
+                  "a multiple of 360 deg: the attitude does not close");
     } else if (!Close(a.rate, c.rate, std::abs(a.rate))) {
       r->Fail(MarkOf(motion, key), std::string("motion.") + key,
               "the rate is not periodic: " + FormatNumber(a.rate, 10) +
@@ -139,7 +165,7 @@ void CheckAnglesClose(const MotionSection& motion, double T, YamlReader* r) {
 // The attitude a given angular velocity turns through in T (midpoint
 // exponentials) must be the identity.
 void CheckAngularVelocityCloses(const MotionSection& motion, double T,
-                                YamlReader* r) {
+                                double dpsi, YamlReader* r) {
   constexpr int kSteps = 4096;
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   for (int k = 0; k < kSteps; ++k) {
@@ -149,6 +175,10 @@ void CheckAngularVelocityCloses(const MotionSection& motion, double T,
       q = Eigen::Quaterniond(Eigen::AngleAxisd(w.norm(), w.normalized())) * q;
     }
   }
+  // Against the heading change's turn (the identity without one).
+  q = Eigen::Quaterniond(Eigen::AngleAxisd(dpsi, Eigen::Vector3d::UnitZ()))
+          .conjugate() *
+      q;
   const double angle =
       2.0 * std::atan2(q.vec().norm(), std::abs(q.w())) / kDegree;
   if (!(angle <= 1e-3)) {
@@ -217,13 +247,15 @@ std::optional<Eigen::Vector3d> ReadOffset(const YamlEntries& top,
 void CheckMotionPeriodic(const MotionSection& motion, const YamlEntries& top,
                          std::optional<Eigen::Vector3d> offset,
                          double amplitude, const VectorLaw& departures,
-                         double T, YamlReader* reader) {
-  CheckVelocityPeriodic(motion, T, reader);
+                         double T, double dpsi, YamlReader* reader) {
+  CheckVelocityPeriodic(motion, T, dpsi, reader);
   if (offset) {
     CheckOffset(motion, top, *offset, amplitude, departures, T, reader);
   }
-  CheckAnglesClose(motion, T, reader);
-  if (motion.laws->omega) CheckAngularVelocityCloses(motion, T, reader);
+  CheckAnglesClose(motion, T, dpsi, reader);
+  if (motion.laws->omega) {
+    CheckAngularVelocityCloses(motion, T, dpsi, reader);
+  }
 }
 
 MotionLaws ConstraintMotion(const std::shared_ptr<const FileMotionLaws>& laws) {

@@ -49,11 +49,13 @@ std::optional<Eigen::Vector3d> ReadOffset(const YamlEntries& top,
 // Periodicity over the period T: the velocity, the roll and heading laws
 // modulo 360 deg (and their rates), a given angular velocity and the
 // attitude it turns through, and the offset (that of the path scaled by
-// `amplitude`, whose `departures` scale with it).
+// `amplitude`, whose `departures` scale with it); up to a heading change
+// dpsi [rad] about the vertical (0: none): the velocity turned by it, the
+// heading law changed by it.
 void CheckMotionPeriodic(const MotionSection& motion, const YamlEntries& top,
                          std::optional<Eigen::Vector3d> offset,
                          double amplitude, const VectorLaw& departures,
-                         double T, YamlReader* reader);
+                         double T, double dpsi, YamlReader* reader);
 
 // The motion laws as the constraint types take them
 // (maneuvers/constraints/constraint_source.h): in SI, the roll and heading

@@ -113,8 +113,9 @@ bool StartFromCoarserGrid(const AircraftModel& model, const Maneuver& maneuver,
     ScaleGridToPeriod(coarse.trajectory.t.back() - coarse.trajectory.t[0],
                       &fine_t);
   }
-  solution->trajectory = InterpolatePeriodic(
-      coarse.trajectory, fine_t, model.body().inertia, maneuver.periodic());
+  solution->trajectory =
+      InterpolatePeriodic(coarse.trajectory, fine_t, model.body().inertia,
+                          maneuver.closes_on_itself());
   solution->sequencing_seconds = SecondsSince(start);
   return true;
 }

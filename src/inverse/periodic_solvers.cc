@@ -216,7 +216,7 @@ ProblemLayout LayoutOf(const PeriodicSolver& solver,
                        const InverseOptions& options, const Maneuver& maneuver,
                        bool soft, const ControlHolds* holds,
                        bool allow_listed) {
-  if (!maneuver.periodic()) return ProblemLayout::kTrajectory;
+  if (!maneuver.closes_on_itself()) return ProblemLayout::kTrajectory;
   if (options.node_blocks && !soft && solver.node_blocks) {
     return ProblemLayout::kNodeBlocks;
   }
@@ -276,11 +276,15 @@ bool SolveOnceOn(const AircraftModel& model, const Maneuver& maneuver,
   const auto solve_start = Now();
   const PeriodicSolver* solver = FindPeriodicSolver(options.solver, error);
   if (solver == nullptr) return false;
-  if (!solver->two_point && !maneuver.periodic()) {
-    *error = "--solver=" + options.solver + ": maneuver " + maneuver.name() +
-             " is a two-point problem (boundary: " +
-             BoundaryFormName(maneuver.boundary()) + "), which only " +
-             SolversThatTake(&PeriodicSolver::two_point) + " takes";
+  if (!solver->two_point && !maneuver.closes_on_itself()) {
+    *error =
+        "--solver=" + options.solver + ": maneuver " + maneuver.name() +
+        (maneuver.periodic()
+             ? std::string(" is periodic up to a heading change")
+             : " is a two-point problem (boundary: " +
+                   std::string(BoundaryFormName(maneuver.boundary())) + ")") +
+        ", which only " + SolversThatTake(&PeriodicSolver::two_point) +
+        " takes";
     return false;
   }
   Trajectory& traj = solution->trajectory;

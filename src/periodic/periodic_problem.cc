@@ -9,6 +9,8 @@
 #include "ifd/periodic/boundary_conditions.h"
 #include "ifd/periodic/node_blocks.h"
 #include "ifd/periodic/periodic_scales.h"
+#include "ifd/periodic/problem_checks.h"
+#include "ifd/residuals/dynamics/rotated_closure_residual.h"
 
 namespace ifd {
 
@@ -36,7 +38,7 @@ ResidualAdder PeriodicProblem::AddBlocks(ProblemLayout layout) {
           return list->Add(cost, blocks);
         };
   }
-  AddTrajectoryBlocks(trajectory, periodic_, nullptr, &problem);
+  AddTrajectoryBlocks(trajectory, shared_closure_, nullptr, &problem);
   problem.SetParameterBlockConstant(trajectory->nodes[0].x.data());
   return ResidualAdder();
 }
@@ -142,15 +144,22 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
         (!soft && !maneuver.period_unknown()))
       << "the listed layout is for the nominal form with a known period";
   periodic->periodic_ = maneuver.periodic();
-  CHECK(periodic->periodic_ ||
-        (layout == ProblemLayout::kTrajectory && !maneuver.period_unknown()))
-      << "a two-point problem has a known duration, on the trajectory's "
-         "own blocks";
+  periodic->shared_closure_ = maneuver.closes_on_itself();
+  CHECK(periodic->shared_closure_ || layout == ProblemLayout::kTrajectory)
+      << "two-point and heading-change problems use the trajectory's own "
+         "blocks";
+  CHECK(periodic->periodic_ || !maneuver.period_unknown())
+      << "a two-point problem has a known duration";
+  if (!periodic->shared_closure_ && periodic->periodic_ &&
+      !CheckHeadingChange(maneuver.heading_change(), n, error)) {
+    return nullptr;
+  }
   const ResidualAdder add = periodic->AddBlocks(layout);
   periodic->AddPeriodBlock(maneuver.period_unknown());
   double* period = periodic->period_block();
-  periodic->element_equations_ = AddAllElementEquations(
-      model, trajectory, periodic->periodic_, &periodic->problem_, period, add);
+  periodic->element_equations_ =
+      AddAllElementEquations(model, trajectory, periodic->shared_closure_,
+                             &periodic->problem_, period, add);
   int equations = 0;
   std::string names;
   if (!periodic->AddConstraints(model, maneuver, soft, regularization_start,
@@ -158,7 +167,19 @@ std::unique_ptr<PeriodicProblem> PeriodicProblem::Create(
     return nullptr;
   }
   int needed = kNumControls * n + (period != nullptr ? 1 : 0);
-  if (!periodic->periodic_) {
+  if (periodic->periodic_ && !periodic->shared_closure_) {
+    // Node n+1 is node 1 turned by the heading change: 9 closure rows.
+    NodeState& first = trajectory->nodes[0];
+    NodeState& last = trajectory->nodes[n];
+    periodic->boundary_blocks_.push_back(periodic->problem_.AddResidualBlock(
+        RotatedClosureResidual::Create(maneuver.heading_change(),
+                                       model.scales()),
+        nullptr, first.q.data(), first.pb.data(), last.q.data(),
+        last.pb.data()));
+    periodic->boundary_rows_ = 9;
+    equations += 9;
+    needed += 9;
+  } else if (!periodic->periodic_) {
     // The ends of a two-point problem: the trims of the tentative solution
     // (regularization_start), or the trajectory's own ends.
     const Trajectory& ends = regularization_start != nullptr &&
@@ -186,7 +207,7 @@ std::vector<BlockScales> PeriodicProblem::StepScales(
     const AircraftModel& model) const {
   return layout_ == ProblemLayout::kNodeBlocks
              ? NodeBlockStepScales(*trajectory_, model)
-             : PeriodicStepScales(*trajectory_, model, periodic_);
+             : PeriodicStepScales(*trajectory_, model, shared_closure_);
 }
 
 ceres::Problem& PeriodicProblem::problem() {
@@ -201,7 +222,7 @@ ResidualLookup PeriodicProblem::lookup() const {
 }
 
 std::vector<ParameterBlockInfo> PeriodicProblem::ListedParameterBlocks() const {
-  CHECK(layout_ == ProblemLayout::kListed && periodic_);
+  CHECK(layout_ == ProblemLayout::kListed && shared_closure_);
   Trajectory& traj = *trajectory_;
   const int n = traj.num_elements();
   std::vector<ParameterBlockInfo> blocks;
@@ -249,7 +270,7 @@ void PeriodicProblem::FinishSolution() {
     // The grid of the period found: t_j = t_0 + s_j T.
     ScaleGridToPeriod(period_, &traj.t);
   }
-  if (periodic_) {
+  if (shared_closure_) {
     traj.nodes[n].q = traj.nodes[0].q;
     traj.nodes[n].pb = traj.nodes[0].pb;
   }

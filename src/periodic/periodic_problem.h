@@ -97,9 +97,11 @@ class PeriodicProblem {
   std::vector<BlockScales> StepScales(const AircraftModel& model) const;
   // MakeSchurOrdering: group 0 all element blocks, group 1 the rest.
   std::shared_ptr<ceres::ParameterBlockOrdering> MakeOrdering() const;
-  // Whether node n is node 0 (false: a two-point problem).
-  bool periodic() const { return periodic_; }
-  // A two-point problem's boundary conditions (their rows: boundary_rows).
+  // Whether node n is node 0 (false: a two-point problem, or a heading
+  // change).
+  bool periodic() const { return shared_closure_; }
+  // A two-point problem's boundary conditions, or a heading change's
+  // closure (their rows: boundary_rows).
   const std::vector<ceres::ResidualBlockId>& boundary_blocks() const {
     return boundary_blocks_;
   }
@@ -133,7 +135,8 @@ class PeriodicProblem {
                            const std::string& names) const;
   Trajectory* trajectory_;
   ProblemLayout layout_ = ProblemLayout::kTrajectory;
-  bool periodic_ = true;
+  bool periodic_ = true;        // the maneuver's boundary is periodic
+  bool shared_closure_ = true;  // node n is node 0's blocks (no heading change)
   bool period_unknown_ = false;
   std::vector<ceres::ResidualBlockId> boundary_blocks_;
   int boundary_rows_ = 0;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "ifd/core/input_limits.h"
+#include "ifd/core/notation.h"
 #include "ifd/core/text.h"
 
 namespace ifd {
@@ -36,6 +37,27 @@ bool CheckPeriodicGrid(int n, double period, std::string* error,
   }
   *error = message.str();
   return false;
+}
+
+bool CheckHeadingChange(double dpsi, int n, std::string* error) {
+  const double off_reversal = std::abs(std::remainder(dpsi, 2 * kPi)) - kPi;
+  if (n % 2 == 0) {
+    *error = "elements " + std::to_string(n) +
+             ": a periodic maneuver with a heading change needs an odd number "
+             "of elements (the alternating mode of the boundary momenta "
+             "closes in the vertical for even n, docs/method.md section 4.1)";
+    return false;
+  }
+  if (std::abs(off_reversal) < 1e-6) {
+    *error =
+        "heading change " + FormatNumber(dpsi / kDegree) +
+        " deg: a periodic maneuver turned by 180 deg is singular (the "
+        "alternating mode of the boundary momenta closes in the horizontal, "
+        "R_3(180 deg) c = -c; docs/method.md section 11.6): pose the "
+        "reversal between two trims (boundary: split)";
+    return false;
+  }
+  return true;
 }
 
 bool CheckProblemSize(int n, std::string* error) {

@@ -18,6 +18,13 @@ namespace ifd {
 bool CheckPeriodicGrid(int n, double period, std::string* error,
                        bool periodic = true);
 
+// A periodic maneuver up to a heading change dpsi [rad] on n elements: the
+// alternating mode pb_j = (-1)^j c of section 4.1 closes when
+// (-1)^n c = R_3(dpsi) c, so n must be odd (R has the eigenvalue 1, the
+// vertical) and dpsi must not be 180 deg (mod 360: R then has -1, the
+// horizontal). False with *error naming the reason.
+bool CheckHeadingChange(double dpsi, int n, std::string* error);
+
 // The memory a periodic problem of n elements needs, against the machine's
 // physical memory; false with *error naming --elements.
 bool CheckProblemSize(int n, std::string* error);

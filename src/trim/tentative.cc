@@ -1,8 +1,10 @@
 #include "ifd/trim/tentative.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "Eigen/Geometry"
 #include "glog/logging.h"
 #include "ifd/core/rotation.h"
 #include "ifd/core/stopwatch.h"
@@ -59,7 +61,13 @@ bool TrimNodes(const AircraftModel& model, const Maneuver& maneuver,
   }
   tentative->trim_iterations_mean =
       static_cast<double>(iterations_sum) / distinct;
-  if (maneuver.periodic()) traj.nodes[n].q = traj.nodes[0].q;
+  if (maneuver.periodic()) {
+    // Node n is node 0, turned by a heading change about i_3.
+    const double half = 0.5 * maneuver.heading_change();
+    const Eigen::Vector4d turn(std::cos(half), 0.0, 0.0, std::sin(half));
+    ComposeQuaternions(turn.data(), traj.nodes[0].q.data(),
+                       traj.nodes[n].q.data());
+  }
   MakeQuaternionsContinuous(&traj);
 
   return true;
@@ -67,7 +75,8 @@ bool TrimNodes(const AircraftModel& model, const Maneuver& maneuver,
 
 // Steps 2-4: positions, elements and boundary momenta from the trims.
 void FillFromTrims(const RigidBody& body, const ReferenceMotion& reference,
-                   bool periodic, TentativeSolution* tentative) {
+                   bool periodic, double heading_change,
+                   TentativeSolution* tentative) {
   Trajectory& traj = tentative->trajectory;
   const std::vector<double>& t = traj.t;
   const int n = traj.num_elements();
@@ -106,14 +115,27 @@ void FillFromTrims(const RigidBody& body, const ReferenceMotion& reference,
   // (pb enters the equations linearly, and the first step lands on the same
   // point); this one needs no force evaluation. What limits the trimmed
   // start at large n is the control correction, see SolveInverse.
+  // A heading change: node n is node 0 turned by R = R_3(dpsi), so element
+  // n-1 seen from node 0 is turned back by R^T (v and h are inertial).
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(heading_change, Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
   for (int j = periodic ? 0 : 1; j < n; ++j) {
     const int prev = (j + n - 1) % n;
-    const ElementVector mean = 0.5 * (traj.elements[prev] + traj.elements[j]);
+    ElementVector before = traj.elements[prev];
+    if (j == 0) {
+      before.segment<3>(ElementLayout::kVelocity) =
+          turn.transpose() * before.segment<3>(ElementLayout::kVelocity);
+      before.segment<3>(ElementLayout::kH) =
+          turn.transpose() * before.segment<3>(ElementLayout::kH);
+    }
+    const ElementVector mean = 0.5 * (before + traj.elements[j]);
     traj.nodes[j].pb << body.mass * mean.segment<3>(ElementLayout::kVelocity),
         mean.segment<3>(ElementLayout::kH);
   }
   if (periodic) {
-    traj.nodes[n].pb = traj.nodes[0].pb;
+    traj.nodes[n].pb << turn * traj.nodes[0].pb.segment<3>(0),
+        turn * traj.nodes[0].pb.segment<3>(3);
     return;
   }
   // A two-point maneuver's ends: the end trims' own momenta, the trim's
@@ -181,7 +203,8 @@ bool BuildTentativeSolution(const AircraftModel& model,
   if (!TrimNodes(model, maneuver, t, options, tentative, error)) return false;
   tentative->trim_seconds = SecondsSince(start);
   const auto fill_start = Now();
-  FillFromTrims(body, reference, maneuver.periodic(), tentative);
+  FillFromTrims(body, reference, maneuver.periodic(), maneuver.heading_change(),
+                tentative);
   tentative->fill_seconds = SecondsSince(fill_start);
   return true;
 }

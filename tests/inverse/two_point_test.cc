@@ -250,6 +250,39 @@ TEST(TwoPoint, PeriodicManeuverBetweenEqualTrimsDiffersByThePeriodicOrbit) {
             0.5 * std::abs(differences[1] - differences[0]));
 }
 
+// The 90 deg heading change posed periodic up to the turn
+// (heading_change_deg, docs/method.md section 11.6): node n+1 is node 1
+// turned by 90 deg about the vertical in attitude and velocity, and it
+// flies as the two-point form of the same turn does (both conditions are
+// met by the straight legs' trims).
+TEST(TwoPoint, HeadingChangeClosesInTheTurnedFrame) {
+  const AircraftModel* model = nullptr;
+  const std::unique_ptr<Maneuver> periodic =
+      Make(ShippedText("heading_change_90_periodic"), &model);
+  const std::unique_ptr<Maneuver> two_point =
+      Make(ShippedText("heading_change_90"), &model);
+  ASSERT_NE(periodic, nullptr);
+  ASSERT_NE(two_point, nullptr);
+  EXPECT_TRUE(periodic->periodic());
+  EXPECT_FALSE(periodic->closes_on_itself());
+  EXPECT_NEAR(periodic->heading_change(), M_PI / 2, 1e-15);
+  const int n = 241;
+  const InverseSolution p = Solve(*model, *periodic, n);
+  const InverseSolution q = Solve(*model, *two_point, n);
+  ASSERT_TRUE(p.converged && q.converged);
+  EXPECT_LE(p.iterations, 4);
+  const NodeState& first = p.trajectory.nodes[0];
+  const NodeState& last = p.trajectory.nodes[n];
+  const Eigen::AngleAxisd turn(M_PI / 2, Eigen::Vector3d::UnitZ());
+  const Eigen::Quaterniond q1(first.q[0], first.q[1], first.q[2], first.q[3]);
+  const Eigen::Quaterniond qn(last.q[0], last.q[1], last.q[2], last.q[3]);
+  EXPECT_LE(qn.angularDistance(Eigen::Quaterniond(turn) * q1), 1e-9);
+  EXPECT_LE((last.pb.head<3>() - turn * first.pb.head<3>()).norm(),
+            1e-6 * first.pb.head<3>().norm());
+  const double dp = Flown(*model, p), dq = Flown(*model, q);
+  EXPECT_NEAR(dp, dq, 0.01 * dq);
+}
+
 // Solvers and grids: newton_block refuses a two-point problem by name; an
 // even number of elements is a valid two-point grid.
 TEST(TwoPoint, SolversAndGrids) {

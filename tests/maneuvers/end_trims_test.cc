@@ -160,6 +160,33 @@ TEST(EndTrims, TurnTermAndItsChecks) {
                  "motion.position[0].turn.change_deg: must not be zero");
 }
 
+// heading_change_deg: a periodic maneuver up to a turn about the vertical;
+// refused at 180 deg (singular), with a two-point boundary, and where the
+// velocity does not close up to it.
+TEST(EndTrims, HeadingChangeKey) {
+  const std::string turn =
+      "name: turn\nperiod_s: 32\nelements: 61\nspeed_m_s: aircraft\n"
+      "heading_change_deg: 90\n"
+      "motion:\n  position:\n"
+      "    - turn: {change_deg: 90, start_s: 5, end_s: 26.8708, entry_s: 4}\n"
+      "constraints:\n  - type: path\n  - type: symmetric_flight\n";
+  EXPECT_EQ(Refusal(turn), "");
+  EXPECT_REFUSED(Replace(turn, "heading_change_deg: 90",
+                         "heading_change_deg: "
+                         "-180"),
+                 "test.yaml:5: heading_change_deg: -180 deg: a periodic "
+                 "maneuver turned by 180 deg is singular");
+  EXPECT_REFUSED(Replace(turn, "heading_change_deg: 90",
+                         "heading_change_deg: 90\nboundary: split"),
+                 "test.yaml:5: heading_change_deg: a heading change closes a "
+                 "periodic maneuver in the turned frame");
+  EXPECT_REFUSED(Replace(turn, "heading_change_deg: 90",
+                         "heading_change_deg: "
+                         "80"),
+                 "motion.position: the velocity does not close up to the "
+                 "heading change: x_dot(T) = ");
+}
+
 }  // namespace
 }  // namespace end_trims_test
 }  // namespace ifd
