@@ -373,6 +373,42 @@ double PeriodicFit::Evaluate(double t, int derivative) const {
   return value;
 }
 
+namespace {
+
+// The least-squares slope of the position against t over rows [a, b).
+Eigen::Vector3d SlopeOver(const FlightRecord& r, int a, int b) {
+  double st = 0, stt = 0;
+  Eigen::Vector3d sx = Eigen::Vector3d::Zero(), stx = Eigen::Vector3d::Zero();
+  for (int i = a; i < b; ++i) {
+    const Eigen::Vector3d x(r.value[kX][i], r.value[kY][i], r.value[kZ][i]);
+    st += r.t[i], stt += r.t[i] * r.t[i], sx += x, stx += r.t[i] * x;
+  }
+  const double m = b - a;
+  return (m * stx - st * sx) / (m * stt - st * st);
+}
+
+}  // namespace
+
+std::string RecordClosureWarning(const FlightRecord& record) {
+  const int rows = record.rows();
+  if (rows < 6) return "";
+  int k = 3;
+  while (k < rows / 2 && record.t[k] - record.t[0] < 0.25) ++k;
+  const Eigen::Vector3d v0 = SlopeOver(record, 0, k);
+  const Eigen::Vector3d v1 = SlopeOver(record, rows - k, rows);
+  const double speed = 0.5 * (v0.norm() + v1.norm());
+  if ((v1 - v0).norm() <= std::max(1.0, 0.02 * speed)) return "";
+  auto format = [](const Eigen::Vector3d& v) {
+    return "(" + FormatNumber(v[0]) + ", " + FormatNumber(v[1]) + ", " +
+           FormatNumber(v[2]) + ") m/s";
+  };
+  return record.source + ": the record does not close: its velocity is " +
+         format(v0) + " at the start and " + format(v1) +
+         " at the end; a record is posed as periodic, so the soft form's "
+         "closure bends the fit near both ends (see the outputs' deviations); "
+         "records between two trims are not posed yet";
+}
+
 std::unique_ptr<Maneuver> MakeRecordedManeuver(const AircraftModel& aircraft,
                                                const FlightRecord& record,
                                                std::string* error) {

@@ -70,6 +70,13 @@ const std::array<const char*, kNumRecordColumns>& RecordColumnNames();
 // within 10 deg, pitch within 10 deg). ParseFlightRecord: the same on text.
 bool ReadFlightRecord(const std::string& path, FlightRecord* record,
                       std::string* error);
+
+// "" if the record's velocity closes over its span (the straight-line fits
+// of its first and last quarter-second, or 3 rows, within 2 % of the mean
+// speed and 1 m/s), else what does not close: a record is posed as a
+// periodic problem, whose closure then bends the fit (docs/maneuvers.md,
+// "Trajectories from data").
+std::string RecordClosureWarning(const FlightRecord& record);
 bool ParseFlightRecord(const std::string& text, const std::string& source,
                        FlightRecord* record, std::string* error);
 

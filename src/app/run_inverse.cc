@@ -58,6 +58,8 @@ bool ParseRecord(const RunOptions& options, InverseSetup* setup,
     return false;
   }
   const FlightRecord& record = *setup->record;
+  const std::string closure = RecordClosureWarning(record);
+  if (!closure.empty()) Warn(closure);
   setup->period = record.period();
   int n = options.elements;
   if (n == 0) {

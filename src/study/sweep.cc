@@ -117,10 +117,22 @@ bool SolveInverseFrom(const AircraftModel& model, const Maneuver& maneuver,
   *solution = InverseSolution();
   solution->tentative = tentative;
   const auto solve_start = Now();
+  // A two-point maneuver's split: its unstable directions from the
+  // tentative solution, as SolveInverse finds them.
+  if (!maneuver.periodic() &&
+      maneuver.specification().form != SpecificationForm::kSoft) {
+    InverseOptions quiet = options;
+    quiet.print_iterations = false;
+    if (!MeasureTwoPoint(model, maneuver, quiet, solution, error)) return false;
+  }
   Trajectory& traj = solution->trajectory;
   traj = *starts[0];
-  std::unique_ptr<PeriodicProblem> periodic =
-      PeriodicProblem::Create(model, maneuver, &traj, error);
+  const TwoPointForm two_point{
+      maneuver.boundary(),
+      solution->split_measured ? &solution->unstable_directions : nullptr};
+  std::unique_ptr<PeriodicProblem> periodic = PeriodicProblem::Create(
+      model, maneuver, &traj, error, false, &solution->tentative.trajectory,
+      ProblemLayout::kTrajectory, maneuver.periodic() ? nullptr : &two_point);
   if (periodic == nullptr) return false;
   ceres::Problem& problem = periodic->problem();
   // The start: the candidate of the smallest scaled residual max-norm.
@@ -235,14 +247,17 @@ bool ParseCaseManeuverFile(const SweepContext& context, CaseInputs* in,
   return true;
 }
 
-// The case's grid: n an odd integer in range, the period and the element
-// length in range; *n the number of elements.
-bool CheckCaseGrid(const CaseInputs& in, int* n, std::string* failure) {
+// The case's grid: n an odd integer in range (a two-point maneuver's any
+// integer from 2), the period and the element length in range; *n the
+// number of elements.
+bool CheckCaseGrid(const CaseInputs& in, bool periodic, int* n,
+                   std::string* failure) {
   const double elements = in.elements, period = in.period;
-  if (!(elements == std::floor(elements) && elements >= 3 &&
+  const int smallest = periodic ? 3 : 2;
+  if (!(elements == std::floor(elements) && elements >= smallest &&
         elements <= limits::kMaxElements)) {
-    *failure = "elements = " + SweepNumber(elements) +
-               ": must be an odd integer in [3, " +
+    *failure = "elements = " + SweepNumber(elements) + ": must be " +
+               (periodic ? "an odd integer in [3, " : "an integer in [2, ") +
                std::to_string(limits::kMaxElements) + "]";
     return false;
   }
@@ -254,7 +269,8 @@ bool CheckCaseGrid(const CaseInputs& in, int* n, std::string* failure) {
     return false;
   }
   std::string error;
-  if (!CheckPeriodicGrid(*n, period, &error) || !CheckProblemSize(*n, &error)) {
+  if (!CheckPeriodicGrid(*n, period, &error, periodic) ||
+      !CheckProblemSize(*n, &error)) {
     *failure = "elements = " + std::to_string(*n) + ": " + error;
     return false;
   }
@@ -286,7 +302,8 @@ bool LoadCase(const SweepContext& context, const CaseInputs& in,
     CHECK(info != nullptr);
     *maneuver = info->make(**model, in.period);
   }
-  return CheckManeuverSpeeds(**maneuver, failure);
+  return CheckManeuverSpeeds(**maneuver, failure,
+                             (*model)->trim_profile().hover);
 }
 
 // The solve: the trims, then the periodic problem from the closer of the
@@ -383,7 +400,7 @@ void SolveCase(const SweepContext& context, const SweepCase& c,
   ValidationReport validation;
   if (!PatchCase(context, c, result.values, &in, &failure) ||
       !ParseCaseManeuverFile(context, &in, &file, &failure) ||
-      !CheckCaseGrid(in, &n, &failure) ||
+      !CheckCaseGrid(in, file == nullptr || file->periodic(), &n, &failure) ||
       !LoadCase(context, in, file.get(), &model, &maneuver, &failure) ||
       !SolveCasePeriodic(context, *model, *maneuver, n, in.period, *previous,
                          &solution, &result, &failure) ||

@@ -117,6 +117,26 @@ TEST(FlightRecordTest, BadFilesAreRefusedWithTheFileAndTheProblem) {
   EXPECT_THAT(error, HasSubstr("/nonexistent/rec.csv"));
 }
 
+// A record whose velocity does not return is named (the run warns): an
+// acceleration from 150 to 200 m/s; a steady one closes.
+TEST(FlightRecordTest, ARecordThatDoesNotCloseIsNamed) {
+  std::string accelerating = "t,x,y,z,roll\n", steady = accelerating;
+  for (int i = 0; i <= 40; ++i) {
+    const double t = 0.5 * i, T = 20.0;
+    const double x =
+        150 * t + 50 * (t * t * t / (T * T) - t * t * t * t / (2 * T * T * T));
+    accelerating += std::to_string(t) + "," + std::to_string(x) + ",0,0,0\n";
+    steady += std::to_string(t) + "," + std::to_string(150 * t) + ",0,0,0\n";
+  }
+  FlightRecord a, b;
+  ASSERT_EQ(Parse(accelerating, &a), "");
+  ASSERT_EQ(Parse(steady, &b), "");
+  EXPECT_THAT(RecordClosureWarning(a),
+              HasSubstr("rec.csv: the record does not close: its velocity is "
+                        "(150"));
+  EXPECT_EQ(RecordClosureWarning(b), "");
+}
+
 TEST(PeriodicFitTest, RecoversATrigonometricPolynomialWithDrift) {
   // y = 1 + 3 t / T + 0.5 cos(2 pi t / T) - 2 sin(4 pi t / T) on irregular
   // times: the fit is exact, its rates are the closed form's.

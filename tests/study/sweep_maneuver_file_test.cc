@@ -331,6 +331,23 @@ TEST_F(SweepManeuverRunTest,
   EXPECT_TRUE(fs::exists(root_ / "slalom_one_iteration" / "cases.csv"));
 }
 
+// A sweep of a maneuver between two trims: its grid may be even, and each
+// case solves the split form (the level acceleration over the mass).
+TEST_F(SweepManeuverRunTest, TwoPointManeuverFileSweeps) {
+  const std::string sweep =
+      WriteSweep("accelerate.yaml",
+                 "maneuver: level_acceleration\nelements: 30\nvary:\n"
+                 "  aircraft.mass_kg: [7973.26, 8500]\n");
+  const RunOptions o = Options(sweep, "accelerate");
+  ASSERT_EQ(RunQuietly(o), 0) << stderr_;
+  const CasesTable t = Table("accelerate");
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (const auto& [index, fields] : t.rows) {
+    EXPECT_EQ(fields[t.Column("converged")], "1") << index;
+    EXPECT_LE(std::atoi(fields[t.Column("iterations")].c_str()), 4) << index;
+  }
+}
+
 // A case whose maneuver-file key has the value v equals a direct run of the
 // maneuver file with v written into it (by a regular expression here, not
 // the sweep's patch), to 1e-10 in the controls: the period of the straight
