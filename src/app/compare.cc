@@ -138,46 +138,12 @@ std::string OverlayScript(const std::string& title, int n,
 
 namespace {
 
-// What --compare is asked for, checked before any work: a C++ maneuver, or
-// a maneuver file (--maneuver_file, or a shipped one by --maneuver).
+// What --compare is asked for, checked before any work.
 struct CompareSetup {
-  const ManeuverInfo* maneuver = nullptr;
-  std::unique_ptr<ManeuverFile> file;
+  MarchedManeuver maneuver;
   double period = 0;
   int elements = 0;
 };
-
-bool ParseCompareManeuver(const RunOptions& options, CompareSetup* setup,
-                          std::string* error) {
-  if (options.maneuver_file.empty()) {
-    setup->maneuver = FindManeuver(options.maneuver);
-    if (setup->maneuver != nullptr) {
-      setup->period = setup->maneuver->default_period;
-      setup->elements = setup->maneuver->default_elements;
-      return true;
-    }
-  }
-  const std::string path = options.maneuver_file.empty()
-                               ? ShippedManeuverFile(options.maneuver)
-                               : options.maneuver_file;
-  if (path.empty()) {
-    *error = "--maneuver=" + options.maneuver +
-             ": unknown maneuver (known: " + ManeuverNames() +
-             ", or a file of data/maneuvers; or --maneuver_file)";
-    return false;
-  }
-  setup->file = ManeuverFile::Load(path, error);
-  if (setup->file == nullptr) return false;
-  if (setup->file->period_unknown()) {
-    *error = path +
-             ": --compare: the marching methods need a known period "
-             "(period_s: unknown is solved by the time elements only)";
-    return false;
-  }
-  setup->period = setup->file->period();
-  setup->elements = setup->file->elements();
-  return true;
-}
 
 bool ParseCompare(const RunOptions& options, CompareSetup* setup,
                   std::string* error) {
@@ -189,11 +155,13 @@ bool ParseCompare(const RunOptions& options, CompareSetup* setup,
     *error = "--compare runs every method: leave --method at its default";
     return false;
   }
-  if (!ParseCompareManeuver(options, setup, error)) return false;
-  if (options.period > 0) setup->period = options.period;
-  if (options.elements != 0) setup->elements = options.elements;
+  if (!FindMarchedManeuver(options, &setup->maneuver, error)) return false;
+  setup->period = options.period > 0 ? options.period : setup->maneuver.period;
+  setup->elements =
+      options.elements != 0 ? options.elements : setup->maneuver.elements;
+  const ManeuverFile* file = setup->maneuver.file.get();
   if (!CheckPeriodicGrid(setup->elements, setup->period, error,
-                         setup->file == nullptr || setup->file->periodic())) {
+                         file == nullptr || file->periodic())) {
     *error = "--elements=" + std::to_string(setup->elements) + ": " + *error;
     return false;
   }
@@ -223,6 +191,54 @@ Json MethodSummary(const std::string& method, const MethodRun& run,
 
 }  // namespace
 
+bool FindMarchedManeuver(const RunOptions& options, MarchedManeuver* m,
+                         std::string* error) {
+  if (options.maneuver_file.empty()) {
+    m->info = FindManeuver(options.maneuver);
+    if (m->info != nullptr) {
+      m->period = m->info->default_period;
+      m->elements = m->info->default_elements;
+      return true;
+    }
+  }
+  const std::string path = options.maneuver_file.empty()
+                               ? ShippedManeuverFile(options.maneuver)
+                               : options.maneuver_file;
+  if (path.empty()) {
+    *error = "--maneuver=" + options.maneuver +
+             ": unknown maneuver (known: " + ManeuverNames() +
+             ", or a file of data/maneuvers; or --maneuver_file)";
+    return false;
+  }
+  m->file = ManeuverFile::Load(path, error);
+  if (m->file == nullptr) return false;
+  if (m->file->period_unknown()) {
+    *error = path +
+             ": the marching methods need a known period (period_s: "
+             "unknown is solved by the time elements only)";
+    return false;
+  }
+  m->period = m->file->period();
+  m->elements = m->file->elements();
+  return true;
+}
+
+std::string MarchedAircraft(const RunOptions& options,
+                            const MarchedManeuver& m) {
+  if (options.aircraft_default && m.file && !m.file->aircraft_path().empty()) {
+    return m.file->aircraft_path();
+  }
+  return options.aircraft;
+}
+
+std::unique_ptr<Maneuver> MakeMarchedManeuver(const MarchedManeuver& m,
+                                              const AircraftModel& model,
+                                              double period,
+                                              std::string* error) {
+  if (m.file) return m.file->Make(model, period, error);
+  return m.info->make(model, period);
+}
+
 int RunCompare(const RunOptions& options) {
   // Parse.
   CompareSetup setup;
@@ -234,15 +250,11 @@ int RunCompare(const RunOptions& options) {
   // Load (without --aircraft, a maneuver file that names its aircraft
   // flies it).
   RunOptions load = options;
-  if (options.aircraft_default && setup.file &&
-      !setup.file->aircraft_path().empty()) {
-    load.aircraft = setup.file->aircraft_path();
-  }
+  load.aircraft = MarchedAircraft(options, setup.maneuver);
   std::unique_ptr<AircraftModel> model;
   if (!LoadModel(load, &model, &error)) return Fail(kExitBadInput, error);
   const std::unique_ptr<Maneuver> maneuver =
-      setup.file ? setup.file->Make(*model, setup.period, &error)
-                 : setup.maneuver->make(*model, setup.period);
+      MakeMarchedManeuver(setup.maneuver, *model, setup.period, &error);
   if (maneuver == nullptr) return Fail(kExitBadInput, error);
   OutputFolder output;
   if (!output.Open(options.output_dir, options.overwrite,

@@ -13,7 +13,9 @@
 #include "ifd/app/run.h"
 #include "ifd/baselines/marching.h"
 #include "ifd/core/trajectory.h"
+#include "ifd/maneuvers/files/maneuver_file.h"
 #include "ifd/maneuvers/maneuver.h"
+#include "ifd/maneuvers/registry.h"
 #include "ifd/model/aircraft_model.h"
 
 namespace ifd {
@@ -55,6 +57,27 @@ std::string OverlayScript(const std::string& title, int n,
 // (each method's result, where a march stopped and why). Exit 0 when the
 // time elements converged (a baseline that stops is a result, reported),
 // 1 when they did not, 2 on bad input.
+// The maneuver that a marching run (--method) or --compare names: a C++
+// maneuver, or a maneuver file (--maneuver_file, or a shipped one by
+// --maneuver) with a known period, periodic or between two trims; its
+// default period and n.
+struct MarchedManeuver {
+  const ManeuverInfo* info = nullptr;
+  std::unique_ptr<ManeuverFile> file;
+  double period = 0;
+  int elements = 0;
+};
+bool FindMarchedManeuver(const RunOptions& options, MarchedManeuver* m,
+                         std::string* error);
+// The aircraft file it flies: --aircraft, or without it a file's own.
+std::string MarchedAircraft(const RunOptions& options,
+                            const MarchedManeuver& m);
+// The maneuver for `model` over `period`; nullptr with *error.
+std::unique_ptr<Maneuver> MakeMarchedManeuver(const MarchedManeuver& m,
+                                              const AircraftModel& model,
+                                              double period,
+                                              std::string* error);
+
 int RunCompare(const RunOptions& options);
 
 }  // namespace ifd

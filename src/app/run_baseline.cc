@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "ifd/app/compare.h"
 #include "ifd/app/run_common.h"
 #include "ifd/baselines/differentiation.h"
 #include "ifd/baselines/integration.h"
@@ -89,7 +90,7 @@ namespace {
 // What a marching run is asked for, checked before any work.
 struct MarchingSetup {
   const MarchingMethod* method = nullptr;
-  const ManeuverInfo* maneuver = nullptr;
+  MarchedManeuver maneuver;
   double period = 0;
   int steps = 0;
 };
@@ -106,21 +107,15 @@ bool ParseMarching(const RunOptions& options, MarchingSetup* setup,
     *error = "--output_dir is required";
     return false;
   }
-  setup->maneuver = FindManeuver(options.maneuver);
-  if (setup->maneuver == nullptr) {
-    *error = "--maneuver=" + options.maneuver +
-             ": unknown maneuver (known: " + ManeuverNames() + ")";
-    return false;
-  }
+  if (!FindMarchedManeuver(options, &setup->maneuver, error)) return false;
   if (options.period < 0 || !std::isfinite(options.period)) {
     *error = "--period=" + FormatNumber(options.period) +
              ": the period must be a positive number of seconds";
     return false;
   }
-  setup->period =
-      options.period > 0 ? options.period : setup->maneuver->default_period;
-  setup->steps = options.elements != 0 ? options.elements
-                                       : setup->maneuver->default_elements;
+  setup->period = options.period > 0 ? options.period : setup->maneuver.period;
+  setup->steps =
+      options.elements != 0 ? options.elements : setup->maneuver.elements;
   if (setup->steps < 1) {
     *error = "--elements=" + std::to_string(setup->steps) +
              ": a march needs at least one step";
@@ -149,10 +144,13 @@ int RunBaselineInverse(const RunOptions& options) {
   MarchingOptions marching;
   marching.tolerance = options.tolerance;
   // Load.
+  RunOptions load = options;
+  load.aircraft = MarchedAircraft(options, setup.maneuver);
   std::unique_ptr<AircraftModel> model;
-  if (!LoadModel(options, &model, &error)) return Fail(kExitBadInput, error);
+  if (!LoadModel(load, &model, &error)) return Fail(kExitBadInput, error);
   const std::unique_ptr<Maneuver> maneuver =
-      setup.maneuver->make(*model, period);
+      MakeMarchedManeuver(setup.maneuver, *model, period, &error);
+  if (maneuver == nullptr) return Fail(kExitBadInput, error);
   if (!CheckMarchable(*maneuver, n, model->scales(), &error)) {
     return Fail(kExitBadInput, "--method=" + options.method + ": " + error);
   }
@@ -163,8 +161,8 @@ int RunBaselineInverse(const RunOptions& options) {
   }
   // Output folder: checked and staged before the march.
   OutputFolder output;
-  if (!output.Open(options.output_dir, options.overwrite, {options.aircraft},
-                   &error)) {
+  if (!output.Open(options.output_dir, options.overwrite,
+                   {load.aircraft, options.maneuver_file}, &error)) {
     return Fail(kExitBadInput, error);
   }
   // March.

@@ -161,8 +161,21 @@ TEST_F(RunMethodTest, CompareTakesAManeuverFileBetweenTwoTrims) {
   o.maneuver = "coordinated_turn_unknown_period";
   o.overwrite = true;
   EXPECT_EQ(RunCapturingStderr(o), 2);
-  EXPECT_THAT(stderr_, HasSubstr("--compare: the marching methods need a "
-                                 "known period"));
+  EXPECT_THAT(stderr_, HasSubstr("coordinated_turn_unknown_period.yaml: the "
+                                 "marching methods need a known period"));
+}
+
+// A marching method alone on a maneuver file (the Bo105 transition, whose
+// zero dynamics decay: the differentiation method completes it, and its
+// summary names the maneuver).
+TEST_F(RunMethodTest, AMarchingMethodTakesAManeuverFile) {
+  RunOptions o = Options("differentiation");
+  o.maneuver = "bo105_transition";
+  o.aircraft_default = true;
+  o.elements = 61;
+  o.validate = false;
+  ASSERT_EQ(RunCapturingStderr(o), 0) << stderr_;
+  EXPECT_EQ(Summary()["maneuver"], "bo105_transition");
 }
 
 TEST_F(RunMethodTest, CompareWithAMethodIsBadInput) {
