@@ -1,10 +1,22 @@
 #include "ifd/maneuvers/maneuver.h"
 
+#include <cmath>
 #include <utility>
 
 #include "glog/logging.h"
+#include "ifd/core/notation.h"
 
 namespace ifd {
+
+std::string HeadingChangeSingularity(double dpsi) {
+  if (std::abs(std::abs(std::remainder(dpsi, 2 * kPi)) - kPi) >= 1e-9) {
+    return "";
+  }
+  return "a periodic maneuver turned by 180 deg is singular (the alternating "
+         "mode of the boundary momenta closes in the horizontal, R_3(180 deg) "
+         "c = -c; docs/method.md section 11.6): pose the reversal between two "
+         "trims (boundary: split)";
+}
 
 const char* BoundaryFormName(BoundaryForm form) {
   switch (form) {

@@ -36,6 +36,12 @@ enum class BoundaryForm { kPeriodic, kSplit, kInitialValue };
 // "periodic", "split", "initial_value".
 const char* BoundaryFormName(BoundaryForm form);
 
+// Why a periodic maneuver cannot close up to the heading change dpsi
+// [rad] ("" if it can): at 180 deg (mod 360) the alternating mode of the
+// boundary momenta, (-1)^n c = R_3(dpsi) c, closes in the horizontal for
+// odd n (docs/method.md section 11.6).
+std::string HeadingChangeSingularity(double dpsi);
+
 class Maneuver {
  public:
   Maneuver(std::string name, double period,

@@ -43,7 +43,6 @@ class ConstraintBuilder {
   int num_elements() const { return trajectory_->num_elements(); }
   // The nodes with attitudes and momenta of their own: n (periodic) or n+1.
   int num_state_nodes() const { return num_elements() + (periodic_ ? 0 : 1); }
-  bool periodic() const { return periodic_; }
   const Scales& scales() const { return scales_; }
 
   // The parameter blocks (see src/element/time_element.h for their layouts).

@@ -147,13 +147,10 @@ double ReadHeadingChange(const YamlEntries& top, const YAML::Mark& mark,
             "periodic, or leave the key out)");
     return 0.0;
   }
-  if (std::abs(std::abs(std::remainder(dpsi, 360.0)) - 180.0) < 1e-9) {
+  const std::string singular = HeadingChangeSingularity(dpsi * kDegree);
+  if (!singular.empty()) {
     r->Fail(value_mark, "heading_change_deg",
-            FormatNumber(dpsi, 10) +
-                " deg: a periodic maneuver turned by 180 deg is singular (the "
-                "alternating mode of the boundary momenta closes in the "
-                "horizontal; docs/method.md section 11.6): pose the reversal "
-                "between two trims (boundary: split)");
+            FormatNumber(dpsi, 10) + " deg: " + singular);
     return 0.0;
   }
   return dpsi;

@@ -12,6 +12,7 @@
 #include "glog/logging.h"
 #include "ifd/core/notation.h"
 #include "ifd/core/rotation.h"
+#include "ifd/element/time_element.h"
 
 namespace ifd {
 namespace {
@@ -117,17 +118,19 @@ BoundaryRows MakeBoundaryRows(BoundaryForm form, bool soft,
   if (form == BoundaryForm::kSplit) {
     u = u_end != nullptr ? ProjectOnto(*u_end, end.free) : end.free;
     u0 = u_start != nullptr ? ProjectOnto(*u_start, start.free) : start.free;
-    CHECK_EQ(u.rows(), u0.rows());
+    // (Should U project onto the two ends' free directions with different
+    // ranks, the rows do not balance and PeriodicProblem::Create says so.)
   }
   const int m = static_cast<int>(u.rows());
   const int k = static_cast<int>(start.constrained.rows());
   // Start: lb whole, the free attitude directions, and the rates
   // orthogonal to U (each row of unit norm).
   const Eigen::MatrixXd rates = Complement(u0);
-  b.start = Rows::Zero(3 + (3 - k) + (3 - m), 9);
+  const int rate_rows = static_cast<int>(rates.rows());
+  b.start = Rows::Zero(3 + (3 - k) + rate_rows, 9);
   b.start.block<3, 3>(0, 3).setIdentity();
   b.start.block(3, 0, 3 - k, 3) = start.free;
-  for (int r = 0; r < 3 - m; ++r) {
+  for (int r = 0; r < rate_rows; ++r) {
     const Eigen::RowVector3d row = rates.row(r) * rates_per_hb;
     b.start.block<1, 3>(6 - k + r, 6) = row / row.norm();
   }
@@ -193,13 +196,12 @@ EndDeviation EndStateDeviation(const RigidBody& body, const NodeState& node,
   const Eigen::Quaterniond b(trim.q[0], trim.q[1], trim.q[2], trim.q[3]);
   const Eigen::Quaterniond e = a.normalized() * b.normalized().conjugate();
   d.attitude_deg = 2.0 * std::atan2(e.vec().norm(), std::abs(e.w())) / kDegree;
+  // Inertial components of the nodal kinematics of src/element/.
   auto velocity = [&](const NodeState& s) -> Eigen::Vector3d {
-    return s.pb.segment<3>(MomentumLayout::kLinear) / body.mass;
+    return QuaternionToMatrix(s.q.data()) * NodeBodyVelocity(body, s);
   };
   auto rate = [&](const NodeState& s) -> Eigen::Vector3d {
-    const Eigen::Matrix3d alpha = QuaternionToMatrix(s.q.data());
-    return alpha * body.inertia.inverse() * alpha.transpose() *
-           s.pb.segment<3>(MomentumLayout::kAngular);
+    return QuaternionToMatrix(s.q.data()) * NodeBodyRates(body, s);
   };
   d.velocity_m_s = (velocity(node) - velocity(trim)).norm();
   d.rate_deg_s = (rate(node) - rate(trim)).norm() / kDegree;

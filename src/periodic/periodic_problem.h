@@ -97,15 +97,6 @@ class PeriodicProblem {
   std::vector<BlockScales> StepScales(const AircraftModel& model) const;
   // MakeSchurOrdering: group 0 all element blocks, group 1 the rest.
   std::shared_ptr<ceres::ParameterBlockOrdering> MakeOrdering() const;
-  // Whether node n is node 0 (false: a two-point problem, or a heading
-  // change).
-  bool periodic() const { return shared_closure_; }
-  // A two-point problem's boundary conditions, or a heading change's
-  // closure (their rows: boundary_rows).
-  const std::vector<ceres::ResidualBlockId>& boundary_blocks() const {
-    return boundary_blocks_;
-  }
-  int boundary_rows() const { return boundary_rows_; }
   // After a solve: node n copies node 0 (periodic), quaternions made
   // continuous, and
   // with an unknown period the grid scaled to the period found.

@@ -40,7 +40,6 @@ bool CheckPeriodicGrid(int n, double period, std::string* error,
 }
 
 bool CheckHeadingChange(double dpsi, int n, std::string* error) {
-  const double off_reversal = std::abs(std::remainder(dpsi, 2 * kPi)) - kPi;
   if (n % 2 == 0) {
     *error = "elements " + std::to_string(n) +
              ": a periodic maneuver with a heading change needs an odd number "
@@ -48,13 +47,10 @@ bool CheckHeadingChange(double dpsi, int n, std::string* error) {
              "closes in the vertical for even n, docs/method.md section 4.1)";
     return false;
   }
-  if (std::abs(off_reversal) < 1e-6) {
+  const std::string singular = HeadingChangeSingularity(dpsi);
+  if (!singular.empty()) {
     *error =
-        "heading change " + FormatNumber(dpsi / kDegree) +
-        " deg: a periodic maneuver turned by 180 deg is singular (the "
-        "alternating mode of the boundary momenta closes in the horizontal, "
-        "R_3(180 deg) c = -c; docs/method.md section 11.6): pose the "
-        "reversal between two trims (boundary: split)";
+        "heading change " + FormatNumber(dpsi / kDegree) + " deg: " + singular;
     return false;
   }
   return true;

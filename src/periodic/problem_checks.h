@@ -22,7 +22,8 @@ bool CheckPeriodicGrid(int n, double period, std::string* error,
 // alternating mode pb_j = (-1)^j c of section 4.1 closes when
 // (-1)^n c = R_3(dpsi) c, so n must be odd (R has the eigenvalue 1, the
 // vertical) and dpsi must not be 180 deg (mod 360: R then has -1, the
-// horizontal). False with *error naming the reason.
+// horizontal: HeadingChangeSingularity of maneuvers/maneuver.h). False
+// with *error naming the reason.
 bool CheckHeadingChange(double dpsi, int n, std::string* error);
 
 // The memory a periodic problem of n elements needs, against the machine's

@@ -27,16 +27,13 @@ namespace ifd {
 namespace two_point_test {
 namespace {
 
-const AircraftModel& Bo105() {
-  static const AircraftModel* const model = [] {
-    std::unique_ptr<AircraftModel> m;
-    std::string error;
-    CHECK(LoadAircraftModel(
-        std::string(IFD_SOURCE_DIR) + "/data/aircraft/bo105.yaml", &m, &error))
-        << error;
-    return m.release();
-  }();
-  return *model;
+const AircraftModel& Bo105() { return test::Bo105ModelFromFile(); }
+
+// The options of the tests' solves: no console output.
+InverseOptions Quiet() {
+  InverseOptions options;
+  options.print_iterations = false;
+  return options;
 }
 
 std::string ShippedText(const std::string& name) {
@@ -63,11 +60,9 @@ std::unique_ptr<Maneuver> Make(const std::string& text,
 }
 
 InverseSolution Solve(const AircraftModel& model, const Maneuver& m, int n) {
-  InverseOptions options;
-  options.print_iterations = false;
   InverseSolution solution;
   std::string error;
-  EXPECT_TRUE(SolveInverse(model, m, n, options, &solution, &error)) << error;
+  EXPECT_TRUE(SolveInverse(model, m, n, Quiet(), &solution, &error)) << error;
   return solution;
 }
 
@@ -171,8 +166,7 @@ TEST(TwoPoint, SplitConditionsTheUnstableZeroDynamicsAtTheEnd) {
   const std::unique_ptr<Maneuver> m =
       Make(ShippedText("level_acceleration"), &a4d);
   ASSERT_NE(m, nullptr);
-  InverseOptions options;
-  options.print_iterations = false;
+  InverseOptions options = Quiet();
   InverseSolution s;
   std::string error;
   ASSERT_TRUE(BuildTentativeSolution(*a4d, *m, UniformGrid(m->period(), 121),
@@ -290,8 +284,7 @@ TEST(TwoPoint, SolversAndGrids) {
   const std::unique_ptr<Maneuver> m =
       Make(ShippedText("level_acceleration"), &model);
   ASSERT_NE(m, nullptr);
-  InverseOptions options;
-  options.print_iterations = false;
+  InverseOptions options = Quiet();
   options.solver = "newton_block";
   InverseSolution s;
   std::string error;

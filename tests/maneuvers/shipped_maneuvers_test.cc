@@ -31,18 +31,7 @@ namespace {
 
 const AircraftModel& A4D() { return test::A4DModelFromFile(); }
 
-// The Bo105 of data/aircraft/bo105.yaml, loaded once.
-const AircraftModel& Bo105() {
-  static const AircraftModel* const model = [] {
-    std::unique_ptr<AircraftModel> m;
-    std::string error;
-    CHECK(LoadAircraftModel(
-        std::string(IFD_SOURCE_DIR) + "/data/aircraft/bo105.yaml", &m, &error))
-        << error;
-    return m.release();
-  }();
-  return *model;
-}
+const AircraftModel& Bo105() { return test::Bo105ModelFromFile(); }
 
 std::string Path(const std::string& name) {
   return std::string(IFD_SOURCE_DIR) + "/data/maneuvers/" + name + ".yaml";

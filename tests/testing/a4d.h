@@ -84,6 +84,20 @@ inline const AircraftModel& A4DModelFromFile() {
   return *model;
 }
 
+// The Bo105 as loaded from data/aircraft/bo105.yaml of the source tree,
+// once (the helicopter of the tests that also fly the A-4D).
+inline const AircraftModel& Bo105ModelFromFile() {
+  static const std::unique_ptr<AircraftModel> model = [] {
+    std::unique_ptr<AircraftModel> m;
+    std::string error;
+    CHECK(LoadAircraftModel(
+        std::string(IFD_SOURCE_DIR) + "/data/aircraft/bo105.yaml", &m, &error))
+        << error;
+    return m;
+  }();
+  return *model;
+}
+
 }  // namespace test
 }  // namespace ifd
 
